@@ -1,6 +1,8 @@
 #include "runtime/evaluator.h"
 
+#include <algorithm>
 #include <new>
+#include <set>
 
 #include "runtime/hash.h"
 #include "runtime/node_context.h"
@@ -20,6 +22,8 @@ std::vector<fs::path> nodeFiles(const Scene& scene, const NodeSpec& node, const 
     std::vector<fs::path> files;
     for (const auto& key : node.def->fileParams)
         if (context.has(key)) files.push_back(context.file(key));
+    if (node.def->implicitFiles)
+        for (auto& f : node.def->implicitFiles(node, scene)) files.push_back(std::move(f));
     return files;
 }
 
@@ -84,11 +88,25 @@ Outputs Evaluator::run(NodeContext& context) const
     }
 }
 
-void Evaluator::evaluate(const Scene& scene, const Graph& graph, const std::vector<std::string>& targets)
+bool needsGl(const NodeTypeDef& def)
+{
+    return std::any_of(def.outputs.begin(), def.outputs.end(), [](const OutputDecl& o) { return o.type == PortType::Frame; });
+}
+
+void Evaluator::evaluate(const Scene& scene, const Graph& graph, const std::vector<std::string>& targets, EvalPart part)
 {
     const std::vector<std::string> ids = targets.empty() ? graph.order() : graph.closure(targets);
+    std::set<std::string> skipped;
     for (const auto& id : ids) {
         const NodeSpec& node = *scene.find(id);
+        if (part == EvalPart::WithoutGl) {
+            bool skip = needsGl(*node.def);
+            for (const Edge* e : graph.inputsOf(id)) skip = skip || skipped.count(e->from);
+            if (skip) {
+                skipped.insert(id);
+                continue;
+            }
+        }
         const std::uint64_t hash = nodeHash(scene, node, graph);
         current_[id] = hash;
         const NodePorts ports = portsOf(node, scene);

@@ -22,6 +22,11 @@ struct EvalStats {
     int loaded = 0;     // found in the disk cache
 };
 
+// Which nodes an evaluate() call runs. GL nodes (those that output frames: compositors) must
+// run on the thread that owns the GL context; the rest may run on a worker (the viewer does).
+enum class EvalPart { All, WithoutGl };
+bool needsGl(const NodeTypeDef& def);
+
 class Evaluator {
 public:
     // No cache dir: memory only.
@@ -30,8 +35,10 @@ public:
     // The cheap checks `mgr validate` runs: files exist, headers are sane. No evaluation.
     void check(const Scene& scene, const Graph& graph) const;
 
-    // Evaluates what `targets` need (everything when empty).
-    void evaluate(const Scene& scene, const Graph& graph, const std::vector<std::string>& targets = {});
+    // Evaluates what `targets` need (everything when empty). WithoutGl skips GL nodes and what
+    // depends on them; a later All call then finds the rest in memory.
+    void evaluate(const Scene& scene, const Graph& graph, const std::vector<std::string>& targets = {},
+                  EvalPart part = EvalPart::All);
 
     const Outputs& outputs(const std::string& id) const;
     // "id" (its first output) or "id.port".

@@ -60,6 +60,9 @@ struct NodeTypeDef {
     // the node and its scene. Unset: the fixed `inputs`/`outputs` and the schema file.
     std::function<NodePorts(const NodeSpec&, const Scene&)> ports = {};
     std::function<Json(const NodeSpec&, const Scene&)> schema = {};
+    // Files the node reads that no parameter names (shader libraries, compositor templates):
+    // part of its hash, and watched by the viewer.
+    std::function<std::vector<std::filesystem::path>(const NodeSpec&, const Scene&)> implicitFiles = {};
     // Compositors: the GLSL they generate, without evaluating data (`mgr glsl`).
     std::function<std::string(NodeContext&)> glsl = {};
 

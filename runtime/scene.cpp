@@ -31,14 +31,14 @@ bool isPrefix(const std::vector<std::string>& prefix, const std::vector<std::str
     return prefix.size() <= path.size() && std::equal(prefix.begin(), prefix.end(), path.begin());
 }
 
-SourceMark overrideMark(const Override& o) { return {"command line (--set " + o.text + ")", 0, 0}; }
+SourceMark overrideMark(const std::string& origin, const std::string& text) { return {origin + " (--set " + text + ")", 0, 0}; }
 }  // namespace
 
 SourceMark Scene::markOf(const NodeSpec& node, const std::string& field) const
 {
     const std::vector<std::string> path = field.empty() ? std::vector<std::string>{} : split(field, '.');
     for (const auto& o : overrides)
-        if (o.nodeId == node.id && (isPrefix(o.path, path) || isPrefix(path, o.path))) return overrideMark(o);
+        if (o.nodeId == node.id && (isPrefix(o.path, path) || isPrefix(path, o.path))) return overrideMark(o.origin, o.text);
     if (path.empty()) return node.mark;
     return markAt(node.yaml, path, this->path);
 }
@@ -57,14 +57,15 @@ const Json& Scene::output() const
 
 namespace {
 
-Override parseOverride(const std::string& text, YAML::Node& root)
+Override parseOverride(const std::string& text, const std::string& origin, YAML::Node& root)
 {
-    const SourceMark mark{"command line (--set " + text + ")", 0, 0};
+    const SourceMark mark = overrideMark(origin, text);
     const size_t eq = text.find('=');
     if (eq == std::string::npos || eq == 0)
         throw SceneError(mark, "", "", "expected node.param=value");
     Override o;
     o.text = text;
+    o.origin = origin;
     const auto keys = split(text.substr(0, eq), '.');
     o.nodeId = keys.front();
     o.path.assign(keys.begin() + 1, keys.end());
@@ -173,7 +174,8 @@ Scene parseScene(const std::string& text, const std::string& path, const fs::pat
     scene.path = path;
     scene.dir = fs::absolute(dir);
     scene.root = parseYaml(text, path);
-    for (const auto& o : options.overrides) scene.overrides.push_back(parseOverride(o, scene.root));
+    for (const auto& o : options.overrides) scene.overrides.push_back(parseOverride(o, "command line", scene.root));
+    for (const auto& o : options.edits) scene.overrides.push_back(parseOverride(o, "viewer", scene.root));
     scene.document = yamlToJson(scene.root, path);
 
     checkNodeIds(scene);
@@ -196,6 +198,15 @@ Scene loadScene(const fs::path& file, const LoadOptions& options, SchemaRegistry
     text << in.rdbuf();
     return parseScene(text.str(), file.string(), file.parent_path().empty() ? fs::path(".") : file.parent_path(),
                       options, schemas);
+}
+
+std::string editedSceneText(const std::string& text, const std::string& path, const std::vector<std::string>& edits)
+{
+    YAML::Node root = parseYaml(text, path);
+    for (const auto& e : edits) parseOverride(e, "viewer", root);
+    YAML::Emitter out;
+    out << root;
+    return std::string(out.c_str()) + "\n";
 }
 
 }  // namespace mgr

@@ -24,12 +24,14 @@ struct NodeSpec {
 // A parameter set from the command line: "--set ct.window.center=50".
 struct Override {
     std::string text;
+    std::string origin;  // "command line", "viewer"
     std::string nodeId;
     std::vector<std::string> path;
 };
 
 struct LoadOptions {
     std::vector<std::string> overrides;  // "node.param=value", value in YAML syntax
+    std::vector<std::string> edits;      // the same, made in the viewer's panels (applied last)
 };
 
 class Scene {
@@ -50,6 +52,9 @@ public:
 };
 
 Scene loadScene(const std::filesystem::path& file, const LoadOptions& options, SchemaRegistry& schemas);
+// The scene file's text with `edits` ("node.param=value") written into it, re-emitted (yaml-cpp
+// keeps no comments). Throws SceneError for malformed YAML or an edit naming no node.
+std::string editedSceneText(const std::string& text, const std::string& path, const std::vector<std::string>& edits);
 // `path` names the text in messages; `dir` is where relative file paths resolve.
 Scene parseScene(const std::string& text, const std::string& path, const std::filesystem::path& dir,
                  const LoadOptions& options, SchemaRegistry& schemas);

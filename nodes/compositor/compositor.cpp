@@ -56,6 +56,13 @@ const std::vector<std::string>& sinkNames()
     return names;
 }
 
+std::vector<std::filesystem::path> shaderFiles(const std::vector<std::string>& names)
+{
+    std::vector<std::filesystem::path> files{shaderDir() / "compositors" / "ray_builtins.yaml"};
+    for (const auto& name : names) files.push_back(shaderDir() / "compositors" / name);
+    return files;
+}
+
 std::string templateFile(const std::string& name) { return (shaderDir() / "compositors" / (name + ".glsl")).string(); }
 std::string vertexFile(const std::string& name) { return (shaderDir() / "compositors" / (name + ".vert.glsl")).string(); }
 

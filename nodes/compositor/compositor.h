@@ -1,6 +1,7 @@
 #pragma once
 // What every compositor does the same way: collect the fragments its sinks name, generate the
 // program from its template, and do that without data for `mgr validate` and `mgr glsl`.
+#include <filesystem>
 #include <memory>
 #include <string>
 
@@ -25,6 +26,9 @@ std::unique_ptr<Program> dryProgram(NodeContext& c, const std::string& templateN
 
 // Generates and compiles the dry program: `mgr validate` compiles what will run.
 void compileDry(NodeContext& c, const std::string& templateName, const std::string& vertexName);
+
+// The shader files a compositor's programs are made from: its templates and the ray builtins.
+std::vector<std::filesystem::path> shaderFiles(const std::vector<std::string>& names);
 
 std::string templateFile(const std::string& name);  // shaders/compositors/<name>.glsl
 std::string vertexFile(const std::string& name);    // shaders/compositors/<name>.vert.glsl

@@ -28,8 +28,11 @@ public:
     gl::Program program;
     BoundData data;
     std::shared_ptr<const GpuVolume> box;
-    std::shared_ptr<gl::Texture> occupancy;  // per brick
-    std::shared_ptr<gl::Texture> coarse;     // per block of kCoarse^3 bricks: any brick occupied
+    ProgramRequest request;                          // for the occupancy program
+    std::shared_ptr<const compositor::Program> made;  // owns the template `request` points at
+    bool skipEmpty = false;                           // empty-space skipping was asked for and is safe
+    mutable std::shared_ptr<gl::Texture> occupancy;   // per brick, built at the first full frame
+    mutable std::shared_ptr<gl::Texture> coarse;      // per block of kCoarse^3 bricks: any brick occupied
     glm::ivec3 bricks{1};
     Settings settings;
     Bounds boxBounds;
@@ -40,13 +43,15 @@ public:
     std::string describe() const override
     {
         return "ray caster, " + std::to_string(generated.fragments.size()) + " fragments" +
-               (occupancy ? ", empty-space skipping" : "");
+               (skipEmpty ? ", empty-space skipping" : "");
     }
     Bounds bounds() const override { return boxBounds; }
+    bool deferred() const override { return skipEmpty && !occupancy; }
     Frame render(const FrameRequest& request) const override;
 
 private:
     void setFrameUniforms(const FrameRequest& request) const;
+    void buildSkipping() const;
 };
 
 void RaycastRenderer::setFrameUniforms(const FrameRequest& request) const
@@ -57,7 +62,7 @@ void RaycastRenderer::setFrameUniforms(const FrameRequest& request) const
     program.set("u_inverse_view_projection", glm::inverse(viewProjection));
     program.set("u_eye", glm::vec3(v.eye));
     program.set("u_box_world_to_tex", box->worldToTex);
-    program.set("u_step", settings.step);
+    program.set("u_step", settings.step * std::max(request.stepScale, 0.01f));
     program.set("u_unit", settings.unit);
     program.set("u_max_steps", settings.maxSteps);
     program.set("u_jitter", settings.jitter);
@@ -76,6 +81,7 @@ void RaycastRenderer::setFrameUniforms(const FrameRequest& request) const
 Frame RaycastRenderer::render(const FrameRequest& request) const
 {
     gl::ScopedNode scope(nodeId);
+    if (!request.draft && deferred()) buildSkipping();
     if (!target || target->size() != request.size)
         target = std::make_unique<gl::Framebuffer>(gl::FramebufferDesc{request.size, GL_RGBA32F, true});
     target->bind();
@@ -177,6 +183,16 @@ std::vector<std::uint8_t> buildOccupancy(const ProgramRequest& request, const Gp
     return keep;
 }
 
+void RaycastRenderer::buildSkipping() const
+{
+    gl::ScopedNode scope(nodeId);
+    const std::vector<std::uint8_t> keep = buildOccupancy(request, *box, data, bricks);
+    occupancy = std::make_shared<gl::Texture>(gl::TextureDesc{GL_TEXTURE_3D, GL_R8, bricks, GL_NEAREST, GL_CLAMP_TO_EDGE});
+    occupancy->upload({GL_RED, GL_UNSIGNED_BYTE, keep.data()});
+    coarse = coarsen(keep, bricks);
+    gl::checkErrors("empty-space skipping");
+}
+
 Settings readSettings(const NodeContext& c)
 {
     Settings s;
@@ -197,24 +213,22 @@ Outputs evaluate(NodeContext& c)
 {
     gl::sharedContext();
     gl::ScopedNode scope(c.id());
-    const auto p = compositor::liveProgram(c, "raycast");
-    const ProgramRequest& request = p->request;
+    std::shared_ptr<const compositor::Program> p = compositor::liveProgram(c, "raycast");
     auto r = std::make_shared<RaycastRenderer>();
     r->nodeId = c.id();
     r->generated = p->generated;
-    r->program = compileProgram(r->generated, request, compositor::vertexFile("fullscreen"));
+    r->program = compileProgram(r->generated, p->request, compositor::vertexFile("fullscreen"));
     r->data = uploadData(r->generated);
     applyUniforms(r->program, r->generated);
     r->box = gpuVolume(c.input("volume"));
     r->boxBounds = boundsOf(c.inputAs<Volume>("volume").geometry);
     r->settings = readSettings(c);
     r->bricks = (glm::ivec3(r->box->size) + kBrick - 1) / kBrick;
-    if (c.text("empty_space") == "auto" && occupancySafe(request)) {
-        const std::vector<std::uint8_t> keep = buildOccupancy(request, *r->box, r->data, r->bricks);
-        r->occupancy = std::make_shared<gl::Texture>(gl::TextureDesc{GL_TEXTURE_3D, GL_R8, r->bricks, GL_NEAREST, GL_CLAMP_TO_EDGE});
-        r->occupancy->upload({GL_RED, GL_UNSIGNED_BYTE, keep.data()});
-        r->coarse = coarsen(keep, r->bricks);
-    }
+    // The occupancy grid is built at the first full frame, so that an edit shows at once in the
+    // viewer's draft frames; `mgr render` builds it before its first picture all the same.
+    r->skipEmpty = c.text("empty_space") == "auto" && occupancySafe(p->request);
+    r->request = p->request;
+    r->made = std::move(p);
     gl::checkErrors("node '" + c.id() + "'");
     return {{"frame", r}};
 }
@@ -231,6 +245,7 @@ const NodeRegistration registration{NodeTypeDef{
     .cache = CachePolicy::Memory,
     .check = check,
     .evaluate = evaluate,
+    .implicitFiles = [](const NodeSpec&, const Scene&) { return compositor::shaderFiles({"raycast.glsl", "occupancy.glsl", "fullscreen.vert.glsl"}); },
     .glsl = glsl,
 }};
 

@@ -1,4 +1,5 @@
 // compositor.slices: the seed's planes drawn back to front and blended, as the reference DVR.
+#include <algorithm>
 #include <cmath>
 
 #include "nodes/compositor/compositor.h"
@@ -33,16 +34,16 @@ public:
     Frame render(const FrameRequest& request) const override;
 
 private:
-    void setPlanes(const View& v) const;
+    void setPlanes(const View& v, int count) const;
 };
 
 // Axis-aligned: cut across the texture axis most along the view; back to front (seed L1991).
-void SlicesRenderer::setPlanes(const View& v) const
+void SlicesRenderer::setPlanes(const View& v, int count) const
 {
     const glm::dmat4 texToWorld = glm::inverse(worldToTexture(geometry));
     const glm::dvec3 forward = glm::normalize(v.target - v.eye);
     program.set("u_mode", mode == Mode::Axis ? 0 : 1);
-    program.set("u_planes", planes);
+    program.set("u_planes", count);
     program.set("u_tex_to_world", glm::mat4(texToWorld));
     if (mode == Mode::View) {
         const Bounds b = bounds();
@@ -53,7 +54,7 @@ void SlicesRenderer::setPlanes(const View& v) const
         program.set("u_right", glm::vec3(right));
         program.set("u_up", glm::vec3(glm::cross(right, forward)));
         program.set("u_plane_normal", glm::vec3(forward));
-        program.set("u_plane_spacing", static_cast<float>(2.0 * b.radius / planes));
+        program.set("u_plane_spacing", static_cast<float>(2.0 * b.radius / count));
         return;
     }
     int axis = 0;
@@ -66,7 +67,7 @@ void SlicesRenderer::setPlanes(const View& v) const
     program.set("u_axis", axis);
     program.set("u_reverse", glm::dot(axisWorld, forward) > 0 ? 1 : 0);
     program.set("u_plane_normal", glm::vec3(glm::normalize(axisWorld)));
-    program.set("u_plane_spacing", static_cast<float>(glm::length(axisWorld) / planes));
+    program.set("u_plane_spacing", static_cast<float>(glm::length(axisWorld) / count));
 }
 
 Frame SlicesRenderer::render(const FrameRequest& request) const
@@ -86,11 +87,13 @@ Frame SlicesRenderer::render(const FrameRequest& request) const
     program.set("u_view_projection", glm::mat4(v.projection * v.view));
     program.set("u_eye", glm::vec3(v.eye));
     program.set("u_box_world_to_tex", box->worldToTex);
+    // Coarser steps in interaction: fewer planes, each standing for more of the volume.
+    const int count = std::max(2, static_cast<int>(planes / std::max(request.stepScale, 0.01f)));
     program.set("u_unit", unit);
-    setPlanes(v);
+    setPlanes(v, count);
     bindData(program, generated, data, 1);
     vertices.bind();
-    glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, planes);
+    glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, count);
     glDisable(GL_BLEND);
     gl::checkErrors("rendering");
     return frameFrom(target);  // cleared to 1 and not written: no depth
@@ -131,6 +134,7 @@ const NodeRegistration registration{NodeTypeDef{
     .cache = CachePolicy::Memory,
     .check = check,
     .evaluate = evaluate,
+    .implicitFiles = [](const NodeSpec&, const Scene&) { return compositor::shaderFiles({"slices.glsl", "slices.vert.glsl"}); },
     .glsl = glsl,
 }};
 

@@ -4,6 +4,7 @@
 
 #include "runtime/glsl/fragment_cache.h"
 #include "runtime/glsl/fragment_value.h"
+#include "runtime/glsl/program_builder.h"
 #include "runtime/node_context.h"
 #include "runtime/volume.h"
 
@@ -54,6 +55,14 @@ NodePorts ports(const NodeSpec& node, const Scene& scene)
 
 Json schema(const NodeSpec& node, const Scene& scene) { return fragmentSchema(*definition(node, scene), false); }
 
+// The shader libraries its function calls into (and the types every program declares).
+std::vector<std::filesystem::path> libraries(const NodeSpec& node, const Scene& scene)
+{
+    std::vector<std::filesystem::path> files{shaderDir() / "lib" / "types.glsl"};
+    for (const auto& lib : definition(node, scene)->libraries) files.push_back(shaderDir() / "lib" / (lib + ".glsl"));
+    return files;
+}
+
 Outputs evaluate(NodeContext& c)
 {
     const auto f = buildFragment(c.scene(), c.node(), [&](const std::string& key) { return c.input(key); });
@@ -73,6 +82,7 @@ const NodeRegistration registration{NodeTypeDef{
     .evaluate = evaluate,
     .ports = ports,
     .schema = schema,
+    .implicitFiles = libraries,
 }};
 
 }  // namespace

@@ -20,6 +20,11 @@ struct FrameRequest {
     Camera camera;
     glm::vec4 background{0, 0, 0, 1};
     double time = 0.0;  // the global animation time, [0, 1]
+    // Interactive quality (the viewer while the user drags): sample `stepScale` times more
+    // coarsely, and with `draft` use only what is built; without it, a source first builds what
+    // it deferred (acceleration structures), so a final frame is always complete.
+    float stepScale = 1.0f;
+    bool draft = false;
 };
 
 class FrameSource : public PortValue {
@@ -27,6 +32,8 @@ public:
     PortType type() const override { return PortType::Frame; }
     virtual Frame render(const FrameRequest& request) const = 0;
     virtual Bounds bounds() const = 0;  // what the default camera frames
+    // True while deferred work remains, which the next frame without `draft` does.
+    virtual bool deferred() const { return false; }
 };
 
 // PNG (8-bit, clamped) or EXR (float RGBA) by extension, through a temporary file and a
