@@ -20,6 +20,8 @@ find_package(doctest REQUIRED)
 # OpenImageIO's CMake config names /usr/include/opencv4, absent without OpenCV: use pkg-config.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
+# Dear ImGui, with its GLFW and OpenGL3 backends in the same static library (and -lstb).
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 find_package(ITK 5 REQUIRED COMPONENTS
   ITKCommon ITKIOImageBase ITKIONIFTI ITKIONRRD ITKIOMeta ITKIOGDCM ITKGDCM
   ITKThresholding ITKConnectedComponents ITKBinaryMathematicalMorphology ITKMathematicalMorphology
@@ -32,7 +34,7 @@ find_package(TinyGLTF REQUIRED)
 file(GLOB MGR_RUNTIME_SOURCES CONFIGURE_DEPENDS runtime/*.cpp runtime/*/*.cpp)
 file(GLOB MGR_NODE_SOURCES CONFIGURE_DEPENDS nodes/*/*.cpp)
 list(FILTER MGR_NODE_SOURCES EXCLUDE REGEX "_test\\.cpp$")
-file(GLOB MGR_CLI_SOURCES CONFIGURE_DEPENDS tools/cli/*.cpp)
+file(GLOB MGR_CLI_SOURCES CONFIGURE_DEPENDS tools/cli/*.cpp tools/viewer/*.cpp)
 list(REMOVE_ITEM MGR_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tools/cli/main.cpp)
 
 add_library(mgr_core OBJECT ${MGR_RUNTIME_SOURCES} ${MGR_NODE_SOURCES} ${MGR_CLI_SOURCES})
@@ -43,7 +45,7 @@ target_compile_definitions(mgr_core PUBLIC
   MGR_VERSION="${PROJECT_VERSION}")
 target_link_libraries(mgr_core PUBLIC
   yaml-cpp nlohmann_json::nlohmann_json glm::glm CLI11::CLI11 PkgConfig::OIIO PkgConfig::EPOXY glfw ${ITK_LIBRARIES} gdcmCommon z
-  OpenMeshCore TinyGLTF::TinyGLTF)
+  OpenMeshCore TinyGLTF::TinyGLTF PkgConfig::IMGUI)
 
 add_executable(mgr tools/cli/main.cpp)
 target_link_libraries(mgr PRIVATE mgr_core)

@@ -32,7 +32,7 @@ Evaluator::Evaluator(const SchemaRegistry& schemas, std::optional<fs::path> cach
     if (cacheDir) disk_.emplace(*cacheDir);
 }
 
-void Evaluator::check(const Scene& scene, const Graph& graph) const
+void Evaluator::check(const Scene& scene, const Graph& graph, EvalPart part) const
 {
     for (const auto& id : graph.order()) {
         const NodeSpec& node = *scene.find(id);
@@ -44,7 +44,7 @@ void Evaluator::check(const Scene& scene, const Graph& graph) const
             if (!fs::exists(file, ec))
                 throw context.error(key, "cannot find '" + context.text(key) + "' (looked for " + file.string() + ")");
         }
-        if (node.def->check) {
+        if (node.def->check && !(part == EvalPart::WithoutGl && needsGl(*node.def))) {
             try {
                 node.def->check(context);
             } catch (const IoError& e) {

@@ -33,7 +33,8 @@ public:
     explicit Evaluator(const SchemaRegistry& schemas, std::optional<std::filesystem::path> cacheDir = std::nullopt);
 
     // The cheap checks `mgr validate` runs: files exist, headers are sane. No evaluation.
-    void check(const Scene& scene, const Graph& graph) const;
+    // WithoutGl leaves out GL nodes' own checks (a compositor compiles its program).
+    void check(const Scene& scene, const Graph& graph, EvalPart part = EvalPart::All) const;
 
     // Evaluates what `targets` need (everything when empty). WithoutGl skips GL nodes and what
     // depends on them; a later All call then finds the rest in memory.

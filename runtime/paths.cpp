@@ -4,6 +4,7 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <sstream>
 #include <string>
 
 #include "runtime/scene_error.h"
@@ -20,6 +21,15 @@ fs::path resourceDir()
 
 fs::path schemaDir() { return resourceDir() / "schemas"; }
 fs::path nodesDir() { return resourceDir() / "nodes"; }
+
+std::string readFile(const fs::path& file)
+{
+    std::ifstream in(file, std::ios::binary);
+    if (!in) throw IoError("cannot read '" + file.string() + "'");
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
 
 void writeFileAtomically(const fs::path& target, const std::function<void(std::ostream&)>& write)
 {

@@ -10,6 +10,8 @@
 #include <map>
 #include <sstream>
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include "runtime/scene_error.h"
 #include "runtime/text.h"
 
@@ -103,6 +105,19 @@ bool isIntegral(ScalarType type) { return type != ScalarType::F32 && type != Sca
 std::size_t Geometry::voxelCount() const
 {
     return static_cast<std::size_t>(size.x) * static_cast<std::size_t>(size.y) * static_cast<std::size_t>(size.z);
+}
+
+Geometry rigidlyMoved(const Geometry& g, const glm::dvec3& translate, const glm::dvec3& rotateDegrees)
+{
+    const glm::dvec3 r = glm::radians(rotateDegrees);
+    const glm::dmat3 rotation = glm::dmat3(glm::rotate(glm::dmat4(1.0), r.z, {0, 0, 1})) *
+                                glm::dmat3(glm::rotate(glm::dmat4(1.0), r.y, {0, 1, 0})) *
+                                glm::dmat3(glm::rotate(glm::dmat4(1.0), r.x, {1, 0, 0}));
+    const glm::dvec3 centre = g.indexToWorld(glm::dvec3(g.size - 1) / 2.0);
+    Geometry moved = g;
+    moved.direction = rotation * g.direction;
+    moved.origin = rotation * (g.origin - centre) + centre + translate;
+    return moved;
 }
 
 glm::dvec3 Geometry::indexToWorld(const glm::dvec3& index) const { return origin + direction * (spacing * index); }

@@ -35,6 +35,9 @@ struct Geometry {
     bool sameGrid(const Geometry& other, double tolerance = 1e-6) const;
 };
 
+// Rotates (degrees about world x, then y, then z) about the grid's centre, then translates (mm).
+Geometry rigidlyMoved(const Geometry& g, const glm::dvec3& translate, const glm::dvec3& rotateDegrees);
+
 struct Window {
     double center = 0.0;
     double width = 1.0;

@@ -20,6 +20,7 @@ public:
 
     void makeCurrent() const;
     bool hasWindow() const { return window_ != nullptr; }
+    void* nativeWindow() const { return window_; }  // the GLFWwindow, for the viewer's UI
     // Window only: copies the framebuffer's colour into the window and shows it.
     void present(const Framebuffer& frame) const;
     bool windowClosed() const;  // the user closed it

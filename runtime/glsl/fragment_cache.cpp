@@ -29,6 +29,7 @@ Json paramSchema(const FragmentParam& p)
     if (p.max) s["maximum"] = *p.max;
     s["default"] = p.defaultValue;
     if (!p.doc.empty()) s["description"] = p.doc;
+    if (!p.ui.empty()) s["x-mgr-ui"] = p.ui;  // the viewer's hint; validators ignore unknown keywords
     return s;
 }
 }  // namespace

@@ -16,15 +16,6 @@ fs::path shaderDir() { return resourceDir() / "shaders"; }
 
 namespace {
 
-std::string readText(const fs::path& file)
-{
-    std::ifstream in(file, std::ios::binary);
-    if (!in) throw RuntimeError("cannot read '" + file.string() + "'");
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
 int lineOf(const std::string& text, size_t offset)
 {
     return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(offset), '\n'));
@@ -160,7 +151,7 @@ struct Builder {
             const fs::path file = shaderDir() / "lib" / (lib + ".glsl");
             if (!fs::exists(file)) throw RuntimeError("shader library '" + lib + "' not found: " + file.string());
             w.lineDirective(1, w.source({file.string(), request.compositorId, request.compositorMark, false}));
-            w.line(readText(file));
+            w.line(readFile(file));
         }
     }
 
@@ -275,7 +266,7 @@ const TemplateDef::Sink* TemplateDef::sink(const std::string& name) const
 
 TemplateDef TemplateDef::load(const fs::path& file)
 {
-    const std::string text = readText(file);
+    const std::string text = readFile(file);
     TemplateDef t;
     t.file = file;
     const size_t open = text.find("/*--- mgr-compositor");

@@ -5,6 +5,7 @@
 
 #include "tools/cli/commands.h"
 #include "tools/cli/render_commands.h"
+#include "tools/viewer/viewer.h"
 
 using namespace mgr::cli;
 
@@ -76,6 +77,17 @@ int main(int argc, char** argv)
     bench->add_flag("--json", benchOptions.json, "One JSON line instead of text");
     addSceneOptions(bench, options);
 
+    mgr::viewer::ViewOptions viewOptions;
+    auto* view = app.add_subcommand("view", "Open the scene in a window with panels; reloads on every edit of its files");
+    view->add_option("scene", options.scene, "Scene file")->required();
+    view->add_option("--size", viewOptions.size, "Window size WxH (default 800x600)");
+    view->add_option("--view", viewOptions.view, "The compositor to show (default: output.view, else the last)");
+    view->add_option("--frames", viewOptions.frames, "Draw N frames, then exit");
+    view->add_option("--screenshot", viewOptions.screenshot, "With --frames: write the last frame to this PNG or EXR");
+    view->add_option("--script", viewOptions.script, "Run timed actions from this YAML file, then exit");
+    view->add_option("--budget", viewOptions.budgetMs, "Frame time to aim for while dragging, ms (default 50)");
+    addSceneOptions(view, options);
+
     auto* glsl = app.add_subcommand("glsl", "Print the GLSL each compositor generates");
     glsl->add_option("scene", options.scene, "Scene file")->required();
     glsl->add_option("--node", node, "Only this compositor");
@@ -103,6 +115,7 @@ int main(int argc, char** argv)
         if (*render) return renderCommand(options, renderOptions);
         if (*bench) return benchCommand(options, benchOptions);
         if (*glsl) return glslCommand(options, node);
+        if (*view) return mgr::viewer::viewCommand(options, viewOptions);
         if (*schemas) return fragmentSchemasCommand(schemaDir);
         if (*compare) return compareCommand(imageA, imageB);
         return exportCommand(options, node, output);

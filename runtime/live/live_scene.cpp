@@ -1,0 +1,129 @@
+#include "runtime/live/live_scene.h"
+
+#include <algorithm>
+#include <iostream>
+
+#include "runtime/render/output.h"
+
+namespace mgr {
+
+namespace fs = std::filesystem;
+
+std::vector<fs::path> sceneFiles(const Scene& scene, const SchemaRegistry& schemas)
+{
+    std::vector<fs::path> files{fs::path(scene.path)};
+    for (const auto& node : scene.nodes) {
+        try {
+            for (auto& f : nodeFiles(scene, node, schemas)) files.push_back(std::move(f));
+        } catch (const std::exception&) {
+            // A parameter that names no usable file: the evaluation reports it.
+        }
+    }
+    for (auto& f : files) f = fs::absolute(f).lexically_normal();
+    std::sort(files.begin(), files.end());
+    files.erase(std::unique(files.begin(), files.end()), files.end());
+    return files;
+}
+
+LiveScene::LiveScene(LiveOptions options)
+    : options_(std::move(options)), evaluator_(std::make_unique<Evaluator>(schemas_, options_.cacheDir))
+{
+    files_ = {fs::absolute(options_.scene).lexically_normal()};
+}
+
+LiveScene::~LiveScene()
+{
+    if (worker_.joinable()) worker_.join();
+}
+
+void LiveScene::setEdit(const std::string& key, const Json& value) { edits_[key] = value; }
+
+std::vector<std::string> LiveScene::editTexts() const
+{
+    std::vector<std::string> out;
+    for (const auto& [key, value] : edits_) out.push_back(key + "=" + value.dump());  // JSON is YAML
+    return out;
+}
+
+void LiveScene::reload()
+{
+    if (!queued_) asked_ = std::chrono::steady_clock::now();
+    queued_ = true;
+    if (!worker_.joinable()) start();
+}
+
+void LiveScene::start()
+{
+    queued_ = false;
+    done_ = false;
+    started_ = std::chrono::steady_clock::now();
+    worker_ = std::thread([this, edits = editTexts()] {
+        pending_ = prepare(edits);
+        done_ = true;
+    });
+}
+
+// On the worker: everything up to the GL nodes.
+LiveScene::Attempt LiveScene::prepare(const std::vector<std::string>& edits)
+{
+    Attempt a;
+    a.files = files_;
+    try {
+        a.scene = std::make_unique<Scene>(loadScene(options_.scene, LoadOptions{.overrides = options_.overrides, .edits = edits}, schemas_));
+        a.files = sceneFiles(*a.scene, schemas_);
+        a.graph = std::make_unique<Graph>(Graph::build(*a.scene));
+        a.view = outputView(*a.scene, options_.view);
+        evaluator_->check(*a.scene, *a.graph, EvalPart::WithoutGl);
+        evaluator_->evaluate(*a.scene, *a.graph, {splitReference(a.view).first}, EvalPart::WithoutGl);
+    } catch (const SceneError& e) {
+        a.error = e.format();
+    } catch (const std::exception& e) {
+        a.error = e.what();
+    }
+    return a;
+}
+
+bool LiveScene::poll()
+{
+    if (!worker_.joinable()) {
+        if (queued_) start();
+        return false;
+    }
+    if (!done_) return false;
+    worker_.join();
+    const int before = generation_;
+    const std::string previousError = error_;
+    adopt(std::move(pending_));
+    pending_ = {};
+    if (queued_) start();
+    return generation_ != before || error_ != previousError;
+}
+
+// On the GL thread: the GL nodes, then the new scene replaces the old one.
+void LiveScene::adopt(Attempt a)
+{
+    files_ = a.files;
+    if (a.error.empty()) {
+        try {
+            evaluator_->evaluate(*a.scene, *a.graph, {splitReference(a.view).first});
+            auto source = std::dynamic_pointer_cast<const FrameSource>(evaluator_->value(a.view));
+            if (!source) throw RuntimeError("node '" + a.view + "' does not render frames");
+            source_ = std::move(source);
+            scene_ = std::move(a.scene);
+            graph_ = std::move(a.graph);
+            view_ = a.view;
+            error_.clear();
+            ++generation_;
+            lastReloadMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - asked_).count();
+            return;
+        } catch (const SceneError& e) {
+            a.error = e.format();
+        } catch (const std::exception& e) {
+            a.error = e.what();
+        }
+    }
+    if (a.error != error_) std::cerr << "mgr view: " << a.error << (source_ ? " (showing the last good scene)" : "") << "\n";
+    error_ = a.error;
+}
+
+}  // namespace mgr

@@ -1,0 +1,97 @@
+#pragma once
+// A scene kept live for the viewer: reloaded from its files and the panels' edits, evaluated
+// as far as possible on a worker thread, and never lost to a bad edit. Until a reload
+// succeeds, the last good scene keeps rendering and the error is kept for the overlay.
+#include <atomic>
+#include <chrono>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "runtime/evaluator.h"
+#include "runtime/render/frame.h"
+
+namespace mgr {
+
+struct LiveOptions {
+    std::filesystem::path scene;
+    std::vector<std::string> overrides;             // --set
+    std::optional<std::filesystem::path> cacheDir;  // the disk cache; none: memory only
+    std::string view;                               // --view; empty: the scene's output view
+};
+
+class LiveScene {
+public:
+    explicit LiveScene(LiveOptions options);
+    ~LiveScene();
+    LiveScene(const LiveScene&) = delete;
+    LiveScene& operator=(const LiveScene&) = delete;
+
+    // Asks for a reload from the files and the current edits. Parsing, checking and every node
+    // that needs no GL (loading, segmenting, catalogs) run on a worker thread; a reload asked
+    // for while one runs follows it.
+    void reload();
+    // On the GL thread, once a frame: finishes a reload whose worker is done (the GL nodes).
+    // True when the source or the error changed.
+    bool poll();
+    bool busy() const { return worker_.joinable() || queued_; }
+
+    std::shared_ptr<const FrameSource> source() const { return source_; }  // the last good one
+    const Scene* scene() const { return scene_.get(); }                     // the last good one
+    const Graph* graph() const { return graph_.get(); }
+    const SchemaRegistry& schemas() const { return schemas_; }
+    const std::string& view() const { return view_; }
+    // The last reload's error ("file:line:col: error: node 'id': field: message"); empty after
+    // a success.
+    const std::string& error() const { return error_; }
+    int generation() const { return generation_; }  // counts the sources adopted
+    double lastReloadMs() const { return lastReloadMs_; }  // reload() to adoption
+    // The scene file, every file its nodes read, shader libraries and templates: what to watch.
+    const std::vector<std::filesystem::path>& files() const { return files_; }
+    const std::filesystem::path& path() const { return options_.scene; }
+
+    // Panel edits, "node.key" -> value, applied over the file (as --set is); then reload().
+    void setEdit(const std::string& key, const Json& value);
+    void clearEdits() { edits_.clear(); }
+    const std::map<std::string, Json>& edits() const { return edits_; }
+    std::vector<std::string> editTexts() const;  // "node.key=value"
+
+private:
+    struct Attempt {
+        std::unique_ptr<Scene> scene;
+        std::unique_ptr<Graph> graph;
+        std::string view;
+        std::string error;
+        std::vector<std::filesystem::path> files;
+    };
+    void start();
+    Attempt prepare(const std::vector<std::string>& edits);
+    void adopt(Attempt attempt);
+
+    LiveOptions options_;
+    SchemaRegistry schemas_;
+    std::unique_ptr<Evaluator> evaluator_;
+    std::unique_ptr<Scene> scene_;
+    std::unique_ptr<Graph> graph_;
+    std::shared_ptr<const FrameSource> source_;
+    std::string view_, error_;
+    std::vector<std::filesystem::path> files_;
+    std::map<std::string, Json> edits_;
+    int generation_ = 0;
+    double lastReloadMs_ = 0;
+
+    std::thread worker_;
+    std::atomic<bool> done_{false};
+    bool queued_ = false;
+    Attempt pending_;
+    std::chrono::steady_clock::time_point asked_, started_;
+};
+
+// What a scene reads: its file and each node's files, resolved, without duplicates.
+std::vector<std::filesystem::path> sceneFiles(const Scene& scene, const SchemaRegistry& schemas);
+
+}  // namespace mgr

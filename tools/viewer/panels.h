@@ -1,0 +1,22 @@
+#pragma once
+// Draws the controls of runtime/live/controls.h as Dear ImGui widgets.
+#include <string>
+#include <vector>
+
+#include "runtime/live/controls.h"
+
+namespace mgr::viewer {
+
+struct Edit {
+    std::string key;  // "node.key"
+    Json value;
+};
+
+// One collapsible section per node; returns the edits the user made this frame.
+std::vector<Edit> drawControls(const std::vector<NodeControls>& nodes, const std::map<std::string, Json>& edits);
+
+// The transfer-function curve: drag points (value, opacity), double-click to add, right-click
+// to remove, pick the selected point's colour. True when `points` changed.
+bool curveEditor(const std::string& id, Json& points);
+
+}  // namespace mgr::viewer

@@ -1,0 +1,35 @@
+#pragma once
+// `mgr view --script FILE`: timed actions that drive the viewer as a user would, for tests and
+// benchmarks. A script is a YAML list; each action is a mapping with one of the keys below and
+// may wait first (`after: SECONDS`).
+//
+//   - frames: N                 draw N more frames
+//   - idle: true                wait until no reload runs and the picture is final
+//   - set: {node.key: value}    edit parameters as the panels do
+//   - write: {file: F, text: T} write a file (relative to the script), in place
+//   - replace: {file: F, text: T} write a new file and rename it over F, as many editors save
+//   - camera: {azimuth: A, elevation: E, distance: D}
+//   - drag: {frames: N, azimuth: DEG}   orbit with the mouse held: draft frames; prints fps
+//   - screenshot: OUT.png       the picture at full quality (relative to the script)
+//   - save: OUT.yaml            write the scene with the edits to a new file
+//   - expect: {error: true|false, contains: TEXT}   exit 1 unless the error overlay agrees
+//   - quit: true
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "runtime/yaml_json.h"
+
+namespace mgr::viewer {
+
+struct Action {
+    std::string kind;     // frames, idle, set, write, replace, camera, drag, screenshot, save, expect, quit
+    double after = 0.0;   // seconds to wait before it
+    Json args;
+    int line = 0;         // in the script, for messages
+};
+
+// Throws SceneError (file:line) for malformed scripts.
+std::vector<Action> loadScript(const std::filesystem::path& file);
+
+}  // namespace mgr::viewer

@@ -1,0 +1,544 @@
+#include "tools/viewer/viewer.h"
+
+#include <epoxy/gl.h>  // before GLFW, which must not include GL itself
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+
+#include "runtime/disk_cache.h"
+#include "runtime/gl/context.h"
+#include "runtime/gl/objects.h"
+#include "runtime/live/controls.h"
+#include "runtime/live/live_scene.h"
+#include "runtime/live/watcher.h"
+#include "runtime/paths.h"
+#include "runtime/render/output.h"
+#include "runtime/text.h"
+#include "tools/viewer/panels.h"
+#include "tools/viewer/script.h"
+
+namespace mgr::viewer {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+
+glm::ivec2 parseWindowSize(const std::string& text)
+{
+    int w = 0, h = 0;
+    if (std::sscanf(text.c_str(), "%dx%d", &w, &h) != 2 || w < 64 || h < 64 || w > 8192 || h > 8192)
+        throw SceneError({"command line", 0, 0}, "", "--size", "expected WxH between 64x64 and 8192x8192, got '" + text + "'");
+    return {w, h};
+}
+
+const char* kHelp =
+    "Mouse: left drag orbits, right drag (or shift + left) pans, wheel zooms.\n"
+    "Keys:\n"
+    "  ?, F1      this help\n"
+    "  Tab        show or hide the panels\n"
+    "  R          reset the camera to the scene's\n"
+    "  arrows     orbit by 5 degrees\n"
+    "  + / -      zoom\n"
+    "  Space      play or pause the time\n"
+    "  S, F12     screenshot (mgr-view-NNNN.png in the current folder)\n"
+    "  F5         reload now\n"
+    "  Ctrl+S     save the panels' edits into the scene (asks first)\n"
+    "  Esc, Q     quit";
+
+class Viewer {
+public:
+    Viewer(const cli::SceneOptions& scene, const ViewOptions& options)
+        : options_(options), live_(liveOptions(scene, options))
+    {
+    }
+
+    int run();
+
+private:
+    static LiveOptions liveOptions(const cli::SceneOptions& s, const ViewOptions& o)
+    {
+        LiveOptions l{fs::path(s.scene), s.overrides, std::nullopt, o.view};
+        if (!s.noCache) l.cacheDir = s.cacheDir.empty() ? defaultCacheDir() : fs::path(s.cacheDir);
+        return l;
+    }
+
+    void startUi();
+    void stopUi();
+    void pollFiles();
+    void pollScene();
+    bool interacting() const;
+    void handleMouse();
+    void handleKeys();
+    void renderPicture();
+    void drawPicture();
+    void drawUi();
+    void drawPanels();
+    void drawOverlay();
+    void drawSaveDialog();
+    void edit(const std::string& key, const Json& value);
+    Frame finalFrame();
+    void screenshot(const fs::path& file);
+    void saveTo(const fs::path& file, bool backup);
+    bool runScript();  // false: quit
+    bool stepAction(const Action& a);
+
+    ViewOptions options_;
+    LiveScene live_;
+    FileWatcher watcher_;
+    GLFWwindow* window_ = nullptr;
+
+    Camera camera_, sceneCamera_;
+    FrameRequest base_;
+    int shownGeneration_ = 0;
+    std::vector<NodeControls> controls_;
+    std::unique_ptr<gl::Framebuffer> shown_;  // the last picture, at its own size
+    bool final_ = false;                      // shown_ is full size and quality
+    bool dirty_ = true;
+    float scale_ = 0.5f;                      // draft resolution while interacting
+    double frameMs_ = 0, uiMs_ = 0;
+    int frameCount_ = 0;
+    bool dragging_ = false, playing_ = false, showPanels_ = true, showHelp_ = false, askSave_ = false;
+    Clock::time_point lastEdit_ = Clock::now() - std::chrono::hours(1), lastTick_ = Clock::now();
+    std::optional<Clock::time_point> changeSeen_;  // a watched file changed: time it until shown
+    std::optional<Clock::time_point> refinePending_;  // ... and until shown at full quality
+    int screenshots_ = 0;
+    std::string notice_;
+
+    std::vector<Action> script_;
+    size_t nextAction_ = 0;
+    Clock::time_point actionStart_ = Clock::now(), dragStart_;
+    int framesLeft_ = 0;
+    bool actionStarted_ = false;
+    int exitCode_ = 0;
+};
+
+void Viewer::startUi()
+{
+    const glm::ivec2 size = parseWindowSize(options_.size);
+    gl::useWindow(size.x, size.y, "mgr view: " + live_.path().string());
+    window_ = static_cast<GLFWwindow*>(gl::sharedContext().nativeWindow());
+    glfwSwapInterval(0);  // frame times are the renderer's, not the display's
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini beside the user's files
+    ImGui::StyleColorsDark();
+    ImGui_ImplGlfw_InitForOpenGL(window_, true);
+    ImGui_ImplOpenGL3_Init("#version 450 core");
+}
+
+void Viewer::stopUi()
+{
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+}
+
+void Viewer::pollFiles()
+{
+    const auto changed = watcher_.changes();
+    if (changed.empty()) return;
+    for (const auto& f : changed) std::cerr << "mgr view: changed " << f.string() << "\n";
+    if (!changeSeen_) changeSeen_ = Clock::now();
+    live_.reload();
+}
+
+void Viewer::pollScene()
+{
+    if (!live_.poll()) return;
+    watcher_.watch(live_.files());
+    if (live_.generation() == shownGeneration_) {
+        changeSeen_.reset();  // an error: nothing new to show
+        return;
+    }
+    const bool first = shownGeneration_ == 0;
+    shownGeneration_ = live_.generation();
+    if (!first) lastEdit_ = Clock::now();  // a draft at once; the full picture (and what it defers) when idle
+    controls_ = controlsOf(*live_.scene(), live_.schemas());
+    const FrameRequest request = outputRequest(*live_.scene());
+    base_.background = request.background;
+    if (first || !(request.camera.azimuth == sceneCamera_.azimuth && request.camera.elevation == sceneCamera_.elevation)) {
+        sceneCamera_ = request.camera;
+        camera_ = request.camera;
+    }
+    dirty_ = true;
+}
+
+bool Viewer::interacting() const
+{
+    return dragging_ || playing_ || ImGui::IsAnyItemActive() || msSince(lastEdit_) < 300.0;
+}
+
+void Viewer::handleMouse()
+{
+    const ImGuiIO& io = ImGui::GetIO();
+    dragging_ = false;
+    if (io.WantCaptureMouse) return;
+    const bool left = ImGui::IsMouseDown(ImGuiMouseButton_Left), right = ImGui::IsMouseDown(ImGuiMouseButton_Right);
+    const ImVec2 d = io.MouseDelta;
+    if ((left || right) && (d.x != 0 || d.y != 0)) {
+        if (right || io.KeyShift) {
+            // Pan in the view plane, scaled so the point under the cursor follows it.
+            const View v = makeView(camera_, live_.source()->bounds(), {io.DisplaySize.x, io.DisplaySize.y});
+            const glm::dvec3 forward = glm::normalize(v.target - v.eye);
+            const glm::dvec3 rightAxis = glm::normalize(glm::cross(forward, glm::dvec3(0, 0, 1)));
+            const glm::dvec3 up = glm::cross(rightAxis, forward);
+            const double perPixel = 2.0 * glm::length(v.target - v.eye) * std::tan(glm::radians(camera_.fov) / 2) / io.DisplaySize.y;
+            camera_.target = v.target - rightAxis * (d.x * perPixel) + up * (d.y * perPixel);
+        } else {
+            camera_.azimuth -= 0.4 * d.x;
+            camera_.elevation = std::clamp(camera_.elevation + 0.4 * d.y, -89.0, 89.0);
+        }
+        dirty_ = true;
+    }
+    dragging_ = left || right;
+    if (io.MouseWheel != 0) {
+        const View v = makeView(camera_, live_.source()->bounds(), {io.DisplaySize.x, io.DisplaySize.y});
+        camera_.distance = glm::length(v.target - v.eye) * std::pow(0.9, io.MouseWheel);
+        lastEdit_ = Clock::now();
+        dirty_ = true;
+    }
+}
+
+void Viewer::handleKeys()
+{
+    const ImGuiIO& io = ImGui::GetIO();
+    if (io.WantCaptureKeyboard) return;
+    auto pressed = [](int key) { return ImGui::IsKeyPressed(key); };
+    if (io.KeyCtrl && pressed(GLFW_KEY_S)) {
+        askSave_ = true;
+        return;
+    }
+    if (pressed(GLFW_KEY_F1) || (pressed(GLFW_KEY_SLASH) && io.KeyShift)) showHelp_ = !showHelp_;
+    if (pressed(GLFW_KEY_TAB)) showPanels_ = !showPanels_;
+    if (pressed(GLFW_KEY_R)) camera_ = sceneCamera_, dirty_ = true;
+    if (pressed(GLFW_KEY_SPACE)) playing_ = !playing_;
+    if (pressed(GLFW_KEY_F5)) changeSeen_ = Clock::now(), live_.reload();
+    if (pressed(GLFW_KEY_S) || pressed(GLFW_KEY_F12)) screenshot("mgr-view-" + std::to_string(screenshots_++) + ".png");
+    if (pressed(GLFW_KEY_ESCAPE) || pressed(GLFW_KEY_Q)) glfwSetWindowShouldClose(window_, GLFW_TRUE);
+    const double orbit = pressed(GLFW_KEY_LEFT) ? 5 : pressed(GLFW_KEY_RIGHT) ? -5 : 0;
+    const double tilt = pressed(GLFW_KEY_UP) ? 5 : pressed(GLFW_KEY_DOWN) ? -5 : 0;
+    const double zoom = pressed(GLFW_KEY_EQUAL) || pressed(GLFW_KEY_KP_ADD) ? 0.9 : pressed(GLFW_KEY_MINUS) || pressed(GLFW_KEY_KP_SUBTRACT) ? 1 / 0.9 : 1;
+    if (orbit != 0 || tilt != 0 || zoom != 1) {
+        camera_.azimuth += orbit;
+        camera_.elevation = std::clamp(camera_.elevation + tilt, -89.0, 89.0);
+        if (zoom != 1) {
+            const View v = makeView(camera_, live_.source()->bounds(), {io.DisplaySize.x, io.DisplaySize.y});
+            camera_.distance = glm::length(v.target - v.eye) * zoom;
+        }
+        lastEdit_ = Clock::now();
+        dirty_ = true;
+    }
+}
+
+// A draft (coarser steps, reduced size, nothing deferred is built) while the user interacts;
+// the full picture once they stop.
+void Viewer::renderPicture()
+{
+    if (!live_.source()) return;
+    const bool draft = interacting();
+    if (!dirty_ && (final_ || draft)) return;
+    int width = 0, height = 0;
+    glfwGetFramebufferSize(window_, &width, &height);
+    FrameRequest r = base_;
+    r.camera = camera_;
+    r.draft = draft;
+    r.stepScale = draft ? 2.0f : 1.0f;
+    const float s = draft ? scale_ : 1.0f;
+    r.size = glm::max(glm::ivec2(glm::vec2(width, height) * s), glm::ivec2(16));
+    const auto t0 = Clock::now();
+    const Frame frame = live_.source()->render(r);
+    frameMs_ = msSince(t0);
+    if (draft) scale_ = std::clamp(scale_ * std::clamp(std::sqrt(static_cast<float>(options_.budgetMs * 0.8 / std::max(frameMs_, 1.0))), 0.8f, 1.25f), 0.15f, 1.0f);
+    if (!shown_ || shown_->size() != frame.size)
+        shown_ = std::make_unique<gl::Framebuffer>(gl::FramebufferDesc{frame.size, GL_RGBA32F, false});
+    const std::vector<float> rows = flipRows(frame.rgba, frame.size, 4);
+    glTextureSubImage2D(shown_->color().id(), 0, 0, 0, frame.size.x, frame.size.y, GL_RGBA, GL_FLOAT, rows.data());
+    final_ = !draft;
+    dirty_ = false;
+    if (changeSeen_ && live_.generation() == shownGeneration_) {
+        std::cerr << "mgr view: reloaded: edit to first frame " << static_cast<int>(msSince(*changeSeen_)) << " ms\n";
+        refinePending_ = changeSeen_;
+        changeSeen_.reset();
+    } else if (refinePending_ && final_) {
+        std::cerr << "mgr view: edit to full-quality frame " << static_cast<int>(msSince(*refinePending_)) << " ms\n";
+        refinePending_.reset();
+    }
+}
+
+void Viewer::drawPicture()
+{
+    int width = 0, height = 0;
+    glfwGetFramebufferSize(window_, &width, &height);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glViewport(0, 0, width, height);
+    glClearColor(base_.background.r, base_.background.g, base_.background.b, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    if (!shown_) return;
+    const glm::ivec2 size = shown_->size();
+    glBlitNamedFramebuffer(shown_->id(), 0, 0, 0, size.x, size.y, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_LINEAR);
+}
+
+void Viewer::edit(const std::string& key, const Json& value)
+{
+    live_.setEdit(key, value);
+    live_.reload();
+    lastEdit_ = Clock::now();
+}
+
+void Viewer::drawPanels()
+{
+    ImGui::SetNextWindowPos({10, 10}, ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize({380, 560}, ImGuiCond_FirstUseEver);
+    ImGui::Begin("Scene");
+    ImGui::Text("%s", live_.path().filename().string().c_str());
+    ImGui::SameLine();
+    if (ImGui::SmallButton("?")) showHelp_ = !showHelp_;
+    ImGui::Text("frame %.1f ms (%s, %d%%), UI %.1f ms", frameMs_, final_ ? "final" : "draft", final_ ? 100 : static_cast<int>(scale_ * 100), uiMs_);
+    float time = static_cast<float>(base_.time);
+    if (ImGui::SliderFloat("time", &time, 0.0f, 1.0f)) base_.time = time, dirty_ = true, lastEdit_ = Clock::now();
+    ImGui::SameLine();
+    if (ImGui::SmallButton(playing_ ? "pause" : "play")) playing_ = !playing_;
+    if (!live_.edits().empty()) {
+        ImGui::Text("%zu edited parameters", live_.edits().size());
+        ImGui::SameLine();
+        if (ImGui::SmallButton("save...")) askSave_ = true;
+        ImGui::SameLine();
+        if (ImGui::SmallButton("revert")) live_.clearEdits(), live_.reload();
+    }
+    ImGui::Separator();
+    for (const Edit& e : drawControls(controls_, live_.edits())) edit(e.key, e.value);
+    ImGui::End();
+}
+
+void Viewer::drawOverlay()
+{
+    const ImGuiIO& io = ImGui::GetIO();
+    const std::string& error = live_.error();
+    if (!error.empty()) {
+        ImGui::SetNextWindowPos({10, io.DisplaySize.y - 10}, ImGuiCond_Always, {0, 1});
+        ImGui::SetNextWindowSize({io.DisplaySize.x - 20, 0});
+        ImGui::Begin("error", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoInputs | ImGuiWindowFlags_AlwaysAutoResize);
+        ImGui::PushStyleColor(ImGuiCol_Text, IM_COL32(255, 110, 100, 255));
+        ImGui::TextWrapped("%s", error.c_str());
+        ImGui::PopStyleColor();
+        ImGui::TextUnformatted(live_.source() ? "Showing the last good scene; fix the file to reload." : "Fix the file to load the scene.");
+        ImGui::End();
+    }
+    if (live_.busy() || !notice_.empty()) {
+        ImGui::SetNextWindowPos({io.DisplaySize.x - 10, 10}, ImGuiCond_Always, {1, 0});
+        ImGui::Begin("status", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoInputs | ImGuiWindowFlags_AlwaysAutoResize);
+        ImGui::TextUnformatted(live_.busy() ? "reloading..." : notice_.c_str());
+        ImGui::End();
+    }
+    if (showHelp_) {
+        ImGui::SetNextWindowPos({io.DisplaySize.x / 2, io.DisplaySize.y / 2}, ImGuiCond_Appearing, {0.5f, 0.5f});
+        ImGui::Begin("Help", &showHelp_, ImGuiWindowFlags_AlwaysAutoResize);
+        ImGui::TextUnformatted(kHelp);
+        ImGui::End();
+    }
+}
+
+void Viewer::saveTo(const fs::path& file, bool backup)
+{
+    try {
+        const std::string text = editedSceneText(readFile(live_.path()), live_.path().string(), live_.editTexts());
+        if (backup) fs::copy_file(live_.path(), fs::path(live_.path().string() + ".bak"), fs::copy_options::overwrite_existing);
+        writeFileAtomically(file, text);
+        notice_ = "saved " + file.string();
+        std::cerr << "mgr view: " << notice_ << (backup ? " (the old file is " + live_.path().string() + ".bak)" : "") << "\n";
+        if (fs::absolute(file).lexically_normal() == fs::absolute(live_.path()).lexically_normal()) live_.clearEdits();
+    } catch (const std::exception& e) {
+        notice_ = std::string("not saved: ") + e.what();
+        std::cerr << "mgr view: " << notice_ << "\n";
+    }
+}
+
+fs::path editedName(const fs::path& scene) { return scene.parent_path() / (scene.stem().string() + "-edited" + scene.extension().string()); }
+
+// Never silent: overwrite (keeping a backup) or write a new file; yaml-cpp drops comments.
+void Viewer::drawSaveDialog()
+{
+    if (askSave_) ImGui::OpenPopup("Save edits");
+    askSave_ = false;
+    if (!ImGui::BeginPopupModal("Save edits", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+    ImGui::Text("%zu edited parameters.", live_.edits().size());
+    ImGui::TextUnformatted("The scene is written again from its data: comments and formatting are not kept.");
+    const std::string overwrite = "Overwrite " + live_.path().filename().string() + " (backup .bak)";
+    const std::string saveAs = "Save as " + editedName(live_.path()).filename().string();
+    if (ImGui::Button(overwrite.c_str())) saveTo(live_.path(), true), ImGui::CloseCurrentPopup();
+    if (ImGui::Button(saveAs.c_str())) saveTo(editedName(live_.path()), false), ImGui::CloseCurrentPopup();
+    if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+}
+
+void Viewer::drawUi()
+{
+    if (showPanels_) drawPanels();
+    drawOverlay();
+    drawSaveDialog();
+}
+
+Frame Viewer::finalFrame()
+{
+    int width = 0, height = 0;
+    glfwGetFramebufferSize(window_, &width, &height);
+    FrameRequest r = base_;
+    r.camera = camera_;
+    r.size = {width, height};
+    return live_.source()->render(r);
+}
+
+void Viewer::screenshot(const fs::path& file)
+{
+    if (!live_.source()) {
+        std::cerr << "mgr view: no picture yet for " << file.string() << "\n";
+        return;
+    }
+    writeFrame(finalFrame(), file);
+    notice_ = "wrote " + file.string();
+    std::cerr << "mgr view: " << notice_ << "\n";
+}
+
+// Runs the current action; true when it is finished.
+bool Viewer::stepAction(const Action& a)
+{
+    const fs::path dir = fs::path(options_.script).parent_path();
+    auto at = [&](const std::string& name) { return fs::path(name).is_absolute() ? fs::path(name) : dir / name; };
+    if (a.kind == "frames" || a.kind == "drag") {
+        if (!actionStarted_) framesLeft_ = a.kind == "frames" ? a.args.get<int>() : a.args["frames"].get<int>();
+        if (a.kind == "drag") {
+            if (!actionStarted_) dragStart_ = Clock::now();
+            dragging_ = true;
+            camera_.azimuth += a.args.value("azimuth", 90.0) / a.args["frames"].get<int>();
+            dirty_ = true;
+            if (framesLeft_ == 1) {
+                const double ms = msSince(dragStart_);
+                std::printf("drag: %d frames in %.0f ms, %.1f fps (draft %d%% of the window)\n", a.args["frames"].get<int>(), ms,
+                            1000.0 * a.args["frames"].get<int>() / ms, static_cast<int>(scale_ * 100));
+                std::fflush(stdout);
+                dragging_ = false;
+            }
+        }
+        actionStarted_ = true;
+        return --framesLeft_ <= 0;
+    }
+    actionStarted_ = true;
+    if (a.kind == "idle") return !live_.busy() && !changeSeen_ && !refinePending_ && (final_ || !live_.source()) && !interacting();
+    if (a.kind == "set")
+        for (auto it = a.args.begin(); it != a.args.end(); ++it) edit(it.key(), it.value());
+    if (a.kind == "write") {
+        std::ofstream(at(a.args["file"].get<std::string>()), std::ios::binary | std::ios::trunc) << a.args["text"].get<std::string>();
+    }
+    if (a.kind == "replace") {
+        const fs::path target = at(a.args["file"].get<std::string>());
+        const fs::path temp = target.parent_path() / ("." + target.filename().string() + ".swp");
+        std::ofstream(temp, std::ios::binary | std::ios::trunc) << a.args["text"].get<std::string>();
+        fs::rename(temp, target);
+    }
+    if (a.kind == "camera") {
+        camera_.azimuth = a.args.value("azimuth", camera_.azimuth);
+        camera_.elevation = a.args.value("elevation", camera_.elevation);
+        if (a.args.contains("distance")) camera_.distance = a.args["distance"].get<double>();
+        dirty_ = true;
+    }
+    if (a.kind == "screenshot") screenshot(at(a.args.get<std::string>()));
+    if (a.kind == "save") saveTo(at(a.args.get<std::string>()), false);
+    if (a.kind == "expect") {
+        const bool wantError = a.args.value("error", false);
+        const std::string contains = a.args.value("contains", "");
+        const bool ok = wantError == !live_.error().empty() && live_.error().find(contains) != std::string::npos;
+        if (!ok) {
+            std::cerr << options_.script << ":" << a.line << ": expectation failed: error is '" << live_.error() << "'\n";
+            exitCode_ = 1;
+        }
+    }
+    return true;
+}
+
+bool Viewer::runScript()
+{
+    while (nextAction_ < script_.size()) {
+        const Action& a = script_[nextAction_];
+        if (msSince(actionStart_) < a.after * 1000.0) return true;
+        if (a.kind == "quit") return false;
+        if (!stepAction(a)) return true;
+        ++nextAction_;
+        actionStarted_ = false;
+        actionStart_ = Clock::now();
+        if (a.kind == "frames" || a.kind == "drag" || a.kind == "idle") return true;  // one frame each
+    }
+    return !options_.script.empty() ? false : true;
+}
+
+int Viewer::run()
+{
+    if (!options_.script.empty()) script_ = loadScript(options_.script);
+    startUi();
+    live_.reload();
+    watcher_.watch(live_.files());
+    int drawn = 0;
+    while (!glfwWindowShouldClose(window_)) {
+        glfwPollEvents();
+        pollFiles();
+        pollScene();
+        if (options_.frames > 0 && !live_.busy() && !live_.source()) break;  // the first load failed
+        const auto uiStart = Clock::now();
+        ImGui_ImplOpenGL3_NewFrame();
+        ImGui_ImplGlfw_NewFrame();
+        ImGui::NewFrame();
+        if (live_.source()) {
+            handleMouse();
+            handleKeys();
+        }
+        drawUi();
+        if (playing_) {
+            base_.time = std::fmod(base_.time + std::chrono::duration<double>(Clock::now() - lastTick_).count() / 5.0, 1.0);
+            dirty_ = true;
+        }
+        lastTick_ = Clock::now();
+        ImGui::Render();
+        uiMs_ = msSince(uiStart);
+        renderPicture();
+        drawPicture();
+        ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+        glfwSwapBuffers(window_);
+        ++frameCount_;
+        if (live_.source()) ++drawn;
+        const bool loaded = live_.generation() > 0 || !live_.error().empty();
+        if (!script_.empty() && loaded && !runScript()) break;
+        if (options_.frames > 0 && drawn >= options_.frames && !live_.busy()) {
+            if (!options_.screenshot.empty()) screenshot(options_.screenshot);
+            break;
+        }
+    }
+    const bool failed = !live_.source() && !live_.error().empty();
+    stopUi();
+    if (failed && options_.frames > 0) {
+        std::cerr << live_.error() << "\n";
+        return 2;
+    }
+    return exitCode_;
+}
+
+}  // namespace
+
+int viewCommand(const cli::SceneOptions& scene, const ViewOptions& options)
+{
+    if (!options.screenshot.empty() && options.frames <= 0)
+        throw SceneError({"command line", 0, 0}, "", "--screenshot", "needs --frames N");
+    Viewer viewer(scene, options);
+    return viewer.run();
+}
+
+}  // namespace mgr::viewer
