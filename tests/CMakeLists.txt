@@ -27,3 +27,7 @@ add_test(NAME cli.validate_scenes
 add_test(NAME cli.render_window
   COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/window_test.sh $<TARGET_FILE:mgr>
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+# The viewer in a real window: --frames/--screenshot, and a scripted session of file edits.
+add_test(NAME cli.viewer_session
+  COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/viewer_test.sh $<TARGET_FILE:mgr>
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})

@@ -146,7 +146,10 @@ std::vector<Edit> drawControls(const std::vector<NodeControls>& nodes, const std
     for (const auto& node : nodes) {
         if (node.controls.empty()) continue;
         const std::string title = node.id + "  (" + node.type + ")###" + node.id;
-        if (!ImGui::CollapsingHeader(title.c_str())) continue;
+        // Open at first: what is most often tuned (transfer functions, fragments with parameters).
+        const bool tuned = node.type == "transfer.function" ||
+                           std::any_of(node.controls.begin(), node.controls.end(), [](const Control& c) { return c.key.rfind("params.", 0) == 0; });
+        if (!ImGui::CollapsingHeader(title.c_str(), tuned ? ImGuiTreeNodeFlags_DefaultOpen : 0)) continue;
         ImGui::PushID(node.id.c_str());
         for (const auto& c : node.controls) {
             const std::string key = node.id + "." + c.key;

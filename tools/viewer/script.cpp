@@ -10,7 +10,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::set<std::string> kKinds{"frames", "idle", "set", "write", "replace", "camera", "drag", "screenshot", "save", "expect", "quit"};
+const std::set<std::string> kKinds{"frames", "idle", "set", "write", "replace", "camera", "drag", "screenshot", "capture", "save", "expect", "quit"};
 
 void require(bool ok, const SourceMark& mark, const std::string& message)
 {
@@ -21,11 +21,12 @@ void checkArgs(const Action& a, const SourceMark& mark)
 {
     const Json& v = a.args;
     if (a.kind == "frames") require(v.is_number_integer() && v.get<int>() >= 0, mark, "frames: expected a count");
-    if (a.kind == "screenshot" || a.kind == "save") require(v.is_string(), mark, a.kind + ": expected a file name");
+    if (a.kind == "screenshot" || a.kind == "save" || a.kind == "capture") require(v.is_string(), mark, a.kind + ": expected a file name");
     if (a.kind == "set" || a.kind == "camera" || a.kind == "expect") require(v.is_object(), mark, a.kind + ": expected a mapping");
     if (a.kind == "write" || a.kind == "replace")
-        require(v.is_object() && v.contains("file") && v.contains("text") && v["file"].is_string() && v["text"].is_string(), mark,
-                a.kind + ": expected {file: NAME, text: TEXT}");
+        require(v.is_object() && v.contains("file") && v["file"].is_string() &&
+                    ((v.contains("text") && v["text"].is_string()) || (v.contains("from") && v["from"].is_string())),
+                mark, a.kind + ": expected {file: NAME, text: TEXT} or {file: NAME, from: OTHER}");
     if (a.kind == "drag") require(v.is_object() && v.value("frames", 0) > 0, mark, "drag: expected {frames: N, azimuth: DEGREES}");
 }
 

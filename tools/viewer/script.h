@@ -6,11 +6,13 @@
 //   - frames: N                 draw N more frames
 //   - idle: true                wait until no reload runs and the picture is final
 //   - set: {node.key: value}    edit parameters as the panels do
-//   - write: {file: F, text: T} write a file (relative to the script), in place
+//   - write: {file: F, text: T} write a file (relative to the script), in place; {from: G}
+//                               instead of text copies G's contents
 //   - replace: {file: F, text: T} write a new file and rename it over F, as many editors save
 //   - camera: {azimuth: A, elevation: E, distance: D}
 //   - drag: {frames: N, azimuth: DEG}   orbit with the mouse held: draft frames; prints fps
 //   - screenshot: OUT.png       the picture at full quality (relative to the script)
+//   - capture: OUT.png          the window as shown, panels included
 //   - save: OUT.yaml            write the scene with the edits to a new file
 //   - expect: {error: true|false, contains: TEXT}   exit 1 unless the error overlay agrees
 //   - quit: true
@@ -23,7 +25,7 @@
 namespace mgr::viewer {
 
 struct Action {
-    std::string kind;     // frames, idle, set, write, replace, camera, drag, screenshot, save, expect, quit
+    std::string kind;     // one of the keys above
     double after = 0.0;   // seconds to wait before it
     Json args;
     int line = 0;         // in the script, for messages

@@ -89,6 +89,7 @@ private:
     void edit(const std::string& key, const Json& value);
     Frame finalFrame();
     void screenshot(const fs::path& file);
+    void captureWindow();
     void saveTo(const fs::path& file, bool backup);
     bool runScript();  // false: quit
     bool stepAction(const Action& a);
@@ -108,7 +109,7 @@ private:
     float scale_ = 0.5f;                      // draft resolution while interacting
     double frameMs_ = 0, uiMs_ = 0;
     int frameCount_ = 0;
-    bool dragging_ = false, playing_ = false, showPanels_ = true, showHelp_ = false, askSave_ = false;
+    bool dragging_ = false, scriptDrag_ = false, playing_ = false, showPanels_ = true, showHelp_ = false, askSave_ = false;
     Clock::time_point lastEdit_ = Clock::now() - std::chrono::hours(1), lastTick_ = Clock::now();
     std::optional<Clock::time_point> changeSeen_;  // a watched file changed: time it until shown
     std::optional<Clock::time_point> refinePending_;  // ... and until shown at full quality
@@ -121,6 +122,8 @@ private:
     int framesLeft_ = 0;
     bool actionStarted_ = false;
     int exitCode_ = 0;
+    fs::path capture_;  // write the window, panels included, after the next draw
+    std::optional<Clock::time_point> written_;  // the script wrote a file the watcher has not reported yet
 };
 
 void Viewer::startUi()
@@ -149,6 +152,7 @@ void Viewer::pollFiles()
     const auto changed = watcher_.changes();
     if (changed.empty()) return;
     for (const auto& f : changed) std::cerr << "mgr view: changed " << f.string() << "\n";
+    written_.reset();
     if (!changeSeen_) changeSeen_ = Clock::now();
     live_.reload();
 }
@@ -176,7 +180,7 @@ void Viewer::pollScene()
 
 bool Viewer::interacting() const
 {
-    return dragging_ || playing_ || ImGui::IsAnyItemActive() || msSince(lastEdit_) < 300.0;
+    return dragging_ || scriptDrag_ || playing_ || ImGui::IsAnyItemActive() || msSince(lastEdit_) < 300.0;
 }
 
 void Viewer::handleMouse()
@@ -410,6 +414,20 @@ void Viewer::screenshot(const fs::path& file)
     std::cerr << "mgr view: " << notice_ << "\n";
 }
 
+void Viewer::captureWindow()
+{
+    Frame f;
+    glfwGetFramebufferSize(window_, &f.size.x, &f.size.y);
+    f.rgba.resize(4 * static_cast<size_t>(f.size.x) * f.size.y);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+    glReadBuffer(GL_BACK);
+    glReadPixels(0, 0, f.size.x, f.size.y, GL_RGBA, GL_FLOAT, f.rgba.data());
+    f.rgba = flipRows(f.rgba, f.size, 4);
+    writeFrame(f, capture_);
+    std::cerr << "mgr view: captured the window to " << capture_.string() << "\n";
+    capture_.clear();
+}
+
 // Runs the current action; true when it is finished.
 bool Viewer::stepAction(const Action& a)
 {
@@ -419,32 +437,37 @@ bool Viewer::stepAction(const Action& a)
         if (!actionStarted_) framesLeft_ = a.kind == "frames" ? a.args.get<int>() : a.args["frames"].get<int>();
         if (a.kind == "drag") {
             if (!actionStarted_) dragStart_ = Clock::now();
-            dragging_ = true;
+            scriptDrag_ = true;
             camera_.azimuth += a.args.value("azimuth", 90.0) / a.args["frames"].get<int>();
             dirty_ = true;
             if (framesLeft_ == 1) {
                 const double ms = msSince(dragStart_);
-                std::printf("drag: %d frames in %.0f ms, %.1f fps (draft %d%% of the window)\n", a.args["frames"].get<int>(), ms,
-                            1000.0 * a.args["frames"].get<int>() / ms, static_cast<int>(scale_ * 100));
+                std::printf("drag: %d frames in %.0f ms, %.1f fps (draft %d%% of the window; last frame: render %.1f ms, UI %.1f ms)\n",
+                            a.args["frames"].get<int>(), ms, 1000.0 * a.args["frames"].get<int>() / ms,
+                            static_cast<int>(scale_ * 100), frameMs_, uiMs_);
                 std::fflush(stdout);
-                dragging_ = false;
+                scriptDrag_ = false;
             }
         }
         actionStarted_ = true;
         return --framesLeft_ <= 0;
     }
     actionStarted_ = true;
-    if (a.kind == "idle") return !live_.busy() && !changeSeen_ && !refinePending_ && (final_ || !live_.source()) && !interacting();
+    if (a.kind == "idle" && written_ && msSince(*written_) > 3000) {
+        std::cerr << options_.script << ":" << a.line << ": the file written is not watched: no reload in 3 s\n";
+        written_.reset();
+        exitCode_ = 1;
+    }
+    if (a.kind == "idle") return !written_ && !live_.busy() && !changeSeen_ && !refinePending_ && (final_ || !live_.source()) && !interacting();
     if (a.kind == "set")
         for (auto it = a.args.begin(); it != a.args.end(); ++it) edit(it.key(), it.value());
-    if (a.kind == "write") {
-        std::ofstream(at(a.args["file"].get<std::string>()), std::ios::binary | std::ios::trunc) << a.args["text"].get<std::string>();
-    }
-    if (a.kind == "replace") {
+    if (a.kind == "write" || a.kind == "replace") {
+        const std::string text = a.args.contains("text") ? a.args["text"].get<std::string>() : readFile(at(a.args["from"].get<std::string>()));
         const fs::path target = at(a.args["file"].get<std::string>());
-        const fs::path temp = target.parent_path() / ("." + target.filename().string() + ".swp");
-        std::ofstream(temp, std::ios::binary | std::ios::trunc) << a.args["text"].get<std::string>();
-        fs::rename(temp, target);
+        const fs::path written = a.kind == "write" ? target : target.parent_path() / ("." + target.filename().string() + ".swp");
+        std::ofstream(written, std::ios::binary | std::ios::trunc) << text;
+        if (a.kind == "replace") fs::rename(written, target);
+        written_ = Clock::now();
     }
     if (a.kind == "camera") {
         camera_.azimuth = a.args.value("azimuth", camera_.azimuth);
@@ -453,6 +476,7 @@ bool Viewer::stepAction(const Action& a)
         dirty_ = true;
     }
     if (a.kind == "screenshot") screenshot(at(a.args.get<std::string>()));
+    if (a.kind == "capture") capture_ = at(a.args.get<std::string>());
     if (a.kind == "save") saveTo(at(a.args.get<std::string>()), false);
     if (a.kind == "expect") {
         const bool wantError = a.args.value("error", false);
@@ -512,6 +536,7 @@ int Viewer::run()
         renderPicture();
         drawPicture();
         ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+        if (!capture_.empty()) captureWindow();
         glfwSwapBuffers(window_);
         ++frameCount_;
         if (live_.source()) ++drawn;
@@ -524,10 +549,7 @@ int Viewer::run()
     }
     const bool failed = !live_.source() && !live_.error().empty();
     stopUi();
-    if (failed && options_.frames > 0) {
-        std::cerr << live_.error() << "\n";
-        return 2;
-    }
+    if (failed && options_.frames > 0) return 2;  // the error is on stderr already
     return exitCode_;
 }
 
