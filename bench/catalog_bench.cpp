@@ -1,5 +1,6 @@
 // The scene catalog's x2u build: one object and eight objects on a 256^3 grid, with the peak
-// memory it adds. Prints numbers; asserts nothing. Usage: mgr_bench_catalog [repeats]
+// memory it adds. Prints numbers; asserts nothing. Usage: mgr_bench_catalog [repeats [objects]]
+// (with `objects`, 1 or 8, only that case runs: for profiling one of them).
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -72,7 +73,8 @@ void run(int objects, int repeats)
 int main(int argc, char** argv)
 {
     const int repeats = argc > 1 ? std::max(1, std::atoi(argv[1])) : 3;
-    run(1, repeats);
-    run(8, repeats);
+    const int only = argc > 2 ? std::atoi(argv[2]) : 0;
+    if (only != 8) run(1, repeats);
+    if (only != 1) run(8, repeats);
     return 0;
 }

@@ -30,28 +30,59 @@ struct Solution {
     bool ok;
 };
 
-// Newton's method on X(a, b, t) = p, from the cell's middle at the boundary, damped
-// (Levenberg-Marquardt) so that a tube's axis, where every spoke of a ring starts at one
-// point and b has no say, does not stop it.
-Solution newton(const Cell& c, const glm::vec3& p, float t, float a = 0.5f, float b = 0.5f)
+// A cell's map in monomial form, X(a, b, t) = M(a, b) + t D(a, b) with M = m0 + a ma + b mb
+// + ab mab and D (the spoke, tip - tail) alike: the same map as the corners give, in fewer
+// operations per Newton step.
+struct CellMap {
+    glm::vec3 m0, ma, mb, mab, d0, da, db, dab;
+
+    explicit CellMap(const Cell& c)
+        : m0(c.m00), ma(c.m10 - c.m00), mb(c.m01 - c.m00), mab(c.m11 - c.m10 - c.m01 + c.m00), d0(c.b00 - c.m00),
+          da((c.b10 - c.m10) - d0), db((c.b01 - c.m01) - d0), dab((c.b11 - c.m11) - (c.b10 - c.m10) - (c.b01 - c.m01) + d0)
+    {
+    }
+
+    glm::vec3 at(float a, float b, float t) const
+    {
+        return m0 + a * ma + b * (mb + a * mab) + t * (d0 + a * da + b * (db + a * dab));
+    }
+};
+
+// One step toward X(a, b, t) = p, given the residual r and the Jacobian's columns: Newton's
+// (Cramer's rule) where the Jacobian is well conditioned, else damped (Levenberg-Marquardt)
+// so that a tube's axis, where every spoke of a ring starts at one point and b has no say,
+// does not stop it.
+glm::vec3 step(const glm::vec3& ja, const glm::vec3& jb, const glm::vec3& jt, const glm::vec3& r)
 {
+    const glm::vec3 bt = glm::cross(jb, jt);
+    const float det = glm::dot(ja, bt);
+    // |det| / (|ja| |jb| |jt|) is the sine-volume of the columns: above 1e-3 the damping (1e-6
+    // of the trace) would change the step by less than a part in a thousand.
+    if (det * det > 1e-6f * glm::dot(ja, ja) * glm::dot(jb, jb) * glm::dot(jt, jt))
+        return glm::vec3(glm::dot(r, bt), glm::dot(ja, glm::cross(r, jt)), glm::dot(ja, glm::cross(jb, r))) / det;
+    const glm::mat3 j(ja, jb, jt);
+    glm::mat3 normal = glm::transpose(j) * j;
+    const float lambda = 1e-6f * (normal[0][0] + normal[1][1] + normal[2][2]) + 1e-12f;
+    for (int k = 0; k < 3; ++k) normal[k][k] += lambda;
+    return glm::inverse(normal) * (glm::transpose(j) * r);
+}
+
+// Newton's method on X(a, b, t) = p, by default from the cell's middle, until the residual is
+// under `tolerance` (mm, squared).
+Solution newton(const CellMap& c, const glm::vec3& p, float t, float a = 0.5f, float b = 0.5f, float tolerance = 4e-6f)
+{
+    const glm::vec3 local = p - c.m0;  // small numbers: float keeps its digits for the residual
     for (int iteration = 0; iteration < 20; ++iteration) {
-        const glm::vec3 m = glm::mix(glm::mix(c.m00, c.m10, a), glm::mix(c.m01, c.m11, a), b);
-        const glm::vec3 s = glm::mix(glm::mix(c.b00, c.b10, a), glm::mix(c.b01, c.b11, a), b);
-        const glm::vec3 x = m + t * (s - m);
-        const glm::vec3 r = p - x;
-        // Converged to 2 micrometres: near an axis, where v has no say, no closer is possible.
-        if (glm::dot(r, r) < 4e-6f) return {a, b, t, true};
-        const glm::vec3 ma = (1 - b) * (c.m10 - c.m00) + b * (c.m11 - c.m01), mb = (1 - a) * (c.m01 - c.m00) + a * (c.m11 - c.m10);
-        const glm::vec3 sa = (1 - b) * (c.b10 - c.b00) + b * (c.b11 - c.b01), sb = (1 - a) * (c.b01 - c.b00) + a * (c.b11 - c.b10);
-        const glm::mat3 j(ma + t * (sa - ma), mb + t * (sb - mb), s - m);
-        glm::mat3 normal = glm::transpose(j) * j;
-        const float lambda = 1e-6f * (normal[0][0] + normal[1][1] + normal[2][2]) + 1e-12f;
-        for (int k = 0; k < 3; ++k) normal[k][k] += lambda;
-        const glm::vec3 d = glm::inverse(normal) * (glm::transpose(j) * r);
-        a += d.x;
-        b += d.y;
-        t += d.z;
+        const glm::vec3 mb = c.mb + a * c.mab, db = c.db + a * c.dab;  // d/db of M and of D
+        const glm::vec3 d = c.d0 + a * c.da + b * db;
+        const glm::vec3 r = local - (a * c.ma + b * mb + t * d);
+        // Converged to 2 micrometres by default: on an axis, where v has no say, no closer is possible.
+        if (glm::dot(r, r) < tolerance) return {a, b, t, true};
+        const glm::vec3 ja = (c.ma + b * c.mab) + t * (c.da + b * c.dab), jb = mb + t * db;
+        const glm::vec3 delta = step(ja, jb, d, r);
+        a += delta.x;
+        b += delta.y;
+        t += delta.z;
         // Far outside after a few steps: this cell does not hold the point.
         if (iteration >= 1 && (a < -1 || a > 2 || b < -1 || b > 2 || t < -1 || t > 3)) return {a, b, t, false};
     }
@@ -62,8 +93,9 @@ Solution newton(const Cell& c, const glm::vec3& p, float t, float a = 0.5f, floa
 // hub) that can stall, so again from close to the locus.
 Solution invert(const Cell& c, const glm::vec3& p)
 {
-    const Solution s = newton(c, p, 1.0f);
-    return s.ok ? s : newton(c, p, 0.05f);
+    const CellMap map(c);
+    const Solution s = newton(map, p, 1.0f);
+    return s.ok ? s : newton(map, p, 0.05f);
 }
 
 // The point's (u, v, t) in this cell, if the cell's prism holds it.
@@ -93,102 +125,163 @@ std::vector<Cell> cellsOf(const MedialModel& model, int density)
     return cells;
 }
 
-// The voxel index box of a cell's prism between t0 and t1.
-void voxelBox(const Cell& c, const Geometry& g, float t0, float t1, glm::ivec3& lo, glm::ivec3& hi)
-{
-    glm::dvec3 mn(1e30), mx(-1e30);
-    const glm::vec3 tails[4] = {c.m00, c.m10, c.m01, c.m11}, tips[4] = {c.b00, c.b10, c.b01, c.b11};
-    for (int k = 0; k < 4; ++k)
-        for (float t : {t0, t1}) {
-            const glm::dvec3 q = g.worldToIndex(glm::dvec3(glm::mix(tails[k], tips[k], t)));
-            mn = glm::min(mn, q);
-            mx = glm::max(mx, q);
-        }
-    lo = glm::max(glm::ivec3(glm::ceil(mn)), glm::ivec3(0));
-    hi = glm::min(glm::ivec3(glm::floor(mx)), g.size - 1);
-}
+// What rasterizeSlab accepts in a layer [t0, t1] of a cell: a, b and t within kEps of [0, 1]^2
+// x [t0, t1] (a point on the medial locus may come out a hair below it).
+constexpr float kEps = 1e-3f;
 
-// The four side faces of a cell's layer as planes, normals inward: a voxel clearly outside
-// one is rejected with a dot product instead of a failed Newton solve. The faces are bilinear,
-// so only points past a margin (5 % of the layer's size) are rejected; degenerate faces (a
-// tube's axis) reject nothing.
-struct SidePlanes {
-    glm::vec3 point[4], normal[4];
-    float margin = 0;
-    int count = 0;
-
-    SidePlanes(const Cell& c, float t0, float t1)
+struct Layer {
+    float t0, t1;
+    float tLow() const { return t0 - kEps; }
+    float tHigh() const { return t1 + kEps; }
+    bool accepts(const Solution& s) const
     {
-        auto x = [&](float a, float b, float t) {
-            const glm::vec3 m = glm::mix(glm::mix(c.m00, c.m10, a), glm::mix(c.m01, c.m11, a), b);
-            const glm::vec3 s = glm::mix(glm::mix(c.b00, c.b10, a), glm::mix(c.b01, c.b11, a), b);
-            return glm::mix(m, s, t);
-        };
-        const glm::vec3 centre = x(0.5f, 0.5f, 0.5f * (t0 + t1));
-        const float sides[4][4] = {{0, 0, 0, 1}, {1, 0, 1, 1}, {0, 0, 1, 0}, {0, 1, 1, 1}};  // (a, b) of each face's edge
-        for (const auto& f : sides) {
-            const glm::vec3 p0 = x(f[0], f[1], t0), p1 = x(f[2], f[3], t0), p2 = x(f[0], f[1], t1);
-            glm::vec3 n = glm::cross(p1 - p0, p2 - p0);
-            const float l = glm::length(n);
-            if (l < 1e-6f) continue;
-            n /= l;
-            if (glm::dot(n, centre - p0) < 0) n = -n;
-            point[count] = p0;
-            normal[count++] = n;
-        }
-        margin = 0.05f * glm::length(x(1, 1, t1) - x(0, 0, t0)) + 0.05f;
+        return s.ok && s.a >= -kEps && s.a <= 1 + kEps && s.b >= -kEps && s.b <= 1 + kEps && s.t >= tLow() && s.t <= tHigh();
     }
-
-    bool outside(const glm::vec3& p) const
+    // Outside, but by less than 0.05 in a parameter that has little say where it is.
+    bool nearMiss(const Solution& s) const
     {
-        for (int i = 0; i < count; ++i)
-            if (glm::dot(normal[i], p - point[i]) < -margin) return true;
-        return false;
+        auto near = [](float x, float low, float high) { return (x < low && x > low - 0.05f) || (x > high && x < high + 0.05f); };
+        return !accepts(s) && (near(s.a, -kEps, 1 + kEps) || near(s.b, -kEps, 1 + kEps) || near(s.t, tLow(), tHigh()));
     }
 };
 
-// A prism is visited in four layers of t: their boxes hug a slanted prism far tighter than
-// one box for all of it, and the Newton solves each start in their layer.
-void rasterizeSlab(const std::vector<Cell>& cells, std::uint16_t id, X2UGrid& grid, int zBegin, int zEnd, RasterStats& stats,
-                   const std::function<void()>& onLayer)
+// Near a tube's axis b has little say in the position (and near an end cap, where spokes
+// shrink to nothing, t): converged to 2 micrometres it can be off by a few hundredths, which
+// leaves a voxel on the seam between two cells outside both. A near miss is solved to 0.1
+// micrometre before it is turned away.
+Solution polished(const CellMap& map, const glm::vec3& p, const Solution& s)
+{
+    const Solution fine = newton(map, p, s.t, s.a, s.b, 1e-8f);
+    return fine.ok ? fine : s;
+}
+
+// A layer of a cell, {X(a, b, t)} over the box of (a, b, t) it accepts, is a trilinear image
+// of that box and so lies in the convex hull of the box's eight corners: between the corners'
+// lowest and highest n . x for any n. With n the normals of the six faces (unit; degenerate
+// faces, a tube's axis, are left out) that bounds it closely, and a voxel row's stretch
+// inside all six slabs is a few divisions. Exact: a voxel outside cannot have an accepted
+// solution, so no Newton solve is wasted on it and none that counts is skipped.
+struct LayerHull {
+    glm::vec3 corner[8];  // index: a + 2 b + 4 t, each 0 (low) or 1 (high)
+    glm::vec3 normal[6];
+    float lo[6], hi[6];
+    int count = 0;
+
+    LayerHull(const CellMap& map, const Layer& layer)
+    {
+        for (int k = 0; k < 8; ++k)
+            corner[k] = map.at(k & 1 ? 1 + kEps : -kEps, k & 2 ? 1 + kEps : -kEps, k & 4 ? layer.tHigh() : layer.tLow());
+        // Each face by its corners in order around it; its normal from the diagonals.
+        const int faces[6][4] = {{0, 2, 6, 4}, {1, 3, 7, 5}, {0, 1, 5, 4}, {2, 3, 7, 6}, {0, 1, 3, 2}, {4, 5, 7, 6}};
+        for (const auto& f : faces) {
+            const glm::vec3 n = glm::cross(corner[f[2]] - corner[f[0]], corner[f[3]] - corner[f[1]]);
+            const float length = glm::length(n);
+            if (length < 1e-6f) continue;
+            normal[count] = n / length;
+            lo[count] = 1e30f, hi[count] = -1e30f;
+            for (const auto& c : corner) {
+                const float h = glm::dot(normal[count], c);
+                lo[count] = std::min(lo[count], h), hi[count] = std::max(hi[count], h);
+            }
+            // A micrometre for float rounding in the voxel positions.
+            lo[count] -= 1e-3f, hi[count] += 1e-3f;
+            ++count;
+        }
+    }
+
+    // The voxel index box around the corners.
+    void box(const Geometry& g, glm::ivec3& boxLo, glm::ivec3& boxHi) const
+    {
+        glm::dvec3 mn(1e30), mx(-1e30);
+        for (const auto& c : corner) {
+            const glm::dvec3 q = g.worldToIndex(glm::dvec3(c));
+            mn = glm::min(mn, q), mx = glm::max(mx, q);
+        }
+        boxLo = glm::max(glm::ivec3(glm::ceil(mn)), glm::ivec3(0));
+        boxHi = glm::min(glm::ivec3(glm::floor(mx)), g.size - 1);
+    }
+
+    // The stretch [x0, x1] of the row start + x step (x in [x0, x1] on entry) inside every
+    // slab; x0 > x1 when none.
+    void clip(const glm::vec3& start, const glm::vec3& step, int& x0, int& x1) const
+    {
+        float f0 = static_cast<float>(x0), f1 = static_cast<float>(x1);
+        for (int k = 0; k < count && f0 <= f1; ++k) {
+            const float base = glm::dot(normal[k], start), slope = glm::dot(normal[k], step);
+            if (std::abs(slope) < 1e-9f) {
+                if (base < lo[k] || base > hi[k]) f1 = f0 - 1;
+                continue;
+            }
+            float e0 = (lo[k] - base) / slope, e1 = (hi[k] - base) / slope;
+            if (slope < 0) std::swap(e0, e1);
+            f0 = std::max(f0, e0), f1 = std::min(f1, e1);
+        }
+        if (f0 > f1) {
+            x1 = x0 - 1;
+            return;
+        }
+        x0 = static_cast<int>(std::ceil(f0)), x1 = static_cast<int>(std::floor(f1));
+    }
+};
+
+struct SlabJob {
+    std::uint16_t id;
+    int zBegin, zEnd;
+};
+
+// One cell's layer over the voxels of z in [job.zBegin, job.zEnd).
+void rasterizeLayer(const Cell& c, const CellMap& map, const Layer& layer, const SlabJob& job, X2UGrid& grid, RasterStats& stats)
 {
     const Geometry& g = grid.geometry;
-    const float eps = 1e-3f;
-    // Layer by layer over all cells: by the time the collar's wide boxes come, the inside is
-    // written and its voxels are passed over at a glance.
-    for (int layer = 0; layer < 4; ++layer)
-        for (const Cell& c : cells) {
-            const float t0 = 0.5f * layer, t1 = t0 + 0.5f;
-            glm::ivec3 lo, hi;
-            voxelBox(c, g, t0, t1, lo, hi);
-            const SidePlanes planes(c, t0, t1);
-            Solution warm{0.5f, 0.5f, 0.5f * (t0 + t1), false};
-            for (int z = std::max(lo.z, zBegin); z <= std::min(hi.z, zEnd - 1); ++z)
-                for (int y = lo.y; y <= hi.y; ++y)
-                    for (int x = lo.x; x <= hi.x; ++x) {
-                        const size_t voxel = (static_cast<size_t>(z) * static_cast<size_t>(g.size.y) + static_cast<size_t>(y)) *
-                                                 static_cast<size_t>(g.size.x) + static_cast<size_t>(x);
-                        if (grid.t[voxel] <= t0) continue;  // nothing here can beat what it has
-                        const glm::vec3 p = glm::vec3(g.indexToWorld({x, y, z}));
-                        if (planes.outside(p)) continue;
-                        ++stats.tested;
-                        // Neighbouring voxels have neighbouring solutions: start from the last one.
-                        Solution s = warm.ok ? newton(c, p, warm.t, warm.a, warm.b) : newton(c, p, 0.5f * (t0 + t1));
-                        if (!s.ok && warm.ok) s = newton(c, p, 0.5f * (t0 + t1));
-                        if (!s.ok && layer == 0) s = newton(c, p, 0.05f);
-                        if (s.ok && s.a > -0.5f && s.a < 1.5f && s.b > -0.5f && s.b < 1.5f) warm = s;
-                        if (!s.ok || s.a < -eps || s.a > 1 + eps || s.b < -eps || s.b > 1 + eps) continue;
-                        if (s.t < (layer == 0 ? -0.05f : t0 - eps) || s.t > t1 + eps) continue;
-                        const float t = std::clamp(s.t, 0.0f, 2.0f);
-                        if (t >= grid.t[voxel]) continue;
-                        grid.t[voxel] = t;
-                        grid.u[voxel] = glm::mix(c.u0, c.u1, std::clamp(s.a, 0.0f, 1.0f));
-                        grid.v[voxel] = glm::mix(c.v0, c.v1, std::clamp(s.b, 0.0f, 1.0f));
-                        grid.object[voxel] = id;
-                        ++stats.written;
-                    }
-            if (&c == &cells.back() && onLayer) onLayer();
+    const LayerHull hull(map, layer);
+    glm::ivec3 lo, hi;
+    hull.box(g, lo, hi);
+    const glm::vec3 stepX(g.direction[0] * g.spacing.x);
+    const float tMiddle = 0.5f * (layer.t0 + layer.t1);
+    Solution warm{0.5f, 0.5f, tMiddle, false};
+    for (int z = std::max(lo.z, job.zBegin); z <= std::min(hi.z, job.zEnd - 1); ++z)
+        for (int y = lo.y; y <= hi.y; ++y) {
+            const glm::vec3 start(g.indexToWorld({lo.x, y, z}));
+            int x0 = 0, x1 = hi.x - lo.x;
+            hull.clip(start, stepX, x0, x1);
+            const size_t row = (static_cast<size_t>(z) * static_cast<size_t>(g.size.y) + static_cast<size_t>(y)) *
+                                   static_cast<size_t>(g.size.x) + static_cast<size_t>(lo.x);
+            for (int x = x0; x <= x1; ++x) {
+                const size_t voxel = row + static_cast<size_t>(x);
+                if (grid.t[voxel] <= layer.t0) continue;  // nothing here can beat what it has
+                const glm::vec3 p = start + static_cast<float>(x) * stepX;
+                ++stats.tested;
+                // Neighbouring voxels have neighbouring solutions: start from the last one.
+                Solution s = warm.ok ? newton(map, p, warm.t, warm.a, warm.b) : newton(map, p, tMiddle);
+                if (!s.ok && warm.ok) s = newton(map, p, tMiddle);
+                if (!s.ok && layer.t0 == 0) s = newton(map, p, 0.05f);
+                if (s.ok && layer.nearMiss(s)) s = polished(map, p, s);
+                if (s.ok && s.a > -0.5f && s.a < 1.5f && s.b > -0.5f && s.b < 1.5f) warm = s;
+                if (!layer.accepts(s)) continue;
+                const float t = std::clamp(s.t, 0.0f, 2.0f);
+                if (t >= grid.t[voxel]) continue;
+                grid.t[voxel] = t;
+                grid.u[voxel] = glm::mix(c.u0, c.u1, std::clamp(s.a, 0.0f, 1.0f));
+                grid.v[voxel] = glm::mix(c.v0, c.v1, std::clamp(s.b, 0.0f, 1.0f));
+                grid.object[voxel] = job.id;
+                ++stats.written;
+            }
         }
+}
+
+// A prism is visited in four layers of t: their hulls hug a slanted prism far tighter than
+// one for all of it, and the Newton solves each start in their layer. Layer by layer over all
+// cells: by the time the collar's wide layers come, the inside is written and its voxels are
+// passed over at a glance.
+void rasterizeSlab(const std::vector<Cell>& cells, const SlabJob& job, X2UGrid& grid, RasterStats& stats,
+                   const std::function<void()>& onLayer)
+{
+    std::vector<CellMap> maps;
+    for (const Cell& c : cells) maps.emplace_back(c);
+    for (int layer = 0; layer < 4; ++layer) {
+        for (size_t i = 0; i < cells.size(); ++i) rasterizeLayer(cells[i], maps[i], {0.5f * layer, 0.5f * layer + 0.5f}, job, grid, stats);
+        if (onLayer) onLayer();
+    }
 }
 
 }  // namespace
@@ -238,7 +331,7 @@ RasterStats rasterize(const MedialModel& model, std::uint16_t objectId, int dens
     for (int w = 0; w < workers; ++w)
         threads.emplace_back([&, w] {
             // The first worker reports progress; the others keep pace.
-            rasterizeSlab(cells, objectId, grid, nz * w / workers, nz * (w + 1) / workers, stats[static_cast<size_t>(w)],
+            rasterizeSlab(cells, {objectId, nz * w / workers, nz * (w + 1) / workers}, grid, stats[static_cast<size_t>(w)],
                           w == 0 ? onLayer : std::function<void()>());
         });
     for (auto& t : threads) t.join();
