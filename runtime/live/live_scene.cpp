@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <iostream>
 
+#include "runtime/live/watcher.h"
 #include "runtime/render/output.h"
 
 namespace mgr {
@@ -19,7 +20,7 @@ std::vector<fs::path> sceneFiles(const Scene& scene, const SchemaRegistry& schem
             // A parameter that names no usable file: the evaluation reports it.
         }
     }
-    for (auto& f : files) f = fs::absolute(f).lexically_normal();
+    for (auto& f : files) f = watchKey(f);
     std::sort(files.begin(), files.end());
     files.erase(std::unique(files.begin(), files.end()), files.end());
     return files;
@@ -28,7 +29,7 @@ std::vector<fs::path> sceneFiles(const Scene& scene, const SchemaRegistry& schem
 LiveScene::LiveScene(LiveOptions options)
     : options_(std::move(options)), evaluator_(std::make_unique<Evaluator>(schemas_, options_.cacheDir))
 {
-    files_ = {fs::absolute(options_.scene).lexically_normal()};
+    files_ = {watchKey(options_.scene)};
 }
 
 LiveScene::~LiveScene()
@@ -56,6 +57,7 @@ void LiveScene::start()
 {
     queued_ = false;
     done_ = false;
+    evaluator_->resetStats();
     started_ = std::chrono::steady_clock::now();
     worker_ = std::thread([this, edits = editTexts()] {
         pending_ = prepare(edits);

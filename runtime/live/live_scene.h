@@ -50,6 +50,7 @@ public:
     const std::string& error() const { return error_; }
     int generation() const { return generation_; }  // counts the sources adopted
     double lastReloadMs() const { return lastReloadMs_; }  // reload() to adoption
+    const EvalStats& stats() const { return evaluator_->stats(); }  // of the last reload
     // The scene file, every file its nodes read, shader libraries and templates: what to watch.
     const std::vector<std::filesystem::path>& files() const { return files_; }
     const std::filesystem::path& path() const { return options_.scene; }

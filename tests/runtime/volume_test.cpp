@@ -65,3 +65,20 @@ TEST_CASE("runtime/volume: palette colors are distinct and label 0 is transparen
     const glm::vec4 a = paletteColor(1), b = paletteColor(2);
     CHECK(glm::length(glm::vec3(a) - glm::vec3(b)) > 0.2f);
 }
+
+TEST_CASE("runtime/volume: a rigid motion turns the grid about its centre, then moves it")
+{
+    Geometry g;
+    g.size = {11, 21, 5};
+    g.spacing = {1, 2, 3};
+    g.origin = {-5, -20, 0};
+    const glm::dvec3 centre = g.indexToWorld(glm::dvec3(g.size - 1) / 2.0);
+    const Geometry turned = rigidlyMoved(g, {0, 0, 0}, {0, 0, 90});
+    CHECK(glm::length(turned.indexToWorld(glm::dvec3(g.size - 1) / 2.0) - centre) < 1e-9);
+    // +x of the index grid now runs along world +y.
+    const glm::dvec3 along = turned.indexToWorld({1, 0, 0}) - turned.indexToWorld({0, 0, 0});
+    CHECK(glm::length(along - glm::dvec3(0, 1, 0)) < 1e-9);
+    const Geometry moved = rigidlyMoved(g, {3, -4, 5}, {0, 0, 0});
+    CHECK(glm::length(moved.origin - (g.origin + glm::dvec3(3, -4, 5))) < 1e-9);
+    CHECK(moved.direction == g.direction);
+}

@@ -16,6 +16,7 @@
 #include "runtime/disk_cache.h"
 #include "runtime/gl/context.h"
 #include "runtime/gl/objects.h"
+#include "runtime/glsl/program_builder.h"
 #include "runtime/live/controls.h"
 #include "runtime/live/live_scene.h"
 #include "runtime/live/watcher.h"
@@ -98,6 +99,7 @@ private:
     LiveScene live_;
     FileWatcher watcher_;
     GLFWwindow* window_ = nullptr;
+    std::string glslVersion_;  // ImGui keeps the pointer
 
     Camera camera_, sceneCamera_;
     FrameRequest base_;
@@ -137,7 +139,10 @@ void Viewer::startUi()
     ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini beside the user's files
     ImGui::StyleColorsDark();
     ImGui_ImplGlfw_InitForOpenGL(window_, true);
-    ImGui_ImplOpenGL3_Init("#version 450 core");
+    // The panels' shaders use the GLSL version MGR's own shaders are written in.
+    const std::string vertex = readFile(shaderDir() / "compositors" / "fullscreen.vert.glsl");
+    glslVersion_ = vertex.substr(0, vertex.find('\n'));
+    ImGui_ImplOpenGL3_Init(glslVersion_.c_str());
 }
 
 void Viewer::stopUi()

@@ -1,0 +1,50 @@
+#include <doctest/doctest.h>
+
+#include "tests/support/harness.h"
+#include "tools/viewer/script.h"
+
+using namespace mgr;
+using namespace mgr::test;
+using namespace mgr::viewer;
+
+TEST_CASE("tools/viewer/script: actions in order, with waits and arguments")
+{
+    TempDir dir;
+    writeText(dir / "s.yaml",
+              "- idle: true\n"
+              "- {after: 0.5, set: {shade.params.ambient: 0.8}}\n"
+              "- replace: {file: tf.yaml, from: tf_red.yaml}\n"
+              "- drag: {frames: 30, azimuth: 90}\n"
+              "- screenshot: out.png\n"
+              "- quit: true\n");
+    const auto actions = loadScript(dir / "s.yaml");
+    REQUIRE(actions.size() == 6);
+    CHECK(actions[0].kind == "idle");
+    CHECK(actions[1].kind == "set");
+    CHECK(actions[1].after == 0.5);
+    CHECK(actions[1].args["shade.params.ambient"] == 0.8);
+    CHECK(actions[2].args["from"] == "tf_red.yaml");
+    CHECK(actions[3].args["frames"] == 30);
+    CHECK(actions[4].line == 5);
+}
+
+TEST_CASE("tools/viewer/script: malformed scripts name the line")
+{
+    TempDir dir;
+    auto errorOf = [&](const std::string& text) {
+        writeText(dir / "bad.yaml", text);
+        try {
+            loadScript(dir / "bad.yaml");
+        } catch (const SceneError& e) {
+            return e.format();
+        }
+        return std::string("no error");
+    };
+    CHECK(errorOf("- idle: true\n- screenshoot: a.png\n").find("bad.yaml:2:") != std::string::npos);
+    CHECK(errorOf("- idle: true\n- screenshoot: a.png\n").find("unknown action 'screenshoot'") != std::string::npos);
+    CHECK(errorOf("- write: {file: a.glsl}\n").find("expected {file: NAME, text: TEXT}") != std::string::npos);
+    CHECK(errorOf("- frames: -1\n").find("frames: expected a count") != std::string::npos);
+    CHECK(errorOf("- {idle: true, quit: true}\n").find("one action per list item") != std::string::npos);
+    CHECK(errorOf("screenshot: a.png\n").find("a script is a list") != std::string::npos);
+    CHECK(errorOf("- [unclosed\n").find("malformed YAML") != std::string::npos);
+}
