@@ -256,9 +256,10 @@ void Viewer::renderPicture()
 {
     if (!live_.source()) return;
     const bool draft = interacting();
-    if (!dirty_ && (final_ || draft)) return;
     int width = 0, height = 0;
     glfwGetFramebufferSize(window_, &width, &height);
+    if (final_ && shown_ && shown_->size() != glm::ivec2(width, height)) dirty_ = true;  // resized
+    if (!dirty_ && (final_ || draft)) return;
     FrameRequest r = base_;
     r.camera = camera_;
     r.draft = draft;

@@ -173,3 +173,36 @@ TEST_CASE("runtime/live/live_scene: panel edits apply over the file, are blamed 
     CHECK(s->scene.find("w")->params["params"]["width"] == 2000);
     CHECK(s->scene.nodes.size() == 5);
 }
+
+TEST_CASE("runtime/live/live_scene: a catalog builds on the worker; the GL thread's polls stay short")
+{
+    TempDir dir;
+    writeText(dir / "scene.yaml",
+              "mgr: 1\nnodes:\n"
+              "  arc: {type: image.phantom, kind: tube, size: [96, 32, 64], spacing: [2, 2, 2]}\n"
+              "  tube: {type: shape.medial, fit: {labels: arc.labels, kind: tube, grid: [14, 1], spokes: 16}}\n"
+              "  catalog: {type: catalog.scene, shapes: [tube], reference: arc.labels}\n"
+              "  uvt: {type: shader.fragment, file: " + (shaderDir() / "fragments" / "catalog_uvt.glsl").string() +
+                  ", inputs: {x2u: catalog.x2u}}\n"
+              "  view: {type: compositor.raycast, volume: arc.labels, color: uvt.color}\n");
+    LiveScene live({dir / "scene.yaml", {}, std::nullopt, ""});
+    using Clock = std::chrono::steady_clock;
+    const auto start = Clock::now();
+    live.reload();
+    double longestPoll = 0;
+    int polls = 0;
+    while (live.busy()) {
+        const auto t = Clock::now();
+        live.poll();
+        longestPoll = std::max(longestPoll, std::chrono::duration<double, std::milli>(Clock::now() - t).count());
+        ++polls;
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    const double total = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+    REQUIRE(live.source());
+    CHECK(live.stats().evaluated == 5);
+    MESSAGE("reload " << total << " ms, " << polls << " polls, the longest " << longestPoll << " ms");
+    // The fit and the catalog ran while the GL thread kept polling; only the compositor ran on it.
+    CHECK(polls > 5);
+    CHECK(longestPoll < 0.5 * total);
+}
