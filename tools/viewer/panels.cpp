@@ -260,8 +260,7 @@ bool curveEditor(const std::string& id, Json& points)
             for (int k = 0; k < 3; ++k) points[sel][k + 1] = rgb[k];
             changed = true;
         }
-        ImGui::SameLine();
-        ImGui::Text("%.0f, opacity %.3f", rowValue(points[sel]), rowAlpha(points[sel]));
+        ImGui::Text("point %d: value %.1f, opacity %.3f", sel, rowValue(points[sel]), rowAlpha(points[sel]));
     }
     ImGui::PopID();
     return changed;

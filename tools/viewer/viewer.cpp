@@ -309,8 +309,9 @@ void Viewer::edit(const std::string& key, const Json& value)
 void Viewer::drawPanels()
 {
     ImGui::SetNextWindowPos({10, 10}, ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize({380, 560}, ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize({400, std::max(ImGui::GetIO().DisplaySize.y - 20.0f, 200.0f)}, ImGuiCond_FirstUseEver);
     ImGui::Begin("Scene");
+    ImGui::PushItemWidth(ImGui::GetWindowWidth() * 0.5f);  // room for the parameter names
     ImGui::Text("%s", live_.path().filename().string().c_str());
     ImGui::SameLine();
     if (ImGui::SmallButton("?")) showHelp_ = !showHelp_;
@@ -328,6 +329,7 @@ void Viewer::drawPanels()
     }
     ImGui::Separator();
     for (const Edit& e : drawControls(controls_, live_.edits())) edit(e.key, e.value);
+    ImGui::PopItemWidth();
     ImGui::End();
 }
 
@@ -506,7 +508,7 @@ bool Viewer::runScript()
         ++nextAction_;
         actionStarted_ = false;
         actionStart_ = Clock::now();
-        if (a.kind == "frames" || a.kind == "drag" || a.kind == "idle") return true;  // one frame each
+        if (a.kind == "frames" || a.kind == "drag" || a.kind == "idle" || a.kind == "capture") return true;  // one frame each
     }
     return !options_.script.empty() ? false : true;
 }
