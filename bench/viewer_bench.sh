@@ -13,6 +13,8 @@ cp "$root/shaders/fragments/phong.glsl" "$work/phong.glsl"
 sed 's|float lit = ambient + diffuse \* max(dot(n, l), 0.0);|float lit = ambient + diffuse * max(dot(n, l), 0.0) * 0.8;|' \
     "$work/phong.glsl" >"$work/phong_edit.glsl"
 sed 's|- \[250, 0.95, 0.90, 0.80, 0.40\]|- [250, 0.95, 0.80, 0.60, 0.30]|' "$work/scene.yaml" >"$work/tf_edit.yaml"
+sed 's|- \[250, 0.95, 0.90, 0.80, 0.40\]|- [250, 0.95, 0.80, 0.60, 0.30|' "$work/scene.yaml" >"$work/tf_broken.yaml"
+sed 's|float lit = ambient|float lit = ambiant|' "$work/phong.glsl" >"$work/phong_broken.glsl"
 cat >"$work/script.yaml" <<'YAML'
 - idle: true
 - drag: {frames: 60, azimuth: 90}
@@ -23,8 +25,23 @@ cat >"$work/script.yaml" <<'YAML'
 - idle: true
 - replace: {file: scene.yaml, from: tf_edit.yaml}
 - idle: true
+- screenshot: edited.png
+- replace: {file: scene.yaml, from: tf_broken.yaml}
+- idle: true
+- expect: {error: true, contains: "scene.yaml:"}
+- replace: {file: scene.yaml, from: tf_edit.yaml}
+- idle: true
+- expect: {error: false}
+- write: {file: phong.glsl, from: phong_broken.glsl}
+- idle: true
+- expect: {error: true, contains: "phong.glsl:27:"}
+- write: {file: phong.glsl, from: phong_edit.glsl}
+- idle: true
+- expect: {error: false}
+- screenshot: recovered.png
 - quit: true
 YAML
 cd "$work"
 xvfb-run -a -s "-screen 0 1280x1024x24" "$mgr" view scene.yaml --size 800x600 --script script.yaml 2>&1 |
-    grep -E "drag:|edit to|changed" | sed "s|$work/||"
+    grep -E "drag:|edit to|changed|error|expectation" | sed "s|$work/||"
+"$mgr" compare edited.png recovered.png
