@@ -52,27 +52,6 @@ std::shared_ptr<Image2D> u2xMap(const std::vector<const MedialModel*>& shapes, i
     return map;
 }
 
-// x2u as 4 x uint16: (u, q, s, object); the objects where t <= 1 as labels.
-void pack(const X2UGrid& grid, Volume& x2u, Labels& objects)
-{
-    std::uint16_t* out = x2u.as<std::uint16_t>();
-    auto scaled = [](float x) { return static_cast<std::uint16_t>(std::lround(std::clamp(x, 0.0f, 1.0f) * kCatalogScale)); };
-    for (size_t i = 0; i < grid.t.size(); ++i) {
-        // Uncovered voxels read t = 2 (s = 1), the collar's edge: trilinear samples next to them
-        // then lean outward, never into an object.
-        if (grid.object[i] == 0) {
-            out[4 * i + 2] = 65535;
-            continue;
-        }
-        const glm::vec2 qs = splitMapping(grid.v[i], grid.t[i]);
-        out[4 * i] = scaled(grid.u[i]);
-        out[4 * i + 1] = scaled(qs.x);
-        out[4 * i + 2] = scaled(qs.y);
-        out[4 * i + 3] = grid.object[i];
-        if (grid.t[i] <= 1.0f) objects.set(i, 0, grid.object[i]);
-    }
-}
-
 Outputs evaluate(NodeContext& c)
 {
     std::vector<const MedialModel*> shapes;
@@ -93,10 +72,10 @@ Outputs evaluate(NodeContext& c)
                           paletteColor(static_cast<int>(o + 1))};
         catalog->table.push_back(obj);
     }
-    auto x2u = std::make_shared<Volume>(Volume::allocate(geometry, ScalarType::U16, 4));
     auto objects = std::make_shared<Labels>();
     static_cast<Volume&>(*objects) = Volume::allocate(geometry, shapes.size() > 255 ? ScalarType::U16 : ScalarType::U8);
-    pack(grid, *x2u, *objects);
+    finish(grid, *objects);
+    auto x2u = std::make_shared<Volume>(std::move(grid.x2u));
     // Known ranges: the full 16-bit scale, and object ids 0..N (scanning 4 x 16 M values costs 0.4 s).
     x2u->range.assign(4, ValueRange{0, kCatalogScale});
     x2u->range[3] = ValueRange{0, static_cast<double>(shapes.size())};

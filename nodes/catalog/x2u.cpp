@@ -6,15 +6,34 @@
 #include <optional>
 #include <thread>
 
+#include <sys/mman.h>
+
+#include "runtime/catalog.h"
+
 namespace mgr {
 
-X2UGrid::X2UGrid(const Geometry& g) : geometry(g)
+namespace {
+// Rounded up to whole 2 MiB pages: a huge page cannot be part of two mappings.
+size_t pageBytes(size_t bytes)
 {
-    const size_t n = g.voxelCount();
-    u.assign(n, 0.0f);
-    v.assign(n, 0.0f);
-    t.assign(n, 3.0f);
-    object.assign(n, 0);
+    const size_t huge = size_t{2} << 20;
+    return (std::max(bytes, size_t{1}) + huge - 1) / huge * huge;
+}
+}  // namespace
+
+void* allocatePages(size_t bytes)
+{
+    void* p = mmap(nullptr, pageBytes(bytes), PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (p == MAP_FAILED) throw std::bad_alloc();
+    madvise(p, pageBytes(bytes), MADV_HUGEPAGE);  // advice only: small pages work as well
+    return p;
+}
+
+void freePages(void* p, size_t bytes) { munmap(p, pageBytes(bytes)); }
+
+X2UGrid::X2UGrid(const Geometry& g)
+    : geometry(g), x2u(Volume::allocate(g, ScalarType::U16, 4)), object(g.voxelCount()), t(g.voxelCount())
+{
 }
 
 namespace {
@@ -164,7 +183,7 @@ Solution polished(const CellMap& map, const glm::vec3& p, const Solution& s)
 struct LayerHull {
     glm::vec3 corner[8];  // index: a + 2 b + 4 t, each 0 (low) or 1 (high)
     glm::vec3 normal[6];
-    float lo[6], hi[6];
+    float lo[6], hi[6], inverseSlope[6] = {};
     int count = 0;
 
     LayerHull(const CellMap& map, const Layer& layer)
@@ -201,20 +220,28 @@ struct LayerHull {
         boxHi = glm::min(glm::ivec3(glm::floor(mx)), g.size - 1);
     }
 
+    // For rows along `step`: each slab's n . step, inverted (0 where the row runs along the slab).
+    void alongRows(const glm::vec3& step)
+    {
+        for (int k = 0; k < count; ++k) {
+            const float slope = glm::dot(normal[k], step);
+            inverseSlope[k] = std::abs(slope) < 1e-9f ? 0.0f : 1.0f / slope;
+        }
+    }
+
     // The stretch [x0, x1] of the row start + x step (x in [x0, x1] on entry) inside every
     // slab; x0 > x1 when none.
-    void clip(const glm::vec3& start, const glm::vec3& step, int& x0, int& x1) const
+    void clip(const glm::vec3& start, int& x0, int& x1) const
     {
         float f0 = static_cast<float>(x0), f1 = static_cast<float>(x1);
-        for (int k = 0; k < count && f0 <= f1; ++k) {
-            const float base = glm::dot(normal[k], start), slope = glm::dot(normal[k], step);
-            if (std::abs(slope) < 1e-9f) {
+        for (int k = 0; k < count; ++k) {
+            const float base = glm::dot(normal[k], start);
+            if (inverseSlope[k] == 0) {
                 if (base < lo[k] || base > hi[k]) f1 = f0 - 1;
                 continue;
             }
-            float e0 = (lo[k] - base) / slope, e1 = (hi[k] - base) / slope;
-            if (slope < 0) std::swap(e0, e1);
-            f0 = std::max(f0, e0), f1 = std::min(f1, e1);
+            const float e0 = (lo[k] - base) * inverseSlope[k], e1 = (hi[k] - base) * inverseSlope[k];
+            f0 = std::max(f0, std::min(e0, e1)), f1 = std::min(f1, std::max(e0, e1));
         }
         if (f0 > f1) {
             x1 = x0 - 1;
@@ -224,62 +251,137 @@ struct LayerHull {
     }
 };
 
-struct SlabJob {
-    std::uint16_t id;
-    int zBegin, zEnd;
+// Neighbouring voxels have neighbouring solutions: each solve starts from the row's last two
+// extrapolated (off by the square of a voxel, which saves a Newton step), else from its last
+// one, else from the first of the row before.
+struct Guesses {
+    Solution rowFirst;
+    Solution last{}, before{};
+    int lastX = 0, beforeX = 0;
+    bool inRow = false;
+
+    void newRow()
+    {
+        inRow = false;
+        lastX = beforeX = -3;
+    }
+    Solution at(int x) const
+    {
+        if (!inRow) return rowFirst;
+        if (lastX == x - 1 && beforeX == x - 2) return {2 * last.a - before.a, 2 * last.b - before.b, 2 * last.t - before.t, true};
+        return last;
+    }
+    void record(int x, const Solution& s)
+    {
+        if (!inRow) rowFirst = s;
+        inRow = true;
+        before = last, beforeX = lastX;
+        last = s, lastX = x;
+    }
 };
 
-// One cell's layer over the voxels of z in [job.zBegin, job.zEnd).
-void rasterizeLayer(const Cell& c, const CellMap& map, const Layer& layer, const SlabJob& job, X2UGrid& grid, RasterStats& stats)
+// (u, q, s) of a voxel's texel in x2u, each [0, 1] scaled to [0, 65535].
+void write(std::uint16_t* texel, float u, float v, float t)
 {
-    const Geometry& g = grid.geometry;
-    const LayerHull hull(map, layer);
+    auto scaled = [](float x) { return static_cast<std::uint16_t>(std::lround(std::clamp(x, 0.0f, 1.0f) * kCatalogScale)); };
+    const glm::vec2 qs = splitMapping(v, t);
+    texel[0] = scaled(u);
+    texel[1] = scaled(qs.x);
+    texel[2] = scaled(qs.y);
+}
+
+// A worker's share of one object: z in [zBegin, zEnd) of the grid.
+struct Slab {
+    X2UGrid& grid;
+    std::uint16_t id;
+    int zBegin, zEnd;
+    RasterStats& stats;
+};
+
+struct CellLayer {
+    const Cell& cell;
+    const CellMap& map;
+    Layer layer;
+};
+
+// A voxel row's stretch inside a layer's hull, along index x.
+struct Row {
+    glm::vec3 start, step;  // world: the voxel at x = 0, and one voxel along x
+    size_t first;           // the index of the voxel at x = 0
+    int x0, x1;
+};
+
+// The voxel's solution in the cell, starting from the row's guess. Where the cell folds over
+// (in a collar) a guess from a neighbour can lead to a root outside the cell while the voxel
+// has one inside: a turned-away or failed solve is tried again from the layer's middle.
+Solution solve(const CellLayer& cl, const glm::vec3& p, const Solution& from)
+{
+    const float middle = 0.5f * (cl.layer.t0 + cl.layer.t1);
+    Solution s = from.ok ? newton(cl.map, p, from.t, from.a, from.b) : newton(cl.map, p, middle);
+    if (from.ok && !cl.layer.accepts(s)) {
+        const Solution cold = newton(cl.map, p, middle);
+        if (!s.ok || cl.layer.accepts(cold)) s = cold;
+    }
+    if (!s.ok && cl.layer.t0 == 0) s = newton(cl.map, p, 0.05f);
+    if (s.ok && cl.layer.nearMiss(s)) s = polished(cl.map, p, s);
+    return s;
+}
+
+void rasterizeRow(const CellLayer& cl, const Row& row, Guesses& guess, Slab& slab)
+{
+    X2UGrid& grid = slab.grid;
+    for (int x = row.x0; x <= row.x1; ++x) {
+        const size_t voxel = row.first + static_cast<size_t>(x);
+        const bool taken = grid.object[voxel] != 0;
+        if (taken && grid.t[voxel] <= cl.layer.t0) continue;  // nothing here can beat what it has
+        ++slab.stats.tested;
+        const Solution s = solve(cl, row.start + static_cast<float>(x) * row.step, guess.at(x));
+        if (s.ok && s.a > -0.5f && s.a < 1.5f && s.b > -0.5f && s.b < 1.5f) guess.record(x, s);
+        if (!cl.layer.accepts(s)) continue;
+        const float t = std::clamp(s.t, 0.0f, 2.0f);
+        if (taken && t >= grid.t[voxel]) continue;
+        grid.t[voxel] = t;
+        grid.object[voxel] = slab.id;
+        write(grid.x2u.as<std::uint16_t>() + 4 * voxel, glm::mix(cl.cell.u0, cl.cell.u1, std::clamp(s.a, 0.0f, 1.0f)),
+              glm::mix(cl.cell.v0, cl.cell.v1, std::clamp(s.b, 0.0f, 1.0f)), t);
+        ++slab.stats.written;
+    }
+}
+
+// One cell's layer over the slab's voxels.
+void rasterizeLayer(const CellLayer& cl, Slab& slab)
+{
+    const Geometry& g = slab.grid.geometry;
+    LayerHull hull(cl.map, cl.layer);
     glm::ivec3 lo, hi;
     hull.box(g, lo, hi);
-    const glm::vec3 stepX(g.direction[0] * g.spacing.x);
-    const float tMiddle = 0.5f * (layer.t0 + layer.t1);
-    Solution warm{0.5f, 0.5f, tMiddle, false};
-    for (int z = std::max(lo.z, job.zBegin); z <= std::min(hi.z, job.zEnd - 1); ++z)
+    // World positions in float from each z plane's first voxel, as the Newton solves take them.
+    const glm::vec3 stepX(g.direction[0] * g.spacing.x), stepY(g.direction[1] * g.spacing.y);
+    hull.alongRows(stepX);
+    Guesses guess{{0.5f, 0.5f, 0.5f * (cl.layer.t0 + cl.layer.t1), false}};
+    for (int z = std::max(lo.z, slab.zBegin); z <= std::min(hi.z, slab.zEnd - 1); ++z) {
+        const glm::vec3 plane(g.indexToWorld({lo.x, lo.y, z}));
         for (int y = lo.y; y <= hi.y; ++y) {
-            const glm::vec3 start(g.indexToWorld({lo.x, y, z}));
-            int x0 = 0, x1 = hi.x - lo.x;
-            hull.clip(start, stepX, x0, x1);
-            const size_t row = (static_cast<size_t>(z) * static_cast<size_t>(g.size.y) + static_cast<size_t>(y)) *
-                                   static_cast<size_t>(g.size.x) + static_cast<size_t>(lo.x);
-            for (int x = x0; x <= x1; ++x) {
-                const size_t voxel = row + static_cast<size_t>(x);
-                if (grid.t[voxel] <= layer.t0) continue;  // nothing here can beat what it has
-                const glm::vec3 p = start + static_cast<float>(x) * stepX;
-                ++stats.tested;
-                // Neighbouring voxels have neighbouring solutions: start from the last one.
-                Solution s = warm.ok ? newton(map, p, warm.t, warm.a, warm.b) : newton(map, p, tMiddle);
-                if (!s.ok && warm.ok) s = newton(map, p, tMiddle);
-                if (!s.ok && layer.t0 == 0) s = newton(map, p, 0.05f);
-                if (s.ok && layer.nearMiss(s)) s = polished(map, p, s);
-                if (s.ok && s.a > -0.5f && s.a < 1.5f && s.b > -0.5f && s.b < 1.5f) warm = s;
-                if (!layer.accepts(s)) continue;
-                const float t = std::clamp(s.t, 0.0f, 2.0f);
-                if (t >= grid.t[voxel]) continue;
-                grid.t[voxel] = t;
-                grid.u[voxel] = glm::mix(c.u0, c.u1, std::clamp(s.a, 0.0f, 1.0f));
-                grid.v[voxel] = glm::mix(c.v0, c.v1, std::clamp(s.b, 0.0f, 1.0f));
-                grid.object[voxel] = job.id;
-                ++stats.written;
-            }
+            const size_t first = (static_cast<size_t>(z) * static_cast<size_t>(g.size.y) + static_cast<size_t>(y)) *
+                                     static_cast<size_t>(g.size.x) + static_cast<size_t>(lo.x);
+            Row row{plane + static_cast<float>(y - lo.y) * stepY, stepX, first, 0, hi.x - lo.x};
+            hull.clip(row.start, row.x0, row.x1);
+            guess.newRow();
+            rasterizeRow(cl, row, guess, slab);
         }
+    }
 }
 
 // A prism is visited in four layers of t: their hulls hug a slanted prism far tighter than
 // one for all of it, and the Newton solves each start in their layer. Layer by layer over all
 // cells: by the time the collar's wide layers come, the inside is written and its voxels are
 // passed over at a glance.
-void rasterizeSlab(const std::vector<Cell>& cells, const SlabJob& job, X2UGrid& grid, RasterStats& stats,
-                   const std::function<void()>& onLayer)
+void rasterizeSlab(const std::vector<Cell>& cells, Slab slab, const std::function<void()>& onLayer)
 {
     std::vector<CellMap> maps;
     for (const Cell& c : cells) maps.emplace_back(c);
     for (int layer = 0; layer < 4; ++layer) {
-        for (size_t i = 0; i < cells.size(); ++i) rasterizeLayer(cells[i], maps[i], {0.5f * layer, 0.5f * layer + 0.5f}, job, grid, stats);
+        for (size_t i = 0; i < cells.size(); ++i) rasterizeLayer({cells[i], maps[i], {0.5f * layer, 0.5f * layer + 0.5f}}, slab);
         if (onLayer) onLayer();
     }
 }
@@ -330,15 +432,47 @@ RasterStats rasterize(const MedialModel& model, std::uint16_t objectId, int dens
     const int nz = grid.geometry.size.z;
     for (int w = 0; w < workers; ++w)
         threads.emplace_back([&, w] {
+            // Counted apart and added once: neighbouring elements of `stats` share a cache line,
+            // and counting into them from both workers took as long as the solves.
+            RasterStats mine;
             // The first worker reports progress; the others keep pace.
-            rasterizeSlab(cells, {objectId, nz * w / workers, nz * (w + 1) / workers}, grid, stats[static_cast<size_t>(w)],
+            rasterizeSlab(cells, {grid, objectId, nz * w / workers, nz * (w + 1) / workers, mine},
                           w == 0 ? onLayer : std::function<void()>());
+            stats[static_cast<size_t>(w)] = mine;
         });
     for (auto& t : threads) t.join();
     RasterStats total;
     total.cells = cells.size();
     for (const auto& s : stats) total.tested += s.tested, total.written += s.written;
     return total;
+}
+
+namespace {
+template <class Label> void finishSlab(X2UGrid& grid, Label* labels, size_t begin, size_t end)
+{
+    std::uint16_t* texels = grid.x2u.as<std::uint16_t>();
+    for (size_t i = begin; i < end; ++i) {
+        const std::uint16_t id = grid.object[i];
+        texels[4 * i + 3] = id;
+        if (id == 0) texels[4 * i + 2] = 65535;
+        else if (grid.t[i] <= 1.0f) labels[i] = static_cast<Label>(id);
+    }
+}
+}  // namespace
+
+void finish(X2UGrid& grid, Labels& objects)
+{
+    const size_t n = grid.object.size();
+    const int workers = static_cast<int>(std::max(1u, std::min(8u, std::thread::hardware_concurrency())));
+    std::vector<std::thread> threads;
+    for (int w = 0; w < workers; ++w)
+        threads.emplace_back([&, w] {
+            const size_t begin = n * static_cast<size_t>(w) / static_cast<size_t>(workers);
+            const size_t end = n * static_cast<size_t>(w + 1) / static_cast<size_t>(workers);
+            if (objects.scalar == ScalarType::U8) finishSlab(grid, objects.as<std::uint8_t>(), begin, end);
+            else finishSlab(grid, objects.as<std::uint16_t>(), begin, end);
+        });
+    for (auto& t : threads) t.join();
 }
 
 }  // namespace mgr
