@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <fstream>
 #include <vector>
 
 namespace mgr {
@@ -43,6 +44,13 @@ void addFile(Hasher& h, const fs::path& path)
     h.add(ec ? ~0ull : static_cast<std::uint64_t>(size));
     const auto time = fs::last_write_time(path, ec);
     h.add(ec ? 0ull : static_cast<std::uint64_t>(time.time_since_epoch().count()));
+    // Small files (GLSL, tables, sidecars) by content too: two saves within one tick of the
+    // file system's clock that keep the size would otherwise look the same.
+    if (!ec && size <= 64 * 1024) {
+        std::ifstream in(path, std::ios::binary);
+        std::string bytes(static_cast<size_t>(size), '\0');
+        if (in.read(bytes.data(), static_cast<std::streamsize>(size))) h.add(bytes);
+    }
 }
 }  // namespace
 

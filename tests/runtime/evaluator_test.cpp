@@ -2,6 +2,7 @@
 
 #include <thread>
 
+#include "runtime/hash.h"
 #include "tests/support/harness.h"
 
 using namespace mgr;
@@ -136,4 +137,15 @@ TEST_CASE("runtime/evaluator: a detached data file or a sidecar that changes re-
     f->evaluator.evaluate(f->scene, f->graph);
     CHECK(f->evaluator.hashOf("v") != before);
     CHECK(f->evaluateAs<Volume>("v")->at(0) == 2);
+}
+
+TEST_CASE("runtime/hash: a small file's stamp sees an edit that keeps its size and modification time")
+{
+    TempDir dir;
+    writeText(dir / "a.glsl", "float x = 1.0;");
+    const auto time = std::filesystem::last_write_time(dir / "a.glsl");
+    const std::uint64_t before = fileStamp(dir / "a.glsl");
+    writeText(dir / "a.glsl", "float x = 2.0;");
+    std::filesystem::last_write_time(dir / "a.glsl", time);
+    CHECK(fileStamp(dir / "a.glsl") != before);
 }
