@@ -144,7 +144,7 @@ std::vector<Cell> cellsOf(const MedialModel& model, int density)
     return cells;
 }
 
-// What rasterizeSlab accepts in a layer [t0, t1] of a cell: a, b and t within kEps of [0, 1]^2
+// What rasterize() accepts in a layer [t0, t1] of a cell: a, b and t within kEps of [0, 1]^2
 // x [t0, t1] (a point on the medial locus may come out a hair below it).
 constexpr float kEps = 1e-3f;
 
@@ -280,17 +280,18 @@ struct Guesses {
     }
 };
 
-// (u, q, s) of a voxel's texel in x2u, each [0, 1] scaled to [0, 65535].
+// (u, q, s) of a voxel's texel in x2u, each [0, 1] scaled to [0, 65535] and rounded to nearest
+// by + 0.5 and truncation, inline, where std::lround is a library call per value.
 void write(std::uint16_t* texel, float u, float v, float t)
 {
-    auto scaled = [](float x) { return static_cast<std::uint16_t>(std::lround(std::clamp(x, 0.0f, 1.0f) * kCatalogScale)); };
+    auto scaled = [](float x) { return static_cast<std::uint16_t>(std::clamp(x, 0.0f, 1.0f) * kCatalogScale + 0.5f); };
     const glm::vec2 qs = splitMapping(v, t);
     texel[0] = scaled(u);
     texel[1] = scaled(qs.x);
     texel[2] = scaled(qs.y);
 }
 
-// A worker's share of one object: z in [zBegin, zEnd) of the grid.
+// A chunk of z, [zBegin, zEnd), of one object: the unit a worker takes.
 struct Slab {
     X2UGrid& grid;
     std::uint16_t id;
@@ -298,10 +299,20 @@ struct Slab {
     RasterStats& stats;
 };
 
+// One layer of one cell, prepared once per object for every chunk: its hull and voxel box.
 struct CellLayer {
-    const Cell& cell;
-    const CellMap& map;
+    const Cell* cell;
+    const CellMap* map;
     Layer layer;
+    LayerHull hull;
+    glm::ivec3 lo, hi;
+
+    CellLayer(const Cell& c, const CellMap& m, const Layer& l, const Geometry& g)
+        : cell(&c), map(&m), layer(l), hull(m, l)
+    {
+        hull.box(g, lo, hi);
+        hull.alongRows(glm::vec3(g.direction[0] * g.spacing.x));
+    }
 };
 
 // A voxel row's stretch inside a layer's hull, along index x.
@@ -317,13 +328,14 @@ struct Row {
 Solution solve(const CellLayer& cl, const glm::vec3& p, const Solution& from)
 {
     const float middle = 0.5f * (cl.layer.t0 + cl.layer.t1);
-    Solution s = from.ok ? newton(cl.map, p, from.t, from.a, from.b) : newton(cl.map, p, middle);
+    const CellMap& map = *cl.map;
+    Solution s = from.ok ? newton(map, p, from.t, from.a, from.b) : newton(map, p, middle);
     if (from.ok && !cl.layer.accepts(s)) {
-        const Solution cold = newton(cl.map, p, middle);
+        const Solution cold = newton(map, p, middle);
         if (!s.ok || cl.layer.accepts(cold)) s = cold;
     }
-    if (!s.ok && cl.layer.t0 == 0) s = newton(cl.map, p, 0.05f);
-    if (s.ok && cl.layer.nearMiss(s)) s = polished(cl.map, p, s);
+    if (!s.ok && cl.layer.t0 == 0) s = newton(map, p, 0.05f);
+    if (s.ok && cl.layer.nearMiss(s)) s = polished(map, p, s);
     return s;
 }
 
@@ -342,30 +354,27 @@ void rasterizeRow(const CellLayer& cl, const Row& row, Guesses& guess, Slab& sla
         if (taken && t >= grid.t[voxel]) continue;
         grid.t[voxel] = t;
         grid.object[voxel] = slab.id;
-        write(grid.x2u.as<std::uint16_t>() + 4 * voxel, glm::mix(cl.cell.u0, cl.cell.u1, std::clamp(s.a, 0.0f, 1.0f)),
-              glm::mix(cl.cell.v0, cl.cell.v1, std::clamp(s.b, 0.0f, 1.0f)), t);
+        write(grid.x2u.as<std::uint16_t>() + 4 * voxel, glm::mix(cl.cell->u0, cl.cell->u1, std::clamp(s.a, 0.0f, 1.0f)),
+              glm::mix(cl.cell->v0, cl.cell->v1, std::clamp(s.b, 0.0f, 1.0f)), t);
         ++slab.stats.written;
     }
 }
 
-// One cell's layer over the slab's voxels.
+// One cell's layer over the chunk's voxels.
 void rasterizeLayer(const CellLayer& cl, Slab& slab)
 {
     const Geometry& g = slab.grid.geometry;
-    LayerHull hull(cl.map, cl.layer);
-    glm::ivec3 lo, hi;
-    hull.box(g, lo, hi);
+    const glm::ivec3& lo = cl.lo;
     // World positions in float from each z plane's first voxel, as the Newton solves take them.
     const glm::vec3 stepX(g.direction[0] * g.spacing.x), stepY(g.direction[1] * g.spacing.y);
-    hull.alongRows(stepX);
     Guesses guess{{0.5f, 0.5f, 0.5f * (cl.layer.t0 + cl.layer.t1), false}};
-    for (int z = std::max(lo.z, slab.zBegin); z <= std::min(hi.z, slab.zEnd - 1); ++z) {
+    for (int z = std::max(lo.z, slab.zBegin); z <= std::min(cl.hi.z, slab.zEnd - 1); ++z) {
         const glm::vec3 plane(g.indexToWorld({lo.x, lo.y, z}));
-        for (int y = lo.y; y <= hi.y; ++y) {
+        for (int y = lo.y; y <= cl.hi.y; ++y) {
             const size_t first = (static_cast<size_t>(z) * static_cast<size_t>(g.size.y) + static_cast<size_t>(y)) *
                                      static_cast<size_t>(g.size.x) + static_cast<size_t>(lo.x);
-            Row row{plane + static_cast<float>(y - lo.y) * stepY, stepX, first, 0, hi.x - lo.x};
-            hull.clip(row.start, row.x0, row.x1);
+            Row row{plane + static_cast<float>(y - lo.y) * stepY, stepX, first, 0, cl.hi.x - lo.x};
+            cl.hull.clip(row.start, row.x0, row.x1);
             guess.newRow();
             rasterizeRow(cl, row, guess, slab);
         }
@@ -374,16 +383,22 @@ void rasterizeLayer(const CellLayer& cl, Slab& slab)
 
 // A prism is visited in four layers of t: their hulls hug a slanted prism far tighter than
 // one for all of it, and the Newton solves each start in their layer. Layer by layer over all
-// cells: by the time the collar's wide layers come, the inside is written and its voxels are
-// passed over at a glance.
-void rasterizeSlab(const std::vector<Cell>& cells, Slab slab, const std::function<void()>& onLayer)
+// cells (`layers` is in that order): by the time the collar's wide layers come, the inside is
+// written and its voxels are passed over at a glance.
+void rasterizeChunk(const std::vector<CellLayer>& layers, Slab slab)
 {
-    std::vector<CellMap> maps;
-    for (const Cell& c : cells) maps.emplace_back(c);
-    for (int layer = 0; layer < 4; ++layer) {
-        for (size_t i = 0; i < cells.size(); ++i) rasterizeLayer({cells[i], maps[i], {0.5f * layer, 0.5f * layer + 0.5f}}, slab);
-        if (onLayer) onLayer();
-    }
+    for (const CellLayer& cl : layers)
+        if (cl.lo.z < slab.zEnd && cl.hi.z >= slab.zBegin) rasterizeLayer(cl, slab);
+}
+
+// Every cell's four layers, layer by layer.
+std::vector<CellLayer> cellLayers(const std::vector<Cell>& cells, const std::vector<CellMap>& maps, const Geometry& g)
+{
+    std::vector<CellLayer> layers;
+    layers.reserve(4 * cells.size());
+    for (int layer = 0; layer < 4; ++layer)
+        for (size_t i = 0; i < cells.size(); ++i) layers.emplace_back(cells[i], maps[i], Layer{0.5f * layer, 0.5f * layer + 0.5f}, g);
+    return layers;
 }
 
 }  // namespace
@@ -425,22 +440,37 @@ RasterStats rasterize(const MedialModel& model, std::uint16_t objectId, int dens
                       const std::function<void()>& onLayer)
 {
     const std::vector<Cell> cells = cellsOf(model, density);
-    // Threads own slabs of z: no two write the same voxel, and the result does not depend on timing.
+    std::vector<CellMap> maps;
+    for (const Cell& c : cells) maps.emplace_back(c);
+    const std::vector<CellLayer> layers = cellLayers(cells, maps, grid.geometry);
+    int zLo = grid.geometry.size.z, zHi = -1;
+    for (const CellLayer& cl : layers) zLo = std::min(zLo, cl.lo.z), zHi = std::max(zHi, cl.hi.z);
+    // Chunks of kChunk planes of z, taken by whichever worker is free: no two write the same
+    // voxel, an object in one corner still keeps every worker busy, and as the chunks are fixed
+    // (by z alone) the result depends neither on timing nor on the number of workers.
+    constexpr int kChunk = 8;
+    const int firstChunk = std::max(zLo, 0) / kChunk, chunks = zHi < zLo ? 0 : zHi / kChunk + 1 - firstChunk;
     const int workers = static_cast<int>(std::max(1u, std::min(8u, std::thread::hardware_concurrency())));
     std::vector<RasterStats> stats(static_cast<size_t>(workers));
+    std::atomic<int> next{0}, done{0};
+    int reported = 0;  // calls of onLayer so far: a quarter of the chunks each
     std::vector<std::thread> threads;
-    const int nz = grid.geometry.size.z;
     for (int w = 0; w < workers; ++w)
         threads.emplace_back([&, w] {
             // Counted apart and added once: neighbouring elements of `stats` share a cache line,
             // and counting into them from both workers took as long as the solves.
             RasterStats mine;
-            // The first worker reports progress; the others keep pace.
-            rasterizeSlab(cells, {grid, objectId, nz * w / workers, nz * (w + 1) / workers, mine},
-                          w == 0 ? onLayer : std::function<void()>());
+            for (int c = next++; c < chunks; c = next++) {
+                const int z0 = (firstChunk + c) * kChunk;
+                rasterizeChunk(layers, {grid, objectId, z0, z0 + kChunk, mine});
+                ++done;
+                // The first worker reports progress, so onLayer never runs on two threads at once.
+                while (w == 0 && onLayer && reported < 4 && 4 * done >= (reported + 1) * chunks) onLayer(), ++reported;
+            }
             stats[static_cast<size_t>(w)] = mine;
         });
     for (auto& t : threads) t.join();
+    for (; onLayer && reported < 4; ++reported) onLayer();
     RasterStats total;
     total.cells = cells.size();
     for (const auto& s : stats) total.tested += s.tested, total.written += s.written;
@@ -450,12 +480,16 @@ RasterStats rasterize(const MedialModel& model, std::uint16_t objectId, int dens
 namespace {
 template <class Label> void finishSlab(X2UGrid& grid, Label* labels, size_t begin, size_t end)
 {
+    // Without branches, so that it vectorizes: t is 0 where object is 0 (fresh pages), and every
+    // voxel's texel and label are written anyway.
     std::uint16_t* texels = grid.x2u.as<std::uint16_t>();
+    const std::uint16_t* ids = grid.object.data();
+    const float* t = grid.t.data();
     for (size_t i = begin; i < end; ++i) {
-        const std::uint16_t id = grid.object[i];
+        const std::uint16_t id = ids[i];
+        texels[4 * i + 2] = id == 0 ? std::uint16_t{65535} : texels[4 * i + 2];
         texels[4 * i + 3] = id;
-        if (id == 0) texels[4 * i + 2] = 65535;
-        else if (grid.t[i] <= 1.0f) labels[i] = static_cast<Label>(id);
+        labels[i] = static_cast<Label>(t[i] <= 1.0f ? id : 0);
     }
 }
 }  // namespace
