@@ -19,7 +19,7 @@ void* allocatePages(std::size_t bytes);
 void freePages(void* p, std::size_t bytes);
 
 // Memory for a grid's per-voxel arrays: fresh pages from the kernel, already zero, so a new
-// array costs no pass over it and a page is first touched by the worker that owns its slab;
+// array costs no pass over it and a page is first touched by the worker that writes it;
 // in huge pages where the kernel allows (a 256^3 grid's t is 32 of them, not 16 384).
 template <class T> struct FreshPages {
     using value_type = T;
@@ -39,16 +39,18 @@ struct X2UGrid {
     Geometry geometry;
     Volume x2u;  // u, q, s written by rasterize(); object id and the uncovered voxels by finish()
     std::vector<std::uint16_t, FreshPages<std::uint16_t>> object;  // 0 where no object reaches
-    std::vector<float, FreshPages<float>> t;  // [0, 2] where object is not 0; unset elsewhere
+    std::vector<float, FreshPages<float>> t;  // [0, 2] where object is not 0; 0 elsewhere
 
     explicit X2UGrid(const Geometry& g);
 };
+
 struct RasterStats {
     size_t cells = 0, tested = 0, written = 0;
 };
 
 // Adds one object; where collars overlap the smaller t wins (seed L2822-2827).
-// `onLayer` is called after each of the four t layers (for a progress bar).
+// `onLayer` is called four times, as each quarter of the work is done (for a progress bar),
+// never from two threads at once. Call finish() once every object is in.
 RasterStats rasterize(const MedialModel& model, std::uint16_t objectId, int density, X2UGrid& grid,
                       const std::function<void()>& onLayer = {});
 
