@@ -5,6 +5,8 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
+#include <new>
 #include <optional>
 #include <string>
 #include <vector>
@@ -54,12 +56,32 @@ std::uint64_t maxVolumeBytes();
 // Throws IoError naming `what` when a grid of this shape would exceed maxVolumeBytes().
 void checkVolumeSize(const glm::ivec3& size, int components, ScalarType scalar, const std::string& what);
 
+// Zeroed memory from calloc, and no second zeroing by the vector: calloc gives a large block as
+// fresh pages the kernel zeroes on first touch, so a big volume costs nothing until it is
+// written, and it is written by whichever threads fill it. (A buffer shrunk and grown again
+// within its capacity keeps its old bytes; MGR does not do that.)
+template <class T> struct ZeroedAllocator {
+    using value_type = T;
+    ZeroedAllocator() = default;
+    template <class U> ZeroedAllocator(const ZeroedAllocator<U>&) {}
+    T* allocate(std::size_t n)
+    {
+        if (void* p = std::calloc(n, sizeof(T))) return static_cast<T*>(p);
+        throw std::bad_alloc();
+    }
+    void deallocate(T* p, std::size_t) { std::free(p); }
+    template <class U> void construct(U* p) { ::new (static_cast<void*>(p)) U; }  // already zero: no fill
+    template <class U, class... Args> void construct(U* p, Args&&... args) { ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...); }
+    template <class U> bool operator==(const ZeroedAllocator<U>&) const { return true; }
+};
+using VoxelBuffer = std::vector<std::byte, ZeroedAllocator<std::byte>>;
+
 class Volume : public PortValue {
 public:
     Geometry geometry;
     int components = 1;
     ScalarType scalar = ScalarType::F32;
-    std::vector<std::byte> data;  // component fastest, then x, then y, then z
+    VoxelBuffer data;  // component fastest, then x, then y, then z
     std::vector<ValueRange> range;  // per component, filled by computeRange()
     std::string units;             // "HU" for CT, "Gy" for dose, "mm" for displacements
     std::optional<Window> window;
