@@ -510,7 +510,7 @@ bool Viewer::runScript()
         actionStart_ = Clock::now();
         if (a.kind == "frames" || a.kind == "drag" || a.kind == "idle" || a.kind == "capture") return true;  // one frame each
     }
-    return !options_.script.empty() ? false : true;
+    return false;  // the script is done
 }
 
 int Viewer::run()
@@ -549,7 +549,7 @@ int Viewer::run()
         ++frameCount_;
         if (live_.source()) ++drawn;
         const bool loaded = live_.generation() > 0 || !live_.error().empty();
-        if (!script_.empty() && loaded && !runScript()) break;
+        if (!options_.script.empty() && loaded && !runScript()) break;
         if (options_.frames > 0 && drawn >= options_.frames && !live_.busy()) {
             if (!options_.screenshot.empty()) screenshot(options_.screenshot);
             break;
