@@ -42,6 +42,6 @@ cat >"$work/script.yaml" <<'YAML'
 - quit: true
 YAML
 cd "$work"
-xvfb-run -a -s "-screen 0 1280x1024x24" "$mgr" view scene.yaml --size 800x600 --script script.yaml 2>&1 |
+"$root/tests/support/with_xvfb.sh" "$mgr" view scene.yaml --size 800x600 --script script.yaml 2>&1 |
     grep -E "drag:|edit to|changed|error|expectation" | sed "s|$work/||"
 "$mgr" compare edited.png recovered.png

@@ -4,6 +4,8 @@
 # each good edit changes the picture, that a broken edit keeps the last good picture and
 # reports file and line, and that the fix recovers.
 set -euo pipefail
+# One private X server (Xvfb) for the whole session.
+if [ -z "${DISPLAY:-}" ]; then exec "$(dirname "$0")/../support/with_xvfb.sh" bash "$0" "$@"; fi
 mgr=$(realpath "${1:?usage: viewer_test.sh PATH/TO/mgr}")
 root=$(pwd)
 work=$(mktemp -d)
@@ -54,21 +56,20 @@ cat >"$work/script.yaml" <<'YAML'
 YAML
 
 cd "$work"
-x() { xvfb-run -a -s "-screen 0 1280x1024x24" "$@"; }
 # --frames N --screenshot: the window's picture is the one `mgr render` makes.
-x "$mgr" view scene.yaml --size 320x240 --no-cache --frames 3 --screenshot shot.png
+"$mgr" view scene.yaml --size 320x240 --no-cache --frames 3 --screenshot shot.png
 "$mgr" render scene.yaml --size 320x240 --no-cache -o render.png
 "$mgr" compare shot.png render.png | awk '{ exit !($2 >= 0.99) }' || { echo "FAIL: viewer and render differ"; exit 1; }
 # A scene that cannot load: exit 2, its error, no screenshot.
 set +e
-x "$mgr" view broken.yaml --frames 3 --screenshot none.png 2>err.txt
+"$mgr" view broken.yaml --frames 3 --screenshot none.png 2>err.txt
 code=$?
 set -e
 [ "$code" = 2 ] || { echo "FAIL: a broken scene gave exit code $code, not 2"; exit 1; }
 grep -q "broken.yaml:19:" err.txt || { echo "FAIL: the error does not name the line"; cat err.txt; exit 1; }
 [ ! -e none.png ] || { echo "FAIL: a screenshot was written for a broken scene"; exit 1; }
 
-xvfb-run -a -s "-screen 0 1280x1024x24" "$mgr" view scene.yaml --size 320x240 --no-cache --script script.yaml 2>stderr.txt || {
+"$mgr" view scene.yaml --size 320x240 --no-cache --script script.yaml 2>stderr.txt || {
     cat stderr.txt
     echo "the scripted session failed"
     exit 1
