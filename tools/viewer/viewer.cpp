@@ -82,6 +82,7 @@ private:
     void handleMouse();
     void handleKeys();
     void renderPicture();
+    void adaptScale();
     void drawPicture();
     void drawUi();
     void drawPanels();
@@ -108,8 +109,9 @@ private:
     std::unique_ptr<gl::Framebuffer> shown_;  // the last picture, at its own size
     bool final_ = false;                      // shown_ is full size and quality
     bool dirty_ = true;
-    float scale_ = 0.5f;                      // draft resolution while interacting
+    float scale_ = 0.3f;                      // draft resolution while interacting
     double frameMs_ = 0, uiMs_ = 0;
+    double overheadMs_ = 10;                  // a frame's time besides rendering: UI, upload, swap
     int frameCount_ = 0;
     bool dragging_ = false, scriptDrag_ = false, playing_ = false, showPanels_ = true, showHelp_ = false, askSave_ = false;
     Clock::time_point lastEdit_ = Clock::now() - std::chrono::hours(1), lastTick_ = Clock::now();
@@ -269,7 +271,7 @@ void Viewer::renderPicture()
     const auto t0 = Clock::now();
     const Frame frame = live_.source()->render(r);
     frameMs_ = msSince(t0);
-    if (draft) scale_ = std::clamp(scale_ * std::clamp(std::sqrt(static_cast<float>(options_.budgetMs * 0.8 / std::max(frameMs_, 1.0))), 0.8f, 1.25f), 0.15f, 1.0f);
+    if (draft) adaptScale();
     if (!shown_ || shown_->size() != frame.size)
         shown_ = std::make_unique<gl::Framebuffer>(gl::FramebufferDesc{frame.size, GL_RGBA32F, false});
     const std::vector<float> rows = flipRows(frame.rgba, frame.size, 4);
@@ -284,6 +286,15 @@ void Viewer::renderPicture()
         std::cerr << "mgr view: edit to full-quality frame " << static_cast<int>(msSince(*refinePending_)) << " ms\n";
         refinePending_.reset();
     }
+}
+
+// Pixels cost time in proportion, so the scale follows the square root of the time left for
+// rendering in the budget over the time the last draft took (by at most 0.8x .. 1.25x a frame).
+void Viewer::adaptScale()
+{
+    const double renderBudget = std::max(options_.budgetMs - overheadMs_, 0.3 * options_.budgetMs);
+    const float step = std::clamp(static_cast<float>(std::sqrt(renderBudget / std::max(frameMs_, 1.0))), 0.8f, 1.25f);
+    scale_ = std::clamp(scale_ * step, 0.15f, 1.0f);
 }
 
 void Viewer::drawPicture()
@@ -525,7 +536,7 @@ int Viewer::run()
         pollFiles();
         pollScene();
         if (options_.frames > 0 && !live_.busy() && !live_.source()) break;  // the first load failed
-        const auto uiStart = Clock::now();
+        const auto loopStart = Clock::now(), uiStart = loopStart;
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplGlfw_NewFrame();
         ImGui::NewFrame();
@@ -546,6 +557,7 @@ int Viewer::run()
         ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
         if (!capture_.empty()) captureWindow();
         glfwSwapBuffers(window_);
+        if (!final_) overheadMs_ = 0.8 * overheadMs_ + 0.2 * std::max(msSince(loopStart) - frameMs_, 0.0);
         ++frameCount_;
         if (live_.source()) ++drawn;
         const bool loaded = live_.generation() > 0 || !live_.error().empty();
