@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "runtime/evaluator.h"
+#include "runtime/live/controls.h"
 #include "runtime/render/frame.h"
 
 namespace mgr {
@@ -43,7 +44,9 @@ public:
     std::shared_ptr<const FrameSource> source() const { return source_; }  // the last good one
     const Scene* scene() const { return scene_.get(); }                     // the last good one
     const Graph* graph() const { return graph_.get(); }
-    const SchemaRegistry& schemas() const { return schemas_; }
+    // The last good scene's panel controls, made when it was adopted: the schema registry is
+    // the worker's while a reload runs, so the GL thread does not read it then.
+    const std::vector<NodeControls>& controls() const { return controls_; }
     const std::string& view() const { return view_; }
     // The last reload's error ("file:line:col: error: node 'id': field: message"); empty after
     // a success.
@@ -81,6 +84,7 @@ private:
     std::shared_ptr<const FrameSource> source_;
     std::string view_, error_;
     std::vector<std::filesystem::path> files_;
+    std::vector<NodeControls> controls_;
     std::map<std::string, Json> edits_;
     int generation_ = 0;
     double lastReloadMs_ = 0;

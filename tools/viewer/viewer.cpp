@@ -105,7 +105,6 @@ private:
     Camera camera_, sceneCamera_;
     FrameRequest base_;
     int shownGeneration_ = 0;
-    std::vector<NodeControls> controls_;
     std::unique_ptr<gl::Framebuffer> shown_;  // the last picture, at its own size
     bool final_ = false;                      // shown_ is full size and quality
     bool dirty_ = true;
@@ -175,7 +174,6 @@ void Viewer::pollScene()
     const bool first = shownGeneration_ == 0;
     shownGeneration_ = live_.generation();
     if (!first) lastEdit_ = Clock::now();  // a draft at once; the full picture (and what it defers) when idle
-    controls_ = controlsOf(*live_.scene(), live_.schemas());
     const FrameRequest request = outputRequest(*live_.scene());
     base_.background = request.background;
     if (first || !(request.camera.azimuth == sceneCamera_.azimuth && request.camera.elevation == sceneCamera_.elevation)) {
@@ -339,7 +337,7 @@ void Viewer::drawPanels()
         if (ImGui::SmallButton("revert")) live_.clearEdits(), live_.reload();
     }
     ImGui::Separator();
-    for (const Edit& e : drawControls(controls_, live_.edits())) edit(e.key, e.value);
+    for (const Edit& e : drawControls(live_.controls(), live_.edits())) edit(e.key, e.value);
     ImGui::PopItemWidth();
     ImGui::End();
 }
