@@ -19,7 +19,8 @@ std::string outputView(const Scene& scene, const std::string& requested)
     const auto [id, port] = splitReference(view);
     const NodeSpec* node = scene.find(id);
     if (!node) throw SceneError({scene.path, 0, 0}, id, "", "no such node" + didYouMean(id, scene.ids()));
-    const OutputDecl* out = portsOf(*node, scene).output(port);
+    const NodePorts ports = portsOf(*node, scene);  // `out` points into it
+    const OutputDecl* out = ports.output(port);
     if (!out || out->type != PortType::Frame)
         throw SceneError(node->mark, id, "", "is not a compositor: it does not output a frame");
     return view;
