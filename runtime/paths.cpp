@@ -31,16 +31,12 @@ std::string readFile(const fs::path& file)
     return s.str();
 }
 
-void writeFileAtomically(const fs::path& target, const std::function<void(std::ostream&)>& write)
+void writeThroughTemporary(const fs::path& target, const std::function<void(const fs::path&)>& write)
 {
-    const fs::path temp = target.parent_path() / (".tmp." + target.filename().string() + "." + std::to_string(getpid()));
+    const fs::path temp = target.parent_path() / (".tmp-" + std::to_string(getpid()) + "-" + target.filename().string());
     std::error_code ec;
     try {
-        std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-        if (!out) throw IoError("cannot write '" + temp.string() + "'");
-        write(out);
-        out.close();
-        if (!out) throw IoError("cannot write '" + target.string() + "' (disk full?)");
+        write(temp);
     } catch (...) {
         fs::remove(temp, ec);
         throw;
@@ -48,8 +44,19 @@ void writeFileAtomically(const fs::path& target, const std::function<void(std::o
     fs::rename(temp, target, ec);
     if (ec) {
         fs::remove(temp, ec);
-        throw IoError("cannot rename into '" + target.string() + "': " + ec.message());
+        throw IoError("'" + target.string() + "': cannot write: " + ec.message());
     }
+}
+
+void writeFileAtomically(const fs::path& target, const std::function<void(std::ostream&)>& write)
+{
+    writeThroughTemporary(target, [&](const fs::path& temp) {
+        std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+        if (!out) throw IoError("cannot write '" + temp.string() + "'");
+        write(out);
+        out.close();
+        if (!out) throw IoError("cannot write '" + target.string() + "' (disk full?)");
+    });
 }
 
 void writeFileAtomically(const fs::path& target, const std::string& bytes)

@@ -15,8 +15,13 @@ std::filesystem::path nodesDir();   // <home>/nodes: node families, each with it
 // The whole file; throws IoError naming it.
 std::string readFile(const std::filesystem::path& file);
 
-// Writes `bytes` to `target` through a temporary file in the same folder and a rename, so a
-// reader never sees a partial file and a failed write leaves no file.
+// Calls `write` with a temporary path beside `target` (".tmp-<pid>-<name>": the same
+// extension, for writers that dispatch on it), then renames it into place. If `write` throws
+// or the rename fails, the temporary is removed: a reader never sees a partial file and a
+// failed write leaves none. Throws IoError naming `target`.
+void writeThroughTemporary(const std::filesystem::path& target, const std::function<void(const std::filesystem::path&)>& write);
+
+// Writes `bytes` to `target` through writeThroughTemporary.
 void writeFileAtomically(const std::filesystem::path& target, const std::string& bytes);
 void writeFileAtomically(const std::filesystem::path& target, const std::function<void(std::ostream&)>& write);
 

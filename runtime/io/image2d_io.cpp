@@ -1,11 +1,11 @@
 #include "runtime/io/image2d_io.h"
 
 #include <OpenImageIO/imageio.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <limits>
 
+#include "runtime/paths.h"
 #include "runtime/scene_error.h"
 
 namespace mgr {
@@ -63,8 +63,7 @@ void writeImage2D(const Image2D& image, const std::filesystem::path& path)
     namespace fs = std::filesystem;
     std::string ext = path.extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-    const fs::path temp = path.parent_path() / (".tmp-" + std::to_string(getpid()) + "-" + path.filename().string());
-    auto out = OIIO::ImageOutput::create(temp.string());
+    auto out = OIIO::ImageOutput::create(path.string());
     if (!out) throw IoError("'" + path.string() + "': no image writer for this extension");
     const bool floats = image.scalar == ScalarType::F32;
     const bool normalize = floats && ext != ".exr" && ext != ".tif" && ext != ".tiff";
@@ -74,14 +73,11 @@ void writeImage2D(const Image2D& image, const std::filesystem::path& path)
                                   : image.scalar == ScalarType::U16 ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8;
     const OIIO::TypeDesc given = normalize || floats ? OIIO::TypeDesc::FLOAT : stored;
     const void* pixels = normalize ? static_cast<const void*>(values.data()) : static_cast<const void*>(image.data.data());
-    const bool ok = out->open(temp.string(), OIIO::ImageSpec(image.width, image.height, image.channels, stored)) &&
-                    out->write_image(given, pixels) && out->close();
-    std::error_code ec;
-    if (ok) fs::rename(temp, path, ec);
-    if (!ok || ec) {
-        fs::remove(temp, ec);
-        throw IoError("'" + path.string() + "': cannot write the image");
-    }
+    writeThroughTemporary(path, [&](const fs::path& temp) {
+        if (!(out->open(temp.string(), OIIO::ImageSpec(image.width, image.height, image.channels, stored)) &&
+              out->write_image(given, pixels) && out->close()))
+            throw IoError("'" + path.string() + "': cannot write the image");
+    });
 }
 
 }  // namespace mgr

@@ -4,7 +4,6 @@
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 #include <tiny_gltf.h>
-#include <unistd.h>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -22,6 +21,7 @@
 #include <sstream>
 
 #include "runtime/scene_error.h"
+#include "runtime/paths.h"
 #include "runtime/text.h"
 
 namespace mgr {
@@ -31,35 +31,6 @@ namespace fs = std::filesystem;
 namespace {
 
 std::string quoted(const fs::path& path) { return "'" + path.string() + "'"; }
-
-std::string readWholeFile(const fs::path& path)
-{
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw IoError(quoted(path) + ": cannot open");
-    std::ostringstream s;
-    s << in.rdbuf();
-    if (in.bad()) throw IoError(quoted(path) + ": cannot read");
-    return s.str();
-}
-
-// Writes through `.tmp-<pid>-<name>` beside the target (same extension, so writers that
-// dispatch on it still work) and renames it into place; on any failure the temporary goes.
-void writeAtomically(const fs::path& path, const std::function<void(const fs::path&)>& write)
-{
-    const fs::path temp = path.parent_path() / (".tmp-" + std::to_string(getpid()) + "-" + path.filename().string());
-    std::error_code ec;
-    try {
-        write(temp);
-    } catch (...) {
-        fs::remove(temp, ec);
-        throw;
-    }
-    fs::rename(temp, path, ec);
-    if (ec) {
-        fs::remove(temp, ec);
-        throw IoError(quoted(path) + ": cannot write: " + ec.message());
-    }
-}
 
 // An inconsistent Mesh is MGR's bug, not the input's: RuntimeError.
 void checkConsistent(const Mesh& m, const fs::path& path)
@@ -126,7 +97,7 @@ struct ByuPlace {
 // data, is never scanned).
 class ByuNumbers {
 public:
-    explicit ByuNumbers(const fs::path& path) : path_(path), text_(readWholeFile(path)) {}
+    explicit ByuNumbers(const fs::path& path) : path_(path), text_(readFile(path)) {}
 
     // Bytes not yet read: each number takes at least one, which bounds what a header may claim.
     std::size_t bytesLeft() const { return text_.size() - pos_; }
@@ -521,7 +492,7 @@ void writeWithOpenMesh(const Mesh& mesh, const fs::path& path, MeshEncoding enco
     }
     OpenMesh::IO::Options options = OpenMesh::IO::Options::VertexNormal;
     if (encoding == MeshEncoding::Binary) options += OpenMesh::IO::Options::Binary;
-    writeAtomically(path, [&](const fs::path& temp) {
+    writeThroughTemporary(path, [&](const fs::path& temp) {
         // 9 significant digits: a float survives the ASCII round trip exactly.
         if (!OpenMesh::IO::write_mesh(om, temp.string(), options, 9))
             throw IoError(quoted(path) + ": cannot write" + messages.summary());
@@ -821,7 +792,7 @@ tinygltf::Model gltfModel(const Mesh& mesh)
 void writeGltf(const Mesh& mesh, const fs::path& path, const std::string& ext)
 {
     const tinygltf::Model model = gltfModel(mesh);
-    writeAtomically(path, [&](const fs::path& temp) {
+    writeThroughTemporary(path, [&](const fs::path& temp) {
         std::ofstream out(temp, std::ios::binary);
         tinygltf::TinyGLTF writer;
         const bool binary = ext == ".glb";

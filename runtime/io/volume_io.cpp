@@ -27,6 +27,7 @@
 #include <sstream>
 
 #include "runtime/io/itk_image.h"
+#include "runtime/paths.h"
 #include "runtime/scene_error.h"
 #include "runtime/text.h"
 
@@ -528,8 +529,7 @@ Volume readVolumeDirect(const fs::path& path)
 void writeVolume(const Volume& volume, const fs::path& path)
 {
     registerFactories();
-    const fs::path temp = path.parent_path() / (".tmp-" + std::to_string(getpid()) + "-" + path.filename().string());
-    auto io = itk::ImageIOFactory::CreateImageIO(temp.c_str(), itk::IOFileModeEnum::WriteMode);
+    auto io = itk::ImageIOFactory::CreateImageIO(path.c_str(), itk::IOFileModeEnum::WriteMode);
     if (!io) throw IoError(quoted(path) + ": no writer for this extension (use .nrrd, .nii, .nii.gz, .mha)");
     io->SetNumberOfDimensions(3);
     for (unsigned a = 0; a < 3; ++a) {
@@ -550,23 +550,18 @@ void writeVolume(const Volume& volume, const fs::path& path)
     }
     if (!volume.units.empty()) itk::EncapsulateMetaData<std::string>(dict, "units", volume.units);
     io->SetMetaDataDictionary(dict);
-    io->SetFileName(temp.string());
     itk::ImageIORegion region(3);  // MetaImage writes only its IO region
     for (unsigned a = 0; a < 3; ++a) region.SetSize(a, static_cast<itk::SizeValueType>(volume.geometry.size[static_cast<int>(a)]));
     io->SetIORegion(region);
-    std::error_code ec;
-    try {
-        io->WriteImageInformation();
-        io->Write(volume.data.data());
-    } catch (const itk::ExceptionObject& e) {
-        fs::remove(temp, ec);
-        throw IoError(quoted(path) + ": cannot write: " + e.GetDescription());
-    }
-    fs::rename(temp, path, ec);
-    if (ec) {
-        fs::remove(temp, ec);
-        throw IoError(quoted(path) + ": cannot write: " + ec.message());
-    }
+    writeThroughTemporary(path, [&](const fs::path& temp) {
+        io->SetFileName(temp.string());
+        try {
+            io->WriteImageInformation();
+            io->Write(volume.data.data());
+        } catch (const itk::ExceptionObject& e) {
+            throw IoError(quoted(path) + ": cannot write: " + e.GetDescription());
+        }
+    });
 }
 
 std::uint64_t RawLayout::dataBytes() const

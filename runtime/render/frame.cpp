@@ -1,13 +1,13 @@
 #include "runtime/render/frame.h"
 
 #include <OpenImageIO/imageio.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cstring>
 
 #include "runtime/gl/context.h"
 #include "runtime/gl/objects.h"
+#include "runtime/paths.h"
 #include "runtime/scene_error.h"
 
 namespace mgr {
@@ -48,23 +48,14 @@ void writeFrame(const Frame& frame, const fs::path& file)
     std::string ext = file.extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
     if (ext != ".png" && ext != ".exr") throw IoError("'" + file.string() + "': write .png or .exr");
-    const fs::path temp = file.parent_path() / (".tmp-" + std::to_string(getpid()) + "-" + file.filename().string());
-    auto out = OIIO::ImageOutput::create(temp.string());
-    if (!out) throw IoError("'" + file.string() + "': no image writer: " + OIIO::geterror());
-    const bool png = ext == ".png";
-    OIIO::ImageSpec spec(frame.size.x, frame.size.y, 4, png ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT);
-    const bool ok = out->open(temp.string(), spec) && out->write_image(OIIO::TypeDesc::FLOAT, frame.rgba.data()) &&
-                    out->close();
-    std::error_code ec;
-    if (!ok) {
-        fs::remove(temp, ec);
-        throw IoError("'" + file.string() + "': cannot write: " + out->geterror());
-    }
-    fs::rename(temp, file, ec);
-    if (ec) {
-        fs::remove(temp, ec);
-        throw IoError("'" + file.string() + "': cannot write: " + ec.message());
-    }
+    writeThroughTemporary(file, [&](const fs::path& temp) {
+        auto out = OIIO::ImageOutput::create(temp.string());
+        if (!out) throw IoError("'" + file.string() + "': no image writer: " + OIIO::geterror());
+        const bool png = ext == ".png";
+        OIIO::ImageSpec spec(frame.size.x, frame.size.y, 4, png ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT);
+        if (!(out->open(temp.string(), spec) && out->write_image(OIIO::TypeDesc::FLOAT, frame.rgba.data()) && out->close()))
+            throw IoError("'" + file.string() + "': cannot write: " + out->geterror());
+    });
 }
 
 }  // namespace mgr
