@@ -7,7 +7,7 @@
 #include <sstream>
 #include <string>
 
-#include "runtime/evaluator.h"
+#include "runtime/engine/evaluator.h"
 
 using namespace mgr;
 using Clock = std::chrono::steady_clock;

@@ -7,7 +7,7 @@
 #include <iostream>
 #include <sstream>
 
-#include "runtime/evaluator.h"
+#include "runtime/engine/evaluator.h"
 #include "runtime/io/volume_io.h"
 
 using namespace mgr;

@@ -6,9 +6,9 @@
 #include <cstring>
 
 #include "nodes/catalog/x2u.h"
-#include "runtime/catalog.h"
-#include "runtime/node_context.h"
-#include "runtime/progress.h"
+#include "runtime/model/catalog.h"
+#include "runtime/engine/node_context.h"
+#include "runtime/base/progress.h"
 #include "runtime/render/gpu_resources.h"
 
 namespace mgr {

@@ -4,7 +4,7 @@
 
 #include "nodes/catalog/x2u.h"
 #include "nodes/shape/medial_fit.h"
-#include "runtime/catalog.h"
+#include "runtime/model/catalog.h"
 #include "tests/support/harness.h"
 
 using namespace mgr;

@@ -8,7 +8,7 @@
 
 #include <sys/mman.h>
 
-#include "runtime/catalog.h"
+#include "runtime/model/catalog.h"
 
 namespace mgr {
 

@@ -9,8 +9,8 @@
 #include <utility>
 #include <vector>
 
-#include "runtime/medial.h"
-#include "runtime/volume.h"
+#include "runtime/model/medial.h"
+#include "runtime/model/volume.h"
 
 namespace mgr {
 
@@ -34,7 +34,7 @@ template <class T> struct FreshPages {
 };
 
 // Per voxel of the grid: the best (smallest t) candidate so far, kept in the catalog's x2u
-// layout as it is found (runtime/catalog.h: u, q, s and the object id as 4 x uint16).
+// layout as it is found (runtime/model/catalog.h: u, q, s and the object id as 4 x uint16).
 struct X2UGrid {
     Geometry geometry;
     Volume x2u;  // u, q, s written by rasterize(); object id and the uncovered voxels by finish()

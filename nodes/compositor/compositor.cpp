@@ -5,7 +5,7 @@
 #include "nodes/shader/fragment.h"
 #include "runtime/gl/context.h"
 #include "runtime/render/program_state.h"
-#include "runtime/text.h"
+#include "runtime/base/text.h"
 
 namespace mgr::compositor {
 

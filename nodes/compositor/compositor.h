@@ -6,7 +6,7 @@
 #include <string>
 
 #include "runtime/glsl/program_builder.h"
-#include "runtime/node_context.h"
+#include "runtime/engine/node_context.h"
 
 namespace mgr::compositor {
 

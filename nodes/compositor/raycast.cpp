@@ -5,10 +5,10 @@
 #include "nodes/compositor/compositor.h"
 #include "runtime/gl/context.h"
 #include "runtime/gl/debug.h"
-#include "runtime/node_context.h"
+#include "runtime/engine/node_context.h"
 #include "runtime/render/frame.h"
 #include "runtime/render/program_state.h"
-#include "runtime/text.h"
+#include "runtime/base/text.h"
 
 namespace mgr {
 namespace {

@@ -1,7 +1,7 @@
 // image.2d: a 2D image through OpenImageIO.
 #include "runtime/io/image2d_io.h"
-#include "runtime/node_context.h"
-#include "runtime/volume.h"
+#include "runtime/engine/node_context.h"
+#include "runtime/model/volume.h"
 
 namespace mgr {
 namespace {

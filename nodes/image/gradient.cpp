@@ -1,8 +1,8 @@
 // image.gradient: central differences of a scalar volume, in world axes, data units per mm.
 #include <algorithm>
 
-#include "runtime/node_context.h"
-#include "runtime/volume.h"
+#include "runtime/engine/node_context.h"
+#include "runtime/model/volume.h"
 
 namespace mgr {
 namespace {

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "runtime/volume.h"
+#include "runtime/model/volume.h"
 #include "tests/support/harness.h"
 
 using namespace mgr;

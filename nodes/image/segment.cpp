@@ -11,8 +11,8 @@
 #include <sstream>
 
 #include "runtime/io/itk_image.h"
-#include "runtime/node_context.h"
-#include "runtime/volume.h"
+#include "runtime/engine/node_context.h"
+#include "runtime/model/volume.h"
 
 namespace mgr {
 namespace {

@@ -1,7 +1,7 @@
 // image.volume: a volume from a file, in its native voxel type and physical geometry.
 #include "runtime/io/volume_io.h"
-#include "runtime/node_context.h"
-#include "runtime/volume.h"
+#include "runtime/engine/node_context.h"
+#include "runtime/model/volume.h"
 
 namespace mgr {
 namespace {

@@ -5,8 +5,8 @@
 #include "runtime/glsl/fragment_cache.h"
 #include "runtime/glsl/fragment_value.h"
 #include "runtime/glsl/program_builder.h"
-#include "runtime/node_context.h"
-#include "runtime/volume.h"
+#include "runtime/engine/node_context.h"
+#include "runtime/model/volume.h"
 
 namespace mgr {
 namespace {

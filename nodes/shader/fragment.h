@@ -4,7 +4,7 @@
 #include <functional>
 
 #include "runtime/glsl/fragment_value.h"
-#include "runtime/scene.h"
+#include "runtime/engine/scene.h"
 
 namespace mgr {
 

@@ -5,8 +5,8 @@
 #include <regex>
 #include <sstream>
 
-#include "runtime/paths.h"
-#include "runtime/scene_error.h"
+#include "runtime/base/paths.h"
+#include "runtime/engine/scene_error.h"
 
 namespace mgr {
 

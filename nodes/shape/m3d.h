@@ -2,7 +2,7 @@
 // Pablo's .m3d model files (UNC MIDAG): the subset MGR reads and writes, see docs/medial.md.
 #include <filesystem>
 
-#include "runtime/medial.h"
+#include "runtime/model/medial.h"
 
 namespace mgr {
 

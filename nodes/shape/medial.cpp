@@ -3,7 +3,7 @@
 
 #include "nodes/shape/m3d.h"
 #include "nodes/shape/medial_fit.h"
-#include "runtime/node_context.h"
+#include "runtime/engine/node_context.h"
 
 namespace mgr {
 namespace {

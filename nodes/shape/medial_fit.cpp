@@ -7,7 +7,7 @@
 #include <numeric>
 #include <unordered_map>
 
-#include "runtime/scene_error.h"
+#include "runtime/engine/scene_error.h"
 
 namespace mgr {
 

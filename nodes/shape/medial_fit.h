@@ -1,7 +1,7 @@
 #pragma once
 // Fitting a medial model to a label, and measuring how well its boundary matches the label.
-#include "runtime/medial.h"
-#include "runtime/volume.h"
+#include "runtime/model/medial.h"
+#include "runtime/model/volume.h"
 
 namespace mgr {
 

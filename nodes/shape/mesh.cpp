@@ -9,10 +9,10 @@
 
 #include "runtime/io/itk_image.h"
 #include "runtime/io/mesh_io.h"
-#include "runtime/mesh.h"
-#include "runtime/node_context.h"
-#include "runtime/text.h"
-#include "runtime/volume.h"
+#include "runtime/model/mesh.h"
+#include "runtime/engine/node_context.h"
+#include "runtime/base/text.h"
+#include "runtime/model/volume.h"
 
 namespace mgr {
 namespace {

@@ -8,8 +8,8 @@
 #include <sstream>
 
 #include "runtime/io/mesh_io.h"
-#include "runtime/mesh.h"
-#include "runtime/text.h"
+#include "runtime/model/mesh.h"
+#include "runtime/base/text.h"
 #include "tests/support/harness.h"
 
 using namespace mgr;

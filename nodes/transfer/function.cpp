@@ -4,8 +4,8 @@
 #include <cstring>
 
 #include "runtime/io/label_table.h"
-#include "runtime/node_context.h"
-#include "runtime/volume.h"
+#include "runtime/engine/node_context.h"
+#include "runtime/model/volume.h"
 
 namespace mgr {
 namespace {

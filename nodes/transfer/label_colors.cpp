@@ -2,8 +2,8 @@
 #include <algorithm>
 #include <cstring>
 
-#include "runtime/node_context.h"
-#include "runtime/volume.h"
+#include "runtime/engine/node_context.h"
+#include "runtime/model/volume.h"
 
 namespace mgr {
 namespace {

@@ -11,7 +11,7 @@
 
 #include "runtime/gl/debug.h"
 #include "runtime/gl/objects.h"
-#include "runtime/scene_error.h"
+#include "runtime/engine/scene_error.h"
 
 namespace mgr::gl {
 

@@ -2,7 +2,7 @@
 
 #include <epoxy/gl.h>
 
-#include "runtime/scene_error.h"
+#include "runtime/engine/scene_error.h"
 
 namespace mgr::gl {
 

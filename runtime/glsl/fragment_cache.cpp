@@ -3,7 +3,7 @@
 #include <map>
 #include <mutex>
 
-#include "runtime/hash.h"
+#include "runtime/base/hash.h"
 
 namespace mgr {
 

@@ -4,8 +4,8 @@
 #include <regex>
 #include <sstream>
 
-#include "runtime/scene_error.h"
-#include "runtime/text.h"
+#include "runtime/engine/scene_error.h"
+#include "runtime/base/text.h"
 
 namespace mgr {
 

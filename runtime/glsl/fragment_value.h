@@ -7,8 +7,8 @@
 #include <string>
 
 #include "runtime/glsl/fragment_def.h"
-#include "runtime/port.h"
-#include "runtime/scene_error.h"
+#include "runtime/engine/port.h"
+#include "runtime/engine/scene_error.h"
 
 namespace mgr {
 

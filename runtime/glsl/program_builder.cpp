@@ -5,8 +5,8 @@
 #include <regex>
 #include <sstream>
 
-#include "runtime/paths.h"
-#include "runtime/text.h"
+#include "runtime/base/paths.h"
+#include "runtime/base/text.h"
 
 namespace mgr {
 

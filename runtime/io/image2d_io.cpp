@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <limits>
 
-#include "runtime/paths.h"
-#include "runtime/scene_error.h"
+#include "runtime/base/paths.h"
+#include "runtime/engine/scene_error.h"
 
 namespace mgr {
 

@@ -3,7 +3,7 @@
 // Header-only and templated, so only the files that already include ITK pay for it.
 #include <itkImage.h>
 
-#include "runtime/volume.h"
+#include "runtime/model/volume.h"
 
 namespace mgr {
 

@@ -4,7 +4,7 @@
 #include <array>
 #include <filesystem>
 
-#include "runtime/volume.h"
+#include "runtime/model/volume.h"
 
 namespace mgr {
 

@@ -20,9 +20,9 @@
 #include <numeric>
 #include <sstream>
 
-#include "runtime/scene_error.h"
-#include "runtime/paths.h"
-#include "runtime/text.h"
+#include "runtime/engine/scene_error.h"
+#include "runtime/base/paths.h"
+#include "runtime/base/text.h"
 
 namespace mgr {
 

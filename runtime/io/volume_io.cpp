@@ -27,9 +27,9 @@
 #include <sstream>
 
 #include "runtime/io/itk_image.h"
-#include "runtime/paths.h"
-#include "runtime/scene_error.h"
-#include "runtime/text.h"
+#include "runtime/base/paths.h"
+#include "runtime/engine/scene_error.h"
+#include "runtime/base/text.h"
 
 namespace mgr {
 

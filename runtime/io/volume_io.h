@@ -6,7 +6,7 @@
 #include <map>
 #include <string>
 
-#include "runtime/volume.h"
+#include "runtime/model/volume.h"
 
 namespace mgr {
 

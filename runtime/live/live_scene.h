@@ -12,7 +12,7 @@
 #include <thread>
 #include <vector>
 
-#include "runtime/evaluator.h"
+#include "runtime/engine/evaluator.h"
 #include "runtime/live/controls.h"
 #include "runtime/render/frame.h"
 

@@ -7,8 +7,8 @@
 
 #include "runtime/gl/context.h"
 #include "runtime/gl/objects.h"
-#include "runtime/paths.h"
-#include "runtime/scene_error.h"
+#include "runtime/base/paths.h"
+#include "runtime/engine/scene_error.h"
 
 namespace mgr {
 

@@ -2,7 +2,7 @@
 
 #include <map>
 
-#include "runtime/scene_error.h"
+#include "runtime/engine/scene_error.h"
 
 namespace mgr {
 

@@ -4,7 +4,7 @@
 #include <memory>
 
 #include "runtime/gl/objects.h"
-#include "runtime/volume.h"
+#include "runtime/model/volume.h"
 
 namespace mgr {
 

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "runtime/scene_error.h"
+#include "runtime/engine/scene_error.h"
 
 namespace mgr {
 

@@ -1,7 +1,7 @@
 #include "runtime/render/output.h"
 
-#include "runtime/graph.h"
-#include "runtime/text.h"
+#include "runtime/engine/graph.h"
+#include "runtime/base/text.h"
 
 namespace mgr {
 

@@ -1,7 +1,7 @@
 #pragma once
 // A scene's `output` block as a frame request, and the compositor it shows.
 #include "runtime/render/frame.h"
-#include "runtime/scene.h"
+#include "runtime/engine/scene.h"
 
 namespace mgr {
 

@@ -52,7 +52,7 @@ int mgr_labels_value(usampler3D s, MgrVolume v, vec3 world)
     return int(texelFetch(s, ivec3(floor(t * v.size)), 0).r);
 }
 
-// The scene catalog's x2u (4 x uint16: u, q, s, object; runtime/catalog.h) at a world position:
+// The scene catalog's x2u (4 x uint16: u, q, s, object; runtime/model/catalog.h) at a world position:
 // (u, v, t) from trilinear (u, q, s), undoing the seed's split mapping; the object from the
 // nearest voxel (ids are never interpolated); 0 outside.
 vec3 mgr_catalog_unsplit(vec3 uqs)

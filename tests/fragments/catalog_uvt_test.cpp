@@ -1,6 +1,6 @@
 #include <doctest/doctest.h>
 
-#include "runtime/catalog.h"
+#include "runtime/model/catalog.h"
 #include "tests/support/gl_harness.h"
 
 using namespace mgr;

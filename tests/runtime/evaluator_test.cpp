@@ -2,7 +2,7 @@
 
 #include <thread>
 
-#include "runtime/hash.h"
+#include "runtime/base/hash.h"
 #include "tests/support/harness.h"
 
 using namespace mgr;

@@ -1,6 +1,6 @@
 #include <doctest/doctest.h>
 
-#include "runtime/graph.h"
+#include "runtime/engine/graph.h"
 #include "tests/support/harness.h"
 
 using namespace mgr;

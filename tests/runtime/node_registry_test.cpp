@@ -1,8 +1,8 @@
 #include <doctest/doctest.h>
 
-#include "runtime/node_type.h"
-#include "runtime/schema_registry.h"
-#include "runtime/text.h"
+#include "runtime/engine/node_type.h"
+#include "runtime/engine/schema_registry.h"
+#include "runtime/base/text.h"
 
 using namespace mgr;
 

@@ -1,6 +1,6 @@
 #include <doctest/doctest.h>
 
-#include "runtime/node_context.h"
+#include "runtime/engine/node_context.h"
 #include "tests/support/harness.h"
 
 using namespace mgr;

@@ -1,7 +1,7 @@
 #include <doctest/doctest.h>
 
-#include "runtime/hash.h"
-#include "runtime/text.h"
+#include "runtime/base/hash.h"
+#include "runtime/base/text.h"
 
 using namespace mgr;
 

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "runtime/scene_error.h"
+#include "runtime/engine/scene_error.h"
 #include "tests/support/harness.h"
 
 using namespace mgr;

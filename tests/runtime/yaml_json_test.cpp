@@ -1,6 +1,6 @@
 #include <doctest/doctest.h>
 
-#include "runtime/yaml_json.h"
+#include "runtime/engine/yaml_json.h"
 
 using namespace mgr;
 

@@ -1,7 +1,7 @@
 #pragma once
 #include <filesystem>
 
-#include "runtime/volume.h"
+#include "runtime/model/volume.h"
 
 namespace mgr::test {
 

@@ -4,8 +4,8 @@
 #include <memory>
 #include <string>
 
-#include "runtime/evaluator.h"
-#include "runtime/volume.h"
+#include "runtime/engine/evaluator.h"
+#include "runtime/model/volume.h"
 
 namespace mgr::test {
 

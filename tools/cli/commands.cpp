@@ -9,7 +9,7 @@
 #include "runtime/io/label_table.h"
 #include "runtime/io/mesh_io.h"
 #include "runtime/io/volume_io.h"
-#include "runtime/text.h"
+#include "runtime/base/text.h"
 
 namespace mgr::cli {
 

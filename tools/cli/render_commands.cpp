@@ -8,11 +8,11 @@
 #include "runtime/gl/context.h"
 #include "runtime/glsl/fragment_cache.h"
 #include "runtime/glsl/program_builder.h"
-#include "runtime/node_context.h"
-#include "runtime/paths.h"
+#include "runtime/engine/node_context.h"
+#include "runtime/base/paths.h"
 #include "runtime/render/image_compare.h"
 #include "runtime/render/output.h"
-#include "runtime/text.h"
+#include "runtime/base/text.h"
 
 namespace mgr::cli {
 

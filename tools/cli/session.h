@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "runtime/evaluator.h"
+#include "runtime/engine/evaluator.h"
 
 namespace mgr::cli {
 

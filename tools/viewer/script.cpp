@@ -2,7 +2,7 @@
 
 #include <set>
 
-#include "runtime/scene_error.h"
+#include "runtime/engine/scene_error.h"
 
 namespace mgr::viewer {
 

@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "runtime/yaml_json.h"
+#include "runtime/engine/yaml_json.h"
 
 namespace mgr::viewer {
 

@@ -13,16 +13,16 @@
 #include <fstream>
 #include <iostream>
 
-#include "runtime/disk_cache.h"
+#include "runtime/engine/disk_cache.h"
 #include "runtime/gl/context.h"
 #include "runtime/gl/objects.h"
 #include "runtime/glsl/program_builder.h"
 #include "runtime/live/controls.h"
 #include "runtime/live/live_scene.h"
 #include "runtime/live/watcher.h"
-#include "runtime/paths.h"
+#include "runtime/base/paths.h"
 #include "runtime/render/output.h"
-#include "runtime/text.h"
+#include "runtime/base/text.h"
 #include "tools/viewer/panels.h"
 #include "tools/viewer/script.h"
 

@@ -5,7 +5,7 @@
 #include "runtime/gl/context.h"
 #include "runtime/gl/debug.h"
 #include "runtime/gl/objects.h"
-#include "runtime/scene_error.h"
+#include "runtime/engine/scene_error.h"
 
 using namespace mgr;
 

@@ -1,7 +1,7 @@
 #include <doctest/doctest.h>
 
 #include "runtime/io/label_table.h"
-#include "runtime/scene_error.h"
+#include "runtime/engine/scene_error.h"
 #include "tests/support/harness.h"
 
 using namespace mgr;

@@ -4,7 +4,7 @@
 #include <fstream>
 
 #include "runtime/io/volume_io.h"
-#include "runtime/scene_error.h"
+#include "runtime/engine/scene_error.h"
 #include "tests/support/dicom_series.h"
 #include "tests/support/harness.h"
 

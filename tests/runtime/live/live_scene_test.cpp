@@ -6,7 +6,7 @@
 #include "runtime/glsl/program_builder.h"
 #include "runtime/live/live_scene.h"
 #include "runtime/live/watcher.h"
-#include "runtime/paths.h"
+#include "runtime/base/paths.h"
 #include "tests/support/gl_harness.h"
 
 using namespace mgr;

@@ -1,4 +1,4 @@
-#include "runtime/hash.h"
+#include "runtime/base/hash.h"
 
 #include <algorithm>
 #include <cstdio>

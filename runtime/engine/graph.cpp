@@ -1,11 +1,11 @@
-#include "runtime/graph.h"
+#include "runtime/engine/graph.h"
 
 #include <algorithm>
 #include <map>
 #include <set>
 #include <sstream>
 
-#include "runtime/text.h"
+#include "runtime/base/text.h"
 
 namespace mgr {
 

@@ -1,4 +1,4 @@
-#include "runtime/paths.h"
+#include "runtime/base/paths.h"
 
 #include <unistd.h>
 
@@ -7,7 +7,7 @@
 #include <sstream>
 #include <string>
 
-#include "runtime/scene_error.h"
+#include "runtime/engine/scene_error.h"
 
 namespace mgr {
 

@@ -1,4 +1,4 @@
-#include "runtime/yaml_json.h"
+#include "runtime/engine/yaml_json.h"
 
 #include <cmath>
 #include <cstdlib>

@@ -1,11 +1,11 @@
-#include "runtime/scene.h"
+#include "runtime/engine/scene.h"
 
 #include <fstream>
 #include <regex>
 #include <sstream>
 
-#include "runtime/paths.h"
-#include "runtime/text.h"
+#include "runtime/base/paths.h"
+#include "runtime/base/text.h"
 
 namespace mgr {
 

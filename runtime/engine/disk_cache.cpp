@@ -1,14 +1,14 @@
-#include "runtime/disk_cache.h"
+#include "runtime/engine/disk_cache.h"
 
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
 
-#include "runtime/hash.h"
-#include "runtime/paths.h"
-#include "runtime/scene_error.h"
-#include "runtime/catalog.h"
-#include "runtime/volume.h"
+#include "runtime/base/hash.h"
+#include "runtime/base/paths.h"
+#include "runtime/engine/scene_error.h"
+#include "runtime/model/catalog.h"
+#include "runtime/model/volume.h"
 
 namespace mgr {
 

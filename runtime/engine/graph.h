@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "runtime/scene.h"
+#include "runtime/engine/scene.h"
 
 namespace mgr {
 

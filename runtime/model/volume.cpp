@@ -1,4 +1,4 @@
-#include "runtime/volume.h"
+#include "runtime/model/volume.h"
 
 #include <unistd.h>
 
@@ -12,8 +12,8 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "runtime/scene_error.h"
-#include "runtime/text.h"
+#include "runtime/engine/scene_error.h"
+#include "runtime/base/text.h"
 
 namespace mgr {
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "runtime/scene_error.h"
+#include "runtime/engine/scene_error.h"
 
 namespace mgr {
 

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "runtime/medial.h"
-#include "runtime/volume.h"
+#include "runtime/model/medial.h"
+#include "runtime/model/volume.h"
 
 namespace mgr {
 

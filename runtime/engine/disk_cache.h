@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <optional>
 
-#include "runtime/port.h"
+#include "runtime/engine/port.h"
 
 namespace mgr {
 

@@ -1,4 +1,4 @@
-#include "runtime/port.h"
+#include "runtime/engine/port.h"
 
 #include <array>
 #include <utility>

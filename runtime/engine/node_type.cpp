@@ -1,10 +1,10 @@
-#include "runtime/node_type.h"
+#include "runtime/engine/node_type.h"
 
 #include <algorithm>
 
-#include "runtime/paths.h"
-#include "runtime/scene.h"
-#include "runtime/scene_error.h"
+#include "runtime/base/paths.h"
+#include "runtime/engine/scene.h"
+#include "runtime/engine/scene_error.h"
 
 namespace mgr {
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "runtime/port.h"
+#include "runtime/engine/port.h"
 
 namespace mgr {
 

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "runtime/graph.h"
-#include "runtime/scene.h"
+#include "runtime/engine/graph.h"
+#include "runtime/engine/scene.h"
 
 namespace mgr {
 

@@ -10,9 +10,9 @@
 #include <unordered_map>
 #include <vector>
 
-#include "runtime/disk_cache.h"
-#include "runtime/graph.h"
-#include "runtime/node_context.h"
+#include "runtime/engine/disk_cache.h"
+#include "runtime/engine/graph.h"
+#include "runtime/engine/node_context.h"
 
 namespace mgr {
 

@@ -1,4 +1,4 @@
-#include "runtime/medial.h"
+#include "runtime/model/medial.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "runtime/mesh.h"
+#include "runtime/model/mesh.h"
 
 #include <limits>
 #include <sstream>

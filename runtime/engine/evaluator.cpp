@@ -1,11 +1,11 @@
-#include "runtime/evaluator.h"
+#include "runtime/engine/evaluator.h"
 
 #include <algorithm>
 #include <new>
 #include <set>
 
-#include "runtime/hash.h"
-#include "runtime/node_context.h"
+#include "runtime/base/hash.h"
+#include "runtime/engine/node_context.h"
 
 namespace mgr {
 

@@ -1,4 +1,4 @@
-#include "runtime/catalog.h"
+#include "runtime/model/catalog.h"
 
 #include <algorithm>
 #include <cmath>

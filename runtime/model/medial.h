@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "runtime/mesh.h"
+#include "runtime/model/mesh.h"
 
 namespace mgr {
 

@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "runtime/node_type.h"
-#include "runtime/schema_registry.h"
-#include "runtime/yaml_json.h"
+#include "runtime/engine/node_type.h"
+#include "runtime/engine/schema_registry.h"
+#include "runtime/engine/yaml_json.h"
 
 namespace mgr {
 

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "runtime/port.h"
-#include "runtime/yaml_json.h"
+#include "runtime/engine/port.h"
+#include "runtime/engine/yaml_json.h"
 
 namespace mgr {
 

@@ -1,4 +1,4 @@
-#include "runtime/schema_registry.h"
+#include "runtime/engine/schema_registry.h"
 
 #include <valijson/adapters/nlohmann_json_adapter.hpp>
 #include <valijson/schema.hpp>
@@ -10,7 +10,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "runtime/text.h"
+#include "runtime/base/text.h"
 
 namespace mgr {
 

@@ -1,6 +1,6 @@
-#include "runtime/node_context.h"
+#include "runtime/engine/node_context.h"
 
-#include "runtime/text.h"
+#include "runtime/base/text.h"
 
 namespace mgr {
 
