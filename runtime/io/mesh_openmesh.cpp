@@ -1,0 +1,214 @@
+// OBJ, PLY, STL and OFF through OpenMesh, with the PLY and OFF headers' declared counts checked first.
+#include "runtime/io/mesh_formats.h"
+
+// OpenMesh's IO header must come before its mesh kernels (it registers the readers).
+#include <OpenMesh/Core/IO/MeshIO.hh>
+#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
+
+#include <algorithm>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "runtime/engine/scene_error.h"
+#include "runtime/base/paths.h"
+#include "runtime/base/text.h"
+
+namespace mgr::mesh_io {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using OmMesh = OpenMesh::TriMesh_ArrayKernelT<>;
+
+// OpenMesh reports problems on its own streams (omerr, omlog), by default to the console. While
+// alive, this collects them instead, so they can go into the error message. The streams are
+// process-wide: this assumes one mesh read or write at a time (the evaluator is sequential).
+// OpenMesh's disconnect() does not free its small forwarding object: a few bytes per use.
+class OpenMeshMessages {
+public:
+    OpenMeshMessages()
+    {
+        for (OpenMesh::mostream* s : {&omerr(), &omlog(), &omout()}) {
+            s->flush();
+            s->connect(text_);
+            for (std::ostream* console : {&std::cerr, &std::clog, &std::cout})
+                if (s->disconnect(*console)) restore_.push_back({s, console});
+        }
+    }
+    ~OpenMeshMessages()
+    {
+        for (OpenMesh::mostream* s : {&omerr(), &omlog(), &omout()}) {
+            s->flush();
+            s->disconnect(text_);
+        }
+        for (auto [s, console] : restore_) s->connect(*console);
+    }
+    OpenMeshMessages(const OpenMeshMessages&) = delete;
+    OpenMeshMessages& operator=(const OpenMeshMessages&) = delete;
+
+    std::string text()
+    {
+        for (OpenMesh::mostream* s : {&omerr(), &omlog(), &omout()}) s->flush();
+        return text_.str();
+    }
+    std::size_t count(const std::string& phrase)
+    {
+        const std::string all = text();
+        std::size_t n = 0;
+        for (std::size_t at = all.find(phrase); at != std::string::npos; at = all.find(phrase, at + 1)) ++n;
+        return n;
+    }
+    // The messages on one line, for an error: " (OpenMesh: a; b)" or "".
+    std::string summary()
+    {
+        std::vector<std::string> lines;
+        for (const std::string& line : split(text(), '\n'))
+            if (!line.empty() && lines.size() < 3) lines.push_back(line);
+        return lines.empty() ? "" : " (OpenMesh: " + join(lines, "; ") + ")";
+    }
+
+private:
+    std::ostringstream text_;
+    std::vector<std::pair<OpenMesh::mostream*, std::ostream*>> restore_;
+};
+
+// The element counts a PLY or OFF header declares, read before OpenMesh so that a corrupt
+// header cannot make it reserve gigabytes; -1 where the format has none or the header is odd
+// (OpenMesh then reports it).
+struct DeclaredCounts {
+    long long vertices = -1;
+    long long faces = -1;
+};
+
+DeclaredCounts plyCounts(std::istream& in)
+{
+    DeclaredCounts counts;
+    std::string line;
+    for (int n = 0; n < 1000 && std::getline(in, line) && line.rfind("end_header", 0) != 0; ++n) {
+        std::istringstream words(line);
+        std::string keyword, element;
+        long long count = -1;
+        if (words >> keyword >> element >> count && keyword == "element") {
+            if (element == "vertex") counts.vertices = count;
+            if (element == "face") counts.faces = count;
+        }
+    }
+    return counts;
+}
+
+DeclaredCounts offCounts(std::istream& in)
+{
+    DeclaredCounts counts;
+    std::string word;
+    if (!(in >> word) || word.find("OFF") == std::string::npos) return counts;
+    // Comments may follow the keyword line.
+    std::string line;
+    while (std::getline(in, line)) {
+        const auto first = line.find_first_not_of(" \t\r");
+        if (first == std::string::npos || line[first] == '#') continue;
+        std::istringstream numbers(line);
+        if (!(numbers >> counts.vertices >> counts.faces)) counts = {};
+        break;
+    }
+    return counts;
+}
+
+DeclaredCounts declaredCounts(const fs::path& path, const std::string& ext)
+{
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw IoError(quoted(path) + ": cannot open");
+    DeclaredCounts counts = ext == ".ply" ? plyCounts(in) : ext == ".off" ? offCounts(in) : DeclaredCounts{};
+    std::error_code ec;
+    const auto bytes = static_cast<long long>(fs::file_size(path, ec));
+    // Every vertex and face takes at least a byte.
+    if (counts.vertices < -1 || counts.faces < -1 || std::max(counts.vertices, 0LL) + std::max(counts.faces, 0LL) > bytes)
+        throw IoError(quoted(path) + ": the header declares " + std::to_string(counts.vertices) + " vertices and " +
+                      std::to_string(counts.faces) + " faces, more than a " + std::to_string(bytes) +
+                      "-byte file can hold (truncated or corrupt)");
+    return counts;
+}
+
+// Positions, normals (as OpenMesh holds them; zero where the file had none) and fanned faces.
+Mesh fromOpenMesh(const OmMesh& om)
+{
+    Mesh m;
+    m.positions.reserve(om.n_vertices());
+    for (const auto v : om.vertices()) {
+        const auto& p = om.point(v);
+        m.positions.push_back({p[0], p[1], p[2]});
+        const auto& n = om.normal(v);
+        m.normals.push_back({n[0], n[1], n[2]});
+    }
+    m.triangles.reserve(om.n_faces());
+    for (const auto f : om.faces()) {
+        std::vector<std::uint32_t> polygon;
+        for (const auto v : om.fv_range(f)) polygon.push_back(static_cast<std::uint32_t>(v.idx()));
+        addFan(polygon, m.triangles);
+    }
+    return m;
+}
+
+}  // namespace
+
+Mesh readWithOpenMesh(const fs::path& path, const std::string& ext)
+{
+    const DeclaredCounts declared = declaredCounts(path, ext);
+    OmMesh om;
+    om.request_vertex_normals();
+    OpenMesh::IO::Options options = OpenMesh::IO::Options::VertexNormal;
+    OpenMeshMessages messages;
+    bool ok = false;
+    try {
+        ok = OpenMesh::IO::read_mesh(om, path.string(), options);
+    } catch (const std::exception& e) {
+        throw IoError(quoted(path) + ": cannot read (" + e.what() + ")");
+    }
+    if (!ok) throw IoError(quoted(path) + ": not a readable " + ext.substr(1) + " file" + messages.summary());
+    // OpenMesh skips faces with bad indices with only a message: that is a corrupt file.
+    if (messages.count("invalid vertex index") > 0)
+        throw IoError(quoted(path) + ": a face refers to a vertex that does not exist" + messages.summary());
+    // Faces with a repeated vertex are dropped as degenerate; any other shortfall is corruption.
+    const auto dropped = static_cast<long long>(messages.count("equal vertices"));
+    if (declared.faces >= 0 && static_cast<long long>(om.n_faces()) + dropped < declared.faces)
+        throw IoError(quoted(path) + ": the header declares " + std::to_string(declared.faces) + " faces, " +
+                      std::to_string(om.n_faces()) + " could be read (corrupt or truncated)" + messages.summary());
+    // STL's normals are per facet (and often zero): always recompute them.
+    const bool fileNormals = options.check(OpenMesh::IO::Options::VertexNormal) && ext != ".stl";
+    Mesh m = fromOpenMesh(om);
+    if (!fileNormals) m.normals.clear();
+    if (m.triangles.empty()) throw IoError(quoted(path) + ": no triangles" + messages.summary());
+    fillMissingNormals(m);
+    return m;
+}
+
+void writeWithOpenMesh(const Mesh& mesh, const fs::path& path, MeshEncoding encoding)
+{
+    OmMesh om;
+    om.request_vertex_normals();
+    std::vector<OmMesh::VertexHandle> handles;
+    handles.reserve(mesh.positions.size());
+    const auto addVertex = [&](std::uint32_t i) {
+        const auto h = om.add_vertex(OmMesh::Point(mesh.positions[i].x, mesh.positions[i].y, mesh.positions[i].z));
+        om.set_normal(h, OmMesh::Normal(mesh.normals[i].x, mesh.normals[i].y, mesh.normals[i].z));
+        return h;
+    };
+    for (std::uint32_t i = 0; i < mesh.positions.size(); ++i) handles.push_back(addVertex(i));
+    OpenMeshMessages messages;
+    for (const auto& t : mesh.triangles) {
+        // A halfedge mesh refuses faces that would make an edge or vertex non-manifold; such a
+        // face gets its own copies of its vertices (as OpenMesh's own importer does).
+        if (om.add_face(handles[t.x], handles[t.y], handles[t.z]).is_valid()) continue;
+        om.add_face(addVertex(t.x), addVertex(t.y), addVertex(t.z));
+    }
+    OpenMesh::IO::Options options = OpenMesh::IO::Options::VertexNormal;
+    if (encoding == MeshEncoding::Binary) options += OpenMesh::IO::Options::Binary;
+    writeThroughTemporary(path, [&](const fs::path& temp) {
+        // 9 significant digits: a float survives the ASCII round trip exactly.
+        if (!OpenMesh::IO::write_mesh(om, temp.string(), options, 9))
+            throw IoError(quoted(path) + ": cannot write" + messages.summary());
+    });
+}
+
+}  // namespace mgr::mesh_io
