@@ -3,6 +3,7 @@
 #include <fstream>
 
 #include "runtime/glsl/fragment_cache.h"
+#include "nodes/shader/fragment.h"
 #include "runtime/glsl/program_builder.h"
 
 using namespace mgr;

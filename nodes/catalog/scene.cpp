@@ -9,7 +9,6 @@
 #include "runtime/model/catalog.h"
 #include "runtime/engine/node_context.h"
 #include "runtime/base/progress.h"
-#include "runtime/render/gpu_resources.h"
 
 namespace mgr {
 namespace {
@@ -89,19 +88,36 @@ Outputs evaluate(NodeContext& c)
             {"u2x_medial", catalog->u2xMedial}, {"u2x_boundary", catalog->u2xBoundary}};
 }
 
+// A catalog loaded from the disk cache points at its sibling outputs again.
+std::optional<Outputs> relink(Outputs out)
+{
+    const auto* loaded = out.count("catalog") ? dynamic_cast<const Catalog*>(out.at("catalog").get()) : nullptr;
+    if (!loaded) return std::nullopt;
+    auto c = std::make_shared<Catalog>(*loaded);
+    auto sibling = [&](const char* port) { return out.count(port) ? out.at(port) : nullptr; };
+    c->x2u = std::dynamic_pointer_cast<const Volume>(sibling("x2u"));
+    c->objects = std::dynamic_pointer_cast<const Labels>(sibling("objects"));
+    c->u2xMedial = std::dynamic_pointer_cast<const Image2D>(sibling("u2x_medial"));
+    c->u2xBoundary = std::dynamic_pointer_cast<const Image2D>(sibling("u2x_boundary"));
+    if (!c->x2u || !c->objects || !c->u2xMedial || !c->u2xBoundary) return std::nullopt;
+    out["catalog"] = c;
+    return out;
+}
+
 const NodeRegistration registration{NodeTypeDef{
     .name = "catalog.scene",
     .doc = "The scene catalog: x2u, u2x and the object table of medial models.",
-    .inputs = {{"shapes", {PortType::Medial}, Arity::Many}, {"reference", {PortType::Volume, PortType::Labels}, Arity::Optional}},
-    .outputs = {{"catalog", PortType::Catalog, "the whole catalog, for probing and describing"},
-                {"x2u", PortType::Volume, "4 x uint16: u, v, t/2 in [0, 65535] and the object id"},
-                {"objects", PortType::Labels, "the object id where t <= 1, with names and colours"},
-                {"u2x_medial", PortType::Image2D, "RGBA float: world xyz of the medial point, objects side by side along u"},
-                {"u2x_boundary", PortType::Image2D, "the same for the boundary point"}},
+    .inputs = {{"shapes", {MedialModel::kType}, Arity::Many}, {"reference", {Volume::kType, Labels::kType}, Arity::Optional}},
+    .outputs = {{"catalog", Catalog::kType, "the whole catalog, for probing and describing"},
+                {"x2u", Volume::kType, "4 x uint16: u, v, t/2 in [0, 65535] and the object id"},
+                {"objects", Labels::kType, "the object id where t <= 1, with names and colours"},
+                {"u2x_medial", Image2D::kType, "RGBA float: world xyz of the medial point, objects side by side along u"},
+                {"u2x_boundary", Image2D::kType, "the same for the boundary point"}},
     .fileParams = {},
     .cache = CachePolicy::Disk,
     .check = {},
     .evaluate = evaluate,
+    .restore = relink,
 }};
 
 }  // namespace

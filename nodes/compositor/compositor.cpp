@@ -1,59 +1,46 @@
 #include "nodes/compositor/compositor.h"
 
-#include <map>
-
-#include "nodes/shader/fragment.h"
-#include "runtime/gl/context.h"
-#include "runtime/render/program_state.h"
+#include "runtime/base/paths.h"
 #include "runtime/base/text.h"
+#include "runtime/engine/scene.h"
+#include "runtime/gl/debug.h"
+#include "runtime/glsl/fragment_cache.h"
 
 namespace mgr::compositor {
 
 namespace {
 
-void requireSink(NodeContext& c)
+void requireSink(NodeContext& c, const TemplateDef& t)
 {
-    if (!c.has("color") && !c.has("accumulated"))
-        throw c.error("", "needs 'color' (a vec4 fragment output) or 'accumulated' (a composite fragment)");
-}
-
-std::unique_ptr<Program> makeProgram(NodeContext& c, const std::string& templateName,
-                                     const std::map<std::string, std::shared_ptr<const FragmentValue>>& sinks)
-{
-    auto p = std::make_unique<Program>();
-    p->tmpl = TemplateDef::load(templateFile(templateName));
-    p->request.compositorTemplate = &p->tmpl;
-    p->request.compositorId = c.id();
-    p->request.compositorMark = c.node().mark;
-    for (const auto& [name, f] : sinks) {
-        if (!p->tmpl.sink(name))
-            throw c.error(name, "the " + templateName + " compositor has no '" + name + "' sink");
-        p->request.sinks[name] = SinkBinding{f, splitReferencePort(c.text(name), f->def->outputs.front().name), name};
+    std::vector<std::string> options;
+    for (const auto& name : t.needs) {
+        if (c.has(name)) return;
+        options.push_back("'" + name + "' (a " + t.sink(name)->type + " fragment output)");
     }
-    p->generated = generateProgram(p->request);
-    return p;
-}
-
-// A fragment node's value without evaluating data nodes: enough to generate and compile.
-std::shared_ptr<const FragmentValue> dryFragment(const Scene& scene, const std::string& reference,
-                                                 std::map<std::string, std::shared_ptr<const FragmentValue>>& built)
-{
-    const std::string id = splitReference(reference).first;
-    if (auto it = built.find(id); it != built.end()) return it->second;
-    const NodeSpec& node = *scene.find(id);
-    if (node.type != "shader.fragment") return nullptr;
-    auto f = buildFragment(scene, node, [&](const std::string& key) -> PortValuePtr {
-        return dryFragment(scene, jsonAt(node.params, split(key, '.'))->get<std::string>(), built);
-    });
-    return built[id] = f;
+    if (!options.empty()) throw c.error("", "needs " + join(options, " or "));
 }
 
 }  // namespace
 
-const std::vector<std::string>& sinkNames()
+std::shared_ptr<const TemplateDef> compositorTemplate(const std::string& name) { return cachedTemplate(templateFile(name)); }
+
+NodePorts ports(const NodeSpec& node, const std::string& templateName)
 {
-    static const std::vector<std::string> names{"color", "position", "accumulated"};
-    return names;
+    NodePorts p{node.def->inputs, node.def->outputs};
+    for (const auto& sink : compositorTemplate(templateName)->sinks)
+        p.inputs.push_back({sink.name, {FragmentValue::kType}, Arity::Optional, sink.type});
+    return p;
+}
+
+Json schema(const NodeSpec& node, const std::string& templateName)
+{
+    Json s = Json::parse(readFile(node.def->schemaFile()));
+    const auto tmpl = compositorTemplate(templateName);
+    for (const auto& sink : tmpl->sinks)
+        s["properties"][sink.name] = {{"$ref", "../../schemas/common.schema.json#/$defs/node_ref"},
+                                      {"description", sink.doc.empty() ? "A " + sink.type + " fragment output." : sink.doc}};
+    if (tmpl->needs.size() == 1) s["required"].push_back(tmpl->needs.front());
+    return s;
 }
 
 std::vector<std::filesystem::path> shaderFiles(const std::vector<std::string>& names)
@@ -66,29 +53,45 @@ std::vector<std::filesystem::path> shaderFiles(const std::vector<std::string>& n
 std::string templateFile(const std::string& name) { return (shaderDir() / "compositors" / (name + ".glsl")).string(); }
 std::string vertexFile(const std::string& name) { return (shaderDir() / "compositors" / (name + ".vert.glsl")).string(); }
 
-std::unique_ptr<Program> liveProgram(NodeContext& c, const std::string& templateName)
+std::unique_ptr<Program> makeProgram(NodeContext& c, const std::string& templateName)
 {
-    requireSink(c);
-    std::map<std::string, std::shared_ptr<const FragmentValue>> sinks;
-    for (const auto& name : sinkNames())
-        if (c.has(name)) sinks[name] = std::dynamic_pointer_cast<const FragmentValue>(c.input(name));
-    return makeProgram(c, templateName, sinks);
+    auto p = std::make_unique<Program>();
+    p->tmpl = compositorTemplate(templateName);
+    requireSink(c, *p->tmpl);
+    p->request.compositorTemplate = p->tmpl.get();
+    p->request.compositorId = c.id();
+    p->request.compositorMark = c.node().mark;
+    for (const auto& sink : p->tmpl->sinks) {
+        if (!c.has(sink.name)) continue;
+        auto f = std::dynamic_pointer_cast<const FragmentValue>(c.input(sink.name));
+        if (!f) throw RuntimeError("node '" + c.id() + "': sink '" + sink.name + "' is not a fragment");
+        p->request.sinks[sink.name] = SinkBinding{f, splitReferencePort(c.text(sink.name), f->def->outputs.front().name), sink.name};
+    }
+    p->generated = generateProgram(p->request);
+    return p;
 }
 
-std::unique_ptr<Program> dryProgram(NodeContext& c, const std::string& templateName)
+Drawn draw(NodeContext& c, const std::string& templateName, const std::string& vertexName)
 {
-    requireSink(c);
-    std::map<std::string, std::shared_ptr<const FragmentValue>> built, sinks;
-    for (const auto& name : sinkNames())
-        if (c.has(name)) sinks[name] = dryFragment(c.scene(), c.text(name), built);
-    return makeProgram(c, templateName, sinks);
+    Drawn d;
+    d.gpu = c.gpu();
+    gl::ScopedNode scope(c.id());
+    d.nodeId = c.id();
+    d.made = makeProgram(c, templateName);
+    d.program = compileProgram(*d.gpu, d.made->generated, d.made->request, vertexFile(vertexName));
+    d.data = uploadData(*d.gpu, d.made->generated);
+    d.box = d.gpu->uploadAs<GpuVolume>(c.input("volume"));
+    d.geometry = c.inputAs<Volume>("volume").geometry;
+    gl::checkErrors("node '" + c.id() + "'");
+    return d;
 }
 
 void compileDry(NodeContext& c, const std::string& templateName, const std::string& vertexName)
 {
-    const auto p = dryProgram(c, templateName);
-    gl::sharedContext();
-    compileProgram(p->generated, p->request, vertexFile(vertexName));
+    const auto p = makeProgram(c, templateName);
+    compileProgram(*c.gpu(), p->generated, p->request, vertexFile(vertexName));
 }
+
+std::string glsl(NodeContext& c, const std::string& templateName) { return makeProgram(c, templateName)->generated.source; }
 
 }  // namespace mgr::compositor

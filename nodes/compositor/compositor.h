@@ -1,31 +1,60 @@
 #pragma once
-// What every compositor does the same way: collect the fragments its sinks name, generate the
-// program from its template, and do that without data for `mgr validate` and `mgr glsl`.
+// What every compositor does the same way: its sink parameters come from its template's
+// header; it collects the fragments its sinks name (from its inputs, which the evaluator's dry
+// pass also fills without data, for `mgr validate` and `mgr glsl`); generates the program; and,
+// when it renders, compiles it (once per source), uploads the fragments' data and binds it.
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
-#include "runtime/glsl/program_builder.h"
 #include "runtime/engine/node_context.h"
+#include "runtime/gl/pipeline.h"
+#include "runtime/glsl/program_builder.h"
+#include "runtime/render/frame.h"
+#include "runtime/render/program_state.h"
+#include "runtime/values/volume.h"
 
 namespace mgr::compositor {
 
-// The sink parameters a compositor may have: color, position, accumulated.
-const std::vector<std::string>& sinkNames();
+// The template shaders/compositors/<name>.glsl, parsed once per file content.
+std::shared_ptr<const TemplateDef> compositorTemplate(const std::string& name);
+
+// The node's ports: the type's fixed ones plus one fragment input per sink of the template.
+NodePorts ports(const NodeSpec& node, const std::string& templateName);
+// The schema file of the node's type with a property for each sink of the template.
+Json schema(const NodeSpec& node, const std::string& templateName);
 
 struct Program {
-    TemplateDef tmpl;
-    ProgramRequest request;  // points at tmpl: a Program stays where it was made
+    std::shared_ptr<const TemplateDef> tmpl;
+    ProgramRequest request;  // points into tmpl
     GeneratedProgram generated;
 };
 
-// From the node's evaluated inputs.
-std::unique_ptr<Program> liveProgram(NodeContext& c, const std::string& templateName);
-// From the fragment nodes' parameters alone, reading no data: for validate and glsl.
-std::unique_ptr<Program> dryProgram(NodeContext& c, const std::string& templateName);
+// From the sink inputs of the node: the evaluated fragments, or the dry pass's.
+std::unique_ptr<Program> makeProgram(NodeContext& c, const std::string& templateName);
 
-// Generates and compiles the dry program: `mgr validate` compiles what will run.
+// What a compositor's frame source holds for its main program: made once at evaluation.
+struct Drawn {
+    std::shared_ptr<GpuContext> gpu;  // keeps the context alive while the source lives
+    std::shared_ptr<const Program> made;
+    std::shared_ptr<const gl::Program> program;
+    BoundData data;
+    std::shared_ptr<const GpuVolume> box;  // the primary volume
+    Geometry geometry;
+    std::string nodeId;
+
+    // The fragments' uniforms and data, from texture unit `firstUnit` on.
+    void bindFragments(unsigned firstUnit) const { mgr::bindFragments(*program, made->generated, data, firstUnit); }
+};
+
+// Generates, compiles and uploads for the node's `volume` and sinks.
+Drawn draw(NodeContext& c, const std::string& templateName, const std::string& vertexName);
+
+// `mgr validate`: generates and compiles what will run, from the dry pass's fragments.
 void compileDry(NodeContext& c, const std::string& templateName, const std::string& vertexName);
+// `mgr glsl`: the program's source.
+std::string glsl(NodeContext& c, const std::string& templateName);
 
 // The shader files a compositor's programs are made from: its templates and the ray builtins.
 std::vector<std::filesystem::path> shaderFiles(const std::vector<std::string>& names);

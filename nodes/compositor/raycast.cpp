@@ -24,28 +24,20 @@ struct Settings {
 // Everything needed to draw, made once at evaluation; a frame only sets the camera.
 class RaycastRenderer : public FrameSource {
 public:
-    GeneratedProgram generated;
-    gl::Program program;
-    BoundData data;
-    std::shared_ptr<const GpuVolume> box;
-    ProgramRequest request;                          // for the occupancy program
-    std::shared_ptr<const compositor::Program> made;  // owns the template `request` points at
-    bool skipEmpty = false;                           // empty-space skipping was asked for and is safe
-    mutable std::shared_ptr<gl::Texture> occupancy;   // per brick, built at the first full frame
-    mutable std::shared_ptr<gl::Texture> coarse;      // per block of kCoarse^3 bricks: any brick occupied
+    compositor::Drawn drawn;
+    bool skipEmpty = false;                          // empty-space skipping was asked for and is safe
+    mutable std::shared_ptr<gl::Texture> occupancy;  // per brick, built at the first full frame
+    mutable std::shared_ptr<gl::Texture> coarse;     // per block of kCoarse^3 bricks: any brick occupied
     glm::ivec3 bricks{1};
     Settings settings;
-    Bounds boxBounds;
-    gl::VertexArray vertices;
-    std::string nodeId;
     mutable std::unique_ptr<gl::Framebuffer> target;  // kept between frames of one size
 
     std::string describe() const override
     {
-        return "ray caster, " + std::to_string(generated.fragments.size()) + " fragments" +
+        return "ray caster, " + std::to_string(drawn.made->generated.fragments.size()) + " fragments" +
                (skipEmpty ? ", empty-space skipping" : "");
     }
-    Bounds bounds() const override { return boxBounds; }
+    Bounds bounds() const override { return boundsOf(drawn.geometry); }
     bool deferred() const override { return skipEmpty && !occupancy; }
     Frame render(const FrameRequest& request) const override;
 
@@ -56,7 +48,9 @@ private:
 
 void RaycastRenderer::setFrameUniforms(const FrameRequest& request) const
 {
-    const View v = makeView(request.camera, boxBounds, request.size);
+    const gl::Program& program = *drawn.program;
+    const GpuVolume* box = drawn.box.get();
+    const View v = makeView(request.camera, bounds(), request.size);
     const glm::mat4 viewProjection = glm::mat4(v.projection * v.view);
     program.set("u_view_projection", viewProjection);
     program.set("u_inverse_view_projection", glm::inverse(viewProjection));
@@ -66,7 +60,7 @@ void RaycastRenderer::setFrameUniforms(const FrameRequest& request) const
     program.set("u_unit", settings.unit);
     program.set("u_max_steps", settings.maxSteps);
     program.set("u_jitter", settings.jitter);
-    glProgramUniform1ui(program.id(), program.location("u_seed"), static_cast<GLuint>(settings.seed));
+    program.set("u_seed", static_cast<unsigned>(settings.seed));
     program.set("u_termination", settings.termination);
     program.set("u_background", request.background);
     program.set("u_skip_empty", occupancy ? 1 : 0);
@@ -80,21 +74,15 @@ void RaycastRenderer::setFrameUniforms(const FrameRequest& request) const
 
 Frame RaycastRenderer::render(const FrameRequest& request) const
 {
-    gl::ScopedNode scope(nodeId);
+    gl::ScopedNode scope(drawn.nodeId);
     if (!request.draft && deferred()) buildSkipping();
     if (!target || target->size() != request.size)
         target = std::make_unique<gl::Framebuffer>(gl::FramebufferDesc{request.size, GL_RGBA32F, true});
-    target->bind();
-    glDisable(GL_BLEND);
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_ALWAYS);
-    program.use();
     setFrameUniforms(request);
     if (occupancy) occupancy->bind(0);
     if (coarse) coarse->bind(1);
-    bindData(program, generated, data, 2);
-    vertices.bind();
-    glDrawArrays(GL_TRIANGLES, 0, 3);
+    drawn.bindFragments(2);
+    gl::draw(drawn.gpu->gl(), {.target = target.get(), .program = drawn.program.get(), .pipeline = {.depth = gl::Depth::Always}});
     gl::checkErrors("rendering");
     return frameFrom(*target);
 }
@@ -136,32 +124,24 @@ std::shared_ptr<gl::Texture> coarsen(const std::vector<std::uint8_t>& keep, glm:
     return texture;
 }
 
-std::vector<std::uint8_t> buildOccupancy(const ProgramRequest& request, const GpuVolume& box, const BoundData& data,
-                                         glm::ivec3 bricks)
+std::vector<std::uint8_t> buildOccupancy(const compositor::Drawn& drawn, glm::ivec3 bricks)
 {
-    const TemplateDef tmpl = TemplateDef::load(compositor::templateFile("occupancy"));
-    ProgramRequest r = request;
-    r.compositorTemplate = &tmpl;
+    const auto tmpl = compositor::compositorTemplate("occupancy");
+    ProgramRequest r = drawn.made->request;
+    r.compositorTemplate = tmpl.get();
     const GeneratedProgram generated = generateProgram(r);
-    const gl::Program program = compileProgram(generated, r, compositor::vertexFile("fullscreen"));
+    const auto program = compileProgram(*drawn.gpu, generated, r, compositor::vertexFile("fullscreen"));
     // One draw per layer of bricks: a layer is at most (4096 / kBrick)^2 pixels for any volume.
     gl::Framebuffer target(gl::FramebufferDesc{{bricks.x, bricks.y}, GL_R32F, false});
-    target.bind();
-    glDisable(GL_BLEND);
-    glDisable(GL_DEPTH_TEST);
-    program.use();
-    applyUniforms(program, generated);
-    bindData(program, generated, data, 2);
-    program.set("u_index_to_world", box.indexToWorld);
-    glProgramUniform3i(program.id(), program.location("u_size"), int(box.size.x), int(box.size.y), int(box.size.z));
-    glProgramUniform3i(program.id(), program.location("u_bricks"), bricks.x, bricks.y, bricks.z);
-    program.set("u_brick", kBrick);
-    gl::VertexArray vertices;
-    vertices.bind();
+    bindFragments(*program, generated, drawn.data, 2);
+    program->set("u_index_to_world", drawn.box->indexToWorld);
+    program->set("u_size", glm::ivec3(drawn.box->size));
+    program->set("u_bricks", bricks);
+    program->set("u_brick", kBrick);
     std::vector<float> alpha;
     for (int layer = 0; layer < bricks.z; ++layer) {
-        program.set("u_layer", layer);
-        glDrawArrays(GL_TRIANGLES, 0, 3);
+        program->set("u_layer", layer);
+        gl::draw(drawn.gpu->gl(), {.target = &target, .program = program.get()});
         const std::vector<float> rgba = target.readColor();
         alpha.insert(alpha.end(), rgba.begin(), rgba.end());
     }
@@ -185,8 +165,8 @@ std::vector<std::uint8_t> buildOccupancy(const ProgramRequest& request, const Gp
 
 void RaycastRenderer::buildSkipping() const
 {
-    gl::ScopedNode scope(nodeId);
-    const std::vector<std::uint8_t> keep = buildOccupancy(request, *box, data, bricks);
+    gl::ScopedNode scope(drawn.nodeId);
+    const std::vector<std::uint8_t> keep = buildOccupancy(drawn, bricks);
     occupancy = std::make_shared<gl::Texture>(gl::TextureDesc{GL_TEXTURE_3D, GL_R8, bricks, GL_NEAREST, GL_CLAMP_TO_EDGE});
     occupancy->upload({GL_RED, GL_UNSIGNED_BYTE, keep.data()});
     coarse = coarsen(keep, bricks);
@@ -205,46 +185,33 @@ Settings readSettings(const NodeContext& c)
     return s;
 }
 
-std::string glsl(NodeContext& c) { return compositor::dryProgram(c, "raycast")->generated.source; }
+std::string glsl(NodeContext& c) { return compositor::glsl(c, "raycast"); }
 
 void check(NodeContext& c) { compositor::compileDry(c, "raycast", "fullscreen"); }
 
 Outputs evaluate(NodeContext& c)
 {
-    gl::sharedContext();
-    gl::ScopedNode scope(c.id());
-    std::shared_ptr<const compositor::Program> p = compositor::liveProgram(c, "raycast");
     auto r = std::make_shared<RaycastRenderer>();
-    r->nodeId = c.id();
-    r->generated = p->generated;
-    r->program = compileProgram(r->generated, p->request, compositor::vertexFile("fullscreen"));
-    r->data = uploadData(r->generated);
-    applyUniforms(r->program, r->generated);
-    r->box = gpuVolume(c.input("volume"));
-    r->boxBounds = boundsOf(c.inputAs<Volume>("volume").geometry);
+    r->drawn = compositor::draw(c, "raycast", "fullscreen");
     r->settings = readSettings(c);
-    r->bricks = (glm::ivec3(r->box->size) + kBrick - 1) / kBrick;
+    r->bricks = (glm::ivec3(r->drawn.box->size) + kBrick - 1) / kBrick;
     // The occupancy grid is built at the first full frame, so that an edit shows at once in the
     // viewer's draft frames; `mgr render` builds it before its first picture all the same.
-    r->skipEmpty = c.text("empty_space") == "auto" && occupancySafe(p->request);
-    r->request = p->request;
-    r->made = std::move(p);
-    gl::checkErrors("node '" + c.id() + "'");
+    r->skipEmpty = c.text("empty_space") == "auto" && occupancySafe(r->drawn.made->request);
     return {{"frame", r}};
 }
 
 const NodeRegistration registration{NodeTypeDef{
     .name = "compositor.raycast",
     .doc = "Front-to-back ray casting with fragments' GLSL.",
-    .inputs = {{"volume", {PortType::Volume, PortType::Labels}, Arity::One},
-               {"color", {PortType::Fragment}, Arity::Optional, "vec4"},
-               {"position", {PortType::Fragment}, Arity::Optional, "vec3"},
-               {"accumulated", {PortType::Fragment}, Arity::Optional, "vec4"}},
-    .outputs = {{"frame", PortType::Frame, "renders a frame for a camera"}},
+    .inputs = {{"volume", {Volume::kType, Labels::kType}, Arity::One}},  // and the template's sinks
+    .outputs = {{"frame", FrameSource::kType, "renders a frame for a camera"}},
     .fileParams = {},
     .cache = CachePolicy::Memory,
     .check = check,
     .evaluate = evaluate,
+    .ports = [](const NodeSpec& node, const Scene&) { return compositor::ports(node, "raycast"); },
+    .schema = [](const NodeSpec& node, const Scene&) { return compositor::schema(node, "raycast"); },
     .implicitFiles = [](const NodeSpec&, const Scene&) { return compositor::shaderFiles({"raycast.glsl", "occupancy.glsl", "fullscreen.vert.glsl"}); },
     .glsl = glsl,
 }};

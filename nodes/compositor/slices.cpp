@@ -15,22 +15,16 @@ enum class Mode { Axis, View };
 
 class SlicesRenderer : public FrameSource {
 public:
-    GeneratedProgram generated;
-    gl::Program program;
-    BoundData data;
-    std::shared_ptr<const GpuVolume> box;
-    Geometry geometry;
+    compositor::Drawn drawn;
     int planes = 200;
     Mode mode = Mode::Axis;
     float unit = 1.0f;
-    gl::VertexArray vertices;
-    std::string nodeId;
 
     std::string describe() const override
     {
         return std::to_string(planes) + (mode == Mode::Axis ? " axis-aligned" : " view-aligned") + " planes";
     }
-    Bounds bounds() const override { return boundsOf(geometry); }
+    Bounds bounds() const override { return boundsOf(drawn.geometry); }
     Frame render(const FrameRequest& request) const override;
 
 private:
@@ -40,7 +34,8 @@ private:
 // Axis-aligned: cut across the texture axis most along the view; back to front (seed L1991).
 void SlicesRenderer::setPlanes(const View& v, int count) const
 {
-    const glm::dmat4 texToWorld = glm::inverse(worldToTexture(geometry));
+    const gl::Program& program = *drawn.program;
+    const glm::dmat4 texToWorld = glm::inverse(worldToTexture(drawn.geometry));
     const glm::dvec3 forward = glm::normalize(v.target - v.eye);
     program.set("u_mode", mode == Mode::Axis ? 0 : 1);
     program.set("u_planes", count);
@@ -72,68 +67,55 @@ void SlicesRenderer::setPlanes(const View& v, int count) const
 
 Frame SlicesRenderer::render(const FrameRequest& request) const
 {
-    gl::ScopedNode scope(nodeId);
+    gl::ScopedNode scope(drawn.nodeId);
+    const gl::Program& program = *drawn.program;
     gl::Framebuffer target(gl::FramebufferDesc{request.size, GL_RGBA32F, true});
-    target.bind();
-    const glm::vec4 bg = request.background;
-    glClearColor(bg.r * bg.a, bg.g * bg.a, bg.b * bg.a, bg.a);
-    glClearDepth(1.0);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    glDisable(GL_DEPTH_TEST);
-    glEnable(GL_BLEND);
-    glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // premultiplied "over", back to front
-    program.use();
     const View v = makeView(request.camera, bounds(), request.size);
     program.set("u_view_projection", glm::mat4(v.projection * v.view));
     program.set("u_eye", glm::vec3(v.eye));
-    program.set("u_box_world_to_tex", box->worldToTex);
+    program.set("u_box_world_to_tex", drawn.box->worldToTex);
     // Coarser steps in interaction: fewer planes, each standing for more of the volume.
     const int count = std::max(2, static_cast<int>(planes / std::max(request.stepScale, 0.01f)));
     program.set("u_unit", unit);
     setPlanes(v, count);
-    bindData(program, generated, data, 1);
-    vertices.bind();
-    glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, count);
-    glDisable(GL_BLEND);
+    drawn.bindFragments(1);
+    const glm::vec4 bg = request.background;
+    gl::draw(drawn.gpu->gl(), {.target = &target,
+                               .program = &program,
+                               .pipeline = {.blend = gl::Blend::PremultipliedOver},  // back to front
+                               .clear = {glm::vec4(glm::vec3(bg) * bg.a, bg.a), 1.0f},
+                               .primitive = gl::Primitive::TriangleStrip,
+                               .vertices = 4,
+                               .instances = count});
     gl::checkErrors("rendering");
     return frameFrom(target);  // cleared to 1 and not written: no depth
 }
 
-std::string glsl(NodeContext& c) { return compositor::dryProgram(c, "slices")->generated.source; }
+std::string glsl(NodeContext& c) { return compositor::glsl(c, "slices"); }
 
 void check(NodeContext& c) { compositor::compileDry(c, "slices", "slices"); }
 
 Outputs evaluate(NodeContext& c)
 {
-    gl::sharedContext();
-    gl::ScopedNode scope(c.id());
-    const auto p = compositor::liveProgram(c, "slices");
     auto r = std::make_shared<SlicesRenderer>();
-    r->nodeId = c.id();
-    r->generated = p->generated;
-    r->program = compileProgram(r->generated, p->request, compositor::vertexFile("slices"));
-    r->data = uploadData(r->generated);
-    applyUniforms(r->program, r->generated);
-    r->box = gpuVolume(c.input("volume"));
-    r->geometry = c.inputAs<Volume>("volume").geometry;
+    r->drawn = compositor::draw(c, "slices", "slices");
     r->planes = c.integer("planes");
     r->mode = c.text("mode") == "view" ? Mode::View : Mode::Axis;
     r->unit = static_cast<float>(c.number("unit"));
-    gl::checkErrors("node '" + c.id() + "'");
     return {{"frame", r}};
 }
 
 const NodeRegistration registration{NodeTypeDef{
     .name = "compositor.slices",
     .doc = "Back-to-front blended planes (the seed's DVR), with fragments' GLSL.",
-    .inputs = {{"volume", {PortType::Volume, PortType::Labels}, Arity::One},
-               {"color", {PortType::Fragment}, Arity::One, "vec4"},
-               {"position", {PortType::Fragment}, Arity::Optional, "vec3"}},
-    .outputs = {{"frame", PortType::Frame, "renders a frame for a camera"}},
+    .inputs = {{"volume", {Volume::kType, Labels::kType}, Arity::One}},  // and the template's sinks
+    .outputs = {{"frame", FrameSource::kType, "renders a frame for a camera"}},
     .fileParams = {},
     .cache = CachePolicy::Memory,
     .check = check,
     .evaluate = evaluate,
+    .ports = [](const NodeSpec& node, const Scene&) { return compositor::ports(node, "slices"); },
+    .schema = [](const NodeSpec& node, const Scene&) { return compositor::schema(node, "slices"); },
     .implicitFiles = [](const NodeSpec&, const Scene&) { return compositor::shaderFiles({"slices.glsl", "slices.vert.glsl"}); },
     .glsl = glsl,
 }};

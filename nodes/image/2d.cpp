@@ -19,7 +19,7 @@ const NodeRegistration registration{NodeTypeDef{
     .name = "image.2d",
     .doc = "A 2D image (texture, photo, color map).",
     .inputs = {},
-    .outputs = {{"image", PortType::Image2D, "pixels, channels interleaved, top row first"}},
+    .outputs = {{"image", Image2D::kType, "pixels, channels interleaved, top row first"}},
     .fileParams = {"file"},
     .cache = CachePolicy::Memory,
     .check = {},

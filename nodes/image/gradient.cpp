@@ -45,8 +45,8 @@ Outputs evaluate(NodeContext& c)
 const NodeRegistration registration{NodeTypeDef{
     .name = "image.gradient",
     .doc = "Precomputed gradient of a volume (3 float components, per mm).",
-    .inputs = {{"source", {PortType::Volume}, Arity::One}},
-    .outputs = {{"gradient", PortType::Volume, "data units per mm along x, y, z"}},
+    .inputs = {{"source", {Volume::kType}, Arity::One}},
+    .outputs = {{"gradient", Volume::kType, "data units per mm along x, y, z"}},
     .fileParams = {},
     .cache = CachePolicy::Disk,
     .check = {},

@@ -77,7 +77,7 @@ const NodeRegistration registration{NodeTypeDef{
     .name = "image.labels",
     .doc = "An integer label volume with names and colors.",
     .inputs = {},
-    .outputs = {{"labels", PortType::Labels, "label values with their table"}},
+    .outputs = {{"labels", Labels::kType, "label values with their table"}},
     .fileParams = {"file", "table", "lut"},
     .cache = CachePolicy::Memory,
     .check = check,

@@ -152,8 +152,8 @@ Outputs evaluate(NodeContext& c)
 const NodeRegistration registration{NodeTypeDef{
     .name = "image.segment",
     .doc = "Threshold, morphology and connected components of a volume, producing one label.",
-    .inputs = {{"source", {PortType::Volume, PortType::Labels}, Arity::One}},
-    .outputs = {{"labels", PortType::Labels, "the segmented label (one value) with its table entry"}},
+    .inputs = {{"source", {Volume::kType, Labels::kType}, Arity::One}},
+    .outputs = {{"labels", Labels::kType, "the segmented label (one value) with its table entry"}},
     .fileParams = {},
     .cache = CachePolicy::Disk,
     .check = check,

@@ -63,7 +63,7 @@ const NodeRegistration registration{NodeTypeDef{
     .name = "image.volume",
     .doc = "A volume from a NIfTI, NRRD, MetaImage, DICOM or raw file.",
     .inputs = {},
-    .outputs = {{"volume", PortType::Volume, "the voxels with their index-to-world transform"}},
+    .outputs = {{"volume", Volume::kType, "the voxels with their index-to-world transform"}},
     .fileParams = {"file"},
     .cache = CachePolicy::Memory,
     .check = check,

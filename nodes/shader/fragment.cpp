@@ -6,7 +6,7 @@
 #include "runtime/glsl/fragment_value.h"
 #include "runtime/glsl/program_builder.h"
 #include "runtime/engine/node_context.h"
-#include "runtime/model/volume.h"
+#include "runtime/engine/value_type.h"
 
 namespace mgr {
 namespace {
@@ -34,12 +34,31 @@ std::shared_ptr<const FragmentDef> definition(const NodeSpec& node, const Scene&
     }
 }
 
+// A data input takes its value type (registered under the header's name); a value input, fragments.
 std::vector<PortType> accepted(const FragmentPort& p)
 {
-    if (p.type == "volume") return {PortType::Volume};
-    if (p.type == "labels") return {PortType::Labels};
-    if (p.type == "image2d") return {PortType::Image2D};
-    return {PortType::Fragment};
+    if (p.isData()) return {*portTypeFromName(p.type)};
+    return {FragmentValue::kType};
+}
+
+Json paramSchema(const FragmentParam& p)
+{
+    Json s;
+    if (p.type == "float") s["type"] = "number";
+    else if (p.type == "int") s["type"] = "integer";
+    else if (p.type == "bool") s["type"] = "boolean";
+    else {
+        const int n = p.type.back() - '0';  // vec2..vec4, color3, color4
+        Json item = {{"type", "number"}};
+        if (p.type.rfind("color", 0) == 0) item = {{"type", "number"}, {"minimum", 0}, {"maximum", 1}};
+        s = {{"type", "array"}, {"items", item}, {"minItems", n}, {"maxItems", n}};
+    }
+    if (p.min) s["minimum"] = *p.min;
+    if (p.max) s["maximum"] = *p.max;
+    s["default"] = p.defaultValue;
+    if (!p.doc.empty()) s["description"] = p.doc;
+    if (!p.ui.empty()) s["x-mgr-ui"] = p.ui;  // the viewer's hint; validators ignore unknown keywords
+    return s;
 }
 
 NodePorts ports(const NodeSpec& node, const Scene& scene)
@@ -49,16 +68,16 @@ NodePorts ports(const NodeSpec& node, const Scene& scene)
     for (const auto& in : def->inputs)
         if (in.builtin.empty())
             out.inputs.push_back({"inputs." + in.name, accepted(in), Arity::One, in.isData() ? "" : in.type});
-    for (const auto& o : def->outputs) out.outputs.push_back({o.name, PortType::Fragment, o.doc, o.type});
+    for (const auto& o : def->outputs) out.outputs.push_back({o.name, FragmentValue::kType, o.doc, o.type});
     return out;
 }
 
 Json schema(const NodeSpec& node, const Scene& scene) { return fragmentSchema(*definition(node, scene), false); }
 
-// The shader libraries its function calls into (and the types every program declares).
+// The shader libraries its function calls into (and the value types' declarations every program has).
 std::vector<std::filesystem::path> libraries(const NodeSpec& node, const Scene& scene)
 {
-    std::vector<std::filesystem::path> files{shaderDir() / "lib" / "types.glsl"};
+    std::vector<std::filesystem::path> files = valueTypeDeclarations();
     for (const auto& lib : definition(node, scene)->libraries) files.push_back(shaderDir() / "lib" / (lib + ".glsl"));
     return files;
 }
@@ -78,6 +97,7 @@ const NodeRegistration registration{NodeTypeDef{
     .outputs = {},
     .fileParams = {"file"},
     .cache = CachePolicy::Memory,
+    .dryRun = DryRun::Evaluate,  // data inputs are then null: enough to generate and compile
     .check = {},
     .evaluate = evaluate,
     .ports = ports,
@@ -86,6 +106,40 @@ const NodeRegistration registration{NodeTypeDef{
 }};
 
 }  // namespace
+
+Json fragmentSchema(const FragmentDef& def, bool forFile)
+{
+    // Relative to where the schema lives: nodes/shader/ in memory, schemas/fragments/ on disk.
+    const std::string common = forFile ? "../common.schema.json#/$defs/" : "../../schemas/common.schema.json#/$defs/";
+    Json inputs = {{"type", "object"}, {"additionalProperties", false}, {"properties", Json::object()}};
+    Json required = Json::array();
+    for (const auto& in : def.inputs) {
+        if (!in.builtin.empty()) continue;
+        Json ref = {{"$ref", common + "node_ref"}};
+        ref["description"] = in.type + (in.doc.empty() ? "" : ": " + in.doc);
+        inputs["properties"][in.name] = ref;
+        required.push_back(in.name);
+    }
+    inputs["required"] = required;
+    Json params = {{"type", "object"}, {"additionalProperties", false}, {"properties", Json::object()}};
+    for (const auto& p : def.params) params["properties"][p.name] = paramSchema(p);
+    Json file = {{"$ref", common + "file"}};
+    if (forFile) file = {{"type", "string"}, {"pattern", "fragments/" + def.name + "\\.glsl$"}};
+    Json s = {{"$schema", "http://json-schema.org/draft-07/schema#"},
+              {"title", "shader.fragment: " + def.name},
+              {"description", def.doc},
+              {"type", "object"},
+              {"additionalProperties", false},
+              {"required", required.empty() ? Json::array({"type"}) : Json::array({"type", "inputs"})},
+              {"properties",
+               {{"type", {{"const", "shader.fragment"}}},
+                {"doc", {{"type", "string"}}},
+                {"file", file},
+                {"source", {{"type", "string"}}},
+                {"inputs", inputs},
+                {"params", params}}}};
+    return s;
+}
 
 std::shared_ptr<const FragmentValue> buildFragment(const Scene& scene, const NodeSpec& node, const InputResolver& resolve)
 {

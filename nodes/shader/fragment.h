@@ -14,4 +14,9 @@ using InputResolver = std::function<PortValuePtr(const std::string& key)>;
 
 std::shared_ptr<const FragmentValue> buildFragment(const Scene& scene, const NodeSpec& node, const InputResolver& resolve);
 
+// The JSON schema a node of this fragment is validated against, made from its header. With
+// `forFile`, the `file` parameter must name this fragment's file (the committed
+// schemas/fragments/*.schema.json, written by `mgr fragment-schemas`).
+Json fragmentSchema(const FragmentDef& def, bool forFile);
+
 }  // namespace mgr

@@ -57,9 +57,9 @@ Outputs evaluate(NodeContext& c)
 const NodeRegistration registration{NodeTypeDef{
     .name = "shape.medial",
     .doc = "A discrete medial model (slab or tube) fitted to a label or read from .m3d.",
-    .inputs = {{"fit.labels", {PortType::Labels}, Arity::Optional}},
-    .outputs = {{"medial", PortType::Medial, "the model: rows of spokes in (u, v, t)"},
-                {"surface", PortType::Mesh, "the surface at t, with (u, v, t) and medial positions"}},
+    .inputs = {{"fit.labels", {Labels::kType}, Arity::Optional}},
+    .outputs = {{"medial", MedialModel::kType, "the model: rows of spokes in (u, v, t)"},
+                {"surface", Mesh::kType, "the surface at t, with (u, v, t) and medial positions"}},
     .fileParams = {"file"},
     .cache = CachePolicy::Memory,
     .check = {},

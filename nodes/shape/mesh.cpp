@@ -130,8 +130,8 @@ Outputs evaluate(NodeContext& c)
 const NodeRegistration registration{NodeTypeDef{
     .name = "shape.mesh",
     .doc = "A triangle surface from a mesh file (OBJ, PLY, STL, OFF, glTF, BYU) or from one label by marching cubes.",
-    .inputs = {{"labels", {PortType::Labels}, Arity::Optional}},
-    .outputs = {{"mesh", PortType::Mesh, "world positions (mm, LPS), unit normals, and (u, v, t) and medial positions when the file has them"}},
+    .inputs = {{"labels", {Labels::kType}, Arity::Optional}},
+    .outputs = {{"mesh", Mesh::kType, "world positions (mm, LPS), unit normals, and (u, v, t) and medial positions when the file has them"}},
     .fileParams = {"file"},
     .cache = CachePolicy::Memory,
     .check = check,

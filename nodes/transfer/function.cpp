@@ -86,7 +86,7 @@ const NodeRegistration registration{NodeTypeDef{
     .name = "transfer.function",
     .doc = "A 1D transfer function table over data values.",
     .inputs = {},
-    .outputs = {{"table", PortType::Image2D, "RGBA float, one row; domain = the points' value range"}},
+    .outputs = {{"table", Image2D::kType, "RGBA float, one row; domain = the points' value range"}},
     .fileParams = {"lut"},
     .cache = CachePolicy::Memory,
     .check = check,

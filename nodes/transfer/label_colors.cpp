@@ -43,8 +43,8 @@ Outputs evaluate(NodeContext& c)
 const NodeRegistration registration{NodeTypeDef{
     .name = "transfer.label_colors",
     .doc = "A label table as a colour lookup for label_color.",
-    .inputs = {{"labels", {PortType::Labels}, Arity::One}},
-    .outputs = {{"colors", PortType::Image2D, "RGBA float, one texel per label value"}},
+    .inputs = {{"labels", {Labels::kType}, Arity::One}},
+    .outputs = {{"colors", Image2D::kType, "RGBA float, one texel per label value"}},
     .fileParams = {},
     .cache = CachePolicy::Memory,
     .check = {},

@@ -81,4 +81,10 @@ std::string formatBytes(double bytes)
     return buffer;
 }
 
+int lineOf(std::string_view text, std::size_t offset)
+{
+    offset = std::min(offset, text.size());
+    return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(offset), '\n'));
+}
+
 }  // namespace mgr

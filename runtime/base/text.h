@@ -19,6 +19,9 @@ std::string join(const std::vector<std::string>& parts, std::string_view separat
 
 std::vector<std::string> split(std::string_view text, char separator);
 
+// The 1-based line of `text` that byte `offset` is on.
+int lineOf(std::string_view text, std::size_t offset);
+
 // Human-readable byte count: "12.5 MiB".
 std::string formatBytes(double bytes);
 

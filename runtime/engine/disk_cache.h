@@ -1,7 +1,7 @@
 #pragma once
 // Evaluated outputs kept on disk by content hash, so an expensive result (a segmentation, a
-// phantom, a catalog) survives between runs. Volumes, label volumes, 2D images and catalogs are
-// stored; a node with any other output is not.
+// phantom, a catalog) survives between runs. Each output is written by its value type's codec
+// (runtime/engine/value_type.h); a node with an output whose type has none is not stored.
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -18,9 +18,10 @@ public:
     explicit DiskCache(std::filesystem::path dir);
 
     const std::filesystem::path& dir() const { return dir_; }
-    // The outputs stored under `hash`, or nothing (missing, unreadable or from another format).
+    // The outputs stored under `hash`, or nothing (missing, unreadable, from another format, or
+    // of a type no longer registered).
     std::optional<Outputs> load(std::uint64_t hash) const;
-    // Stores what it can; returns false when an output has a type it does not store.
+    // Stores the outputs; returns false when one has a type without a codec, or on a write error.
     bool store(std::uint64_t hash, const Outputs& outputs) const;
 
 private:

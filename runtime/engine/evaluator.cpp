@@ -6,6 +6,8 @@
 
 #include "runtime/base/hash.h"
 #include "runtime/engine/node_context.h"
+#include "runtime/engine/value_type.h"
+#include "runtime/render/gpu_context.h"
 
 namespace mgr {
 
@@ -32,24 +34,71 @@ Evaluator::Evaluator(const SchemaRegistry& schemas, std::optional<fs::path> cach
     if (cacheDir) disk_.emplace(*cacheDir);
 }
 
-void Evaluator::check(const Scene& scene, const Graph& graph, EvalPart part) const
+namespace {
+// A node's inputs, each edge's value given by `valueOf`.
+template <class ValueOf> InputValues gatherInputs(const Graph& graph, const std::string& id, ValueOf valueOf)
 {
+    InputValues inputs;
+    for (const Edge* e : graph.inputsOf(id)) {
+        auto& slot = inputs[e->key];
+        if (slot.size() <= e->index) slot.resize(e->index + 1);
+        slot[e->index] = valueOf(*e);
+    }
+    return inputs;
+}
+
+void checkFiles(const NodeContext& context)
+{
+    for (const auto& key : context.node().def->fileParams) {
+        if (!context.has(key)) continue;
+        const fs::path file = context.file(key);
+        std::error_code ec;
+        if (!fs::exists(file, ec))
+            throw context.error(key, "cannot find '" + context.text(key) + "' (looked for " + file.string() + ")");
+    }
+}
+}  // namespace
+
+GpuProvider Evaluator::gpuProvider()
+{
+    return [this] {
+        if (!gpu_) gpu_ = GpuContext::shared();
+        return gpu_;
+    };
+}
+
+InputValues Evaluator::dryInputs(const Graph& graph, const std::string& id) const
+{
+    return gatherInputs(graph, id, [&](const Edge& e) -> PortValuePtr {
+        const auto it = dry_.find(e.from);
+        return it == dry_.end() ? nullptr : it->second.at(e.port);
+    });
+}
+
+void Evaluator::dryRun(const Scene& scene, const Graph& graph)
+{
+    dry_.clear();
     for (const auto& id : graph.order()) {
         const NodeSpec& node = *scene.find(id);
-        NodeContext context(scene, node, schemas_);
-        for (const auto& key : node.def->fileParams) {
-            if (!context.has(key)) continue;
-            const fs::path file = context.file(key);
-            std::error_code ec;
-            if (!fs::exists(file, ec))
-                throw context.error(key, "cannot find '" + context.text(key) + "' (looked for " + file.string() + ")");
-        }
-        if (node.def->check && !(part == EvalPart::WithoutGl && needsGl(*node.def))) {
-            try {
-                node.def->check(context);
-            } catch (const IoError& e) {
-                throw context.error("", e.what());
-            }
+        if (node.def->dryRun != DryRun::Evaluate) continue;
+        NodeContext context(scene, node, schemas_, dryInputs(graph, id));
+        dry_[id] = run(context);
+    }
+}
+
+void Evaluator::check(const Scene& scene, const Graph& graph, EvalPart part)
+{
+    dryRun(scene, graph);
+    for (const auto& id : graph.order()) {
+        const NodeSpec& node = *scene.find(id);
+        NodeContext context(scene, node, schemas_, dryInputs(graph, id));
+        context.setGpu(gpuProvider());
+        checkFiles(context);
+        if (!node.def->check || (part == EvalPart::WithoutGl && needsGl(*node.def))) continue;
+        try {
+            node.def->check(context);
+        } catch (const IoError& e) {
+            throw context.error("", e.what());
         }
     }
 }
@@ -66,17 +115,6 @@ std::uint64_t Evaluator::nodeHash(const Scene& scene, const NodeSpec& node, cons
     return h.value();
 }
 
-InputValues Evaluator::gatherInputs(const Graph& graph, const std::string& id) const
-{
-    InputValues inputs;
-    for (const Edge* e : graph.inputsOf(id)) {
-        auto& slot = inputs[e->key];
-        if (slot.size() <= e->index) slot.resize(e->index + 1);
-        slot[e->index] = outputs(e->from).at(e->port);
-    }
-    return inputs;
-}
-
 Outputs Evaluator::run(NodeContext& context) const
 {
     try {
@@ -90,7 +128,8 @@ Outputs Evaluator::run(NodeContext& context) const
 
 bool needsGl(const NodeTypeDef& def)
 {
-    return std::any_of(def.outputs.begin(), def.outputs.end(), [](const OutputDecl& o) { return o.type == PortType::Frame; });
+    return std::any_of(def.outputs.begin(), def.outputs.end(),
+                       [](const OutputDecl& o) { return valueType(o.type).madeOn == MadeOn::GlThread; });
 }
 
 void Evaluator::evaluate(const Scene& scene, const Graph& graph, const std::vector<std::string>& targets, EvalPart part)
@@ -115,26 +154,39 @@ void Evaluator::evaluate(const Scene& scene, const Graph& graph, const std::vect
             ++stats_.reused;
             continue;
         }
-        const bool onDisk = disk_ && node.def->cache == CachePolicy::Disk;
-        if (onDisk) {
-            if (auto stored = disk_->load(hash)) {
-                memo_[hash] = std::move(*stored);
-                ++stats_.loaded;
-                continue;
-            }
+        if (auto stored = loadFromDisk(node, hash)) {
+            memo_[hash] = std::move(*stored);
+            ++stats_.loaded;
+            continue;
         }
-        NodeContext context(scene, node, schemas_, gatherInputs(graph, id));
+        NodeContext context(scene, node, schemas_, gatherInputs(graph, id, [&](const Edge& e) { return outputs(e.from).at(e.port); }));
+        context.setGpu(gpuProvider());
         Outputs result = run(context);
         ++stats_.evaluated;
-        if (onDisk) disk_->store(hash, result);
+        if (disk_ && node.def->cache == CachePolicy::Disk) disk_->store(hash, result);
         memo_[hash] = std::move(result);
     }
-    // Forget results no node of this scene refers to any more (an edited parameter's old value).
-    for (auto it = memo_.begin(); it != memo_.end();) {
-        bool used = false;
-        for (const auto& [id, h] : current_) used = used || h == it->first;
-        it = used ? std::next(it) : memo_.erase(it);
-    }
+    forget(scene);
+}
+
+std::optional<Outputs> Evaluator::loadFromDisk(const NodeSpec& node, std::uint64_t hash) const
+{
+    if (!disk_ || node.def->cache != CachePolicy::Disk) return std::nullopt;
+    std::optional<Outputs> stored = disk_->load(hash);
+    if (stored && node.def->restore) stored = node.def->restore(std::move(*stored));
+    return stored;
+}
+
+// Forgets nodes that left the scene (renamed or deleted in the viewer), then results no node
+// refers to any more (an edited parameter's old value), so neither keeps its data alive.
+void Evaluator::forget(const Scene& scene)
+{
+    for (auto it = current_.begin(); it != current_.end();) it = scene.find(it->first) ? std::next(it) : current_.erase(it);
+    for (auto it = defaultPort_.begin(); it != defaultPort_.end();)
+        it = scene.find(it->first) ? std::next(it) : defaultPort_.erase(it);
+    std::set<std::uint64_t> used;
+    for (const auto& [id, h] : current_) used.insert(h);
+    for (auto it = memo_.begin(); it != memo_.end();) it = used.count(it->first) ? std::next(it) : memo_.erase(it);
 }
 
 const Outputs& Evaluator::outputs(const std::string& id) const

@@ -32,9 +32,15 @@ public:
     // No cache dir: memory only.
     explicit Evaluator(const SchemaRegistry& schemas, std::optional<std::filesystem::path> cacheDir = std::nullopt);
 
-    // The cheap checks `mgr validate` runs: files exist, headers are sane. No evaluation.
-    // WithoutGl leaves out GL nodes' own checks (a compositor compiles its program).
-    void check(const Scene& scene, const Graph& graph, EvalPart part = EvalPart::All) const;
+    // The dry pass: runs the graph without its data, evaluating only the types that run dry
+    // (DryRun::Evaluate: fragments, whose data inputs are then null). Reads no data file.
+    void dryRun(const Scene& scene, const Graph& graph);
+    // A node's inputs from the last dry pass (null where the producer does not run dry).
+    InputValues dryInputs(const Graph& graph, const std::string& id) const;
+    // The checks `mgr validate` runs after a dry pass: files exist, headers are sane, and each
+    // compositor compiles the program it will run from the dry pass's fragments. WithoutGl
+    // leaves out GL nodes' checks.
+    void check(const Scene& scene, const Graph& graph, EvalPart part = EvalPart::All);
 
     // Evaluates what `targets` need (everything when empty). WithoutGl skips GL nodes and what
     // depends on them; a later All call then finds the rest in memory.
@@ -48,17 +54,24 @@ public:
 
     const EvalStats& stats() const { return stats_; }
     void resetStats() { stats_ = {}; }
+    std::size_t memoSize() const { return memo_.size(); }  // results kept in memory
+
+    // What GL nodes are given: the GL context this evaluator found or made at its first GL node.
+    GpuProvider gpuProvider();
 
 private:
     std::uint64_t nodeHash(const Scene& scene, const NodeSpec& node, const Graph& graph) const;
     Outputs run(NodeContext& context) const;
-    InputValues gatherInputs(const Graph& graph, const std::string& id) const;
+    std::optional<Outputs> loadFromDisk(const NodeSpec& node, std::uint64_t hash) const;
+    void forget(const Scene& scene);
 
     const SchemaRegistry& schemas_;
     std::optional<DiskCache> disk_;
     std::unordered_map<std::uint64_t, Outputs> memo_;
     std::map<std::string, std::uint64_t> current_;  // node id -> hash, for the last scene
     std::map<std::string, std::string> defaultPort_;  // node id -> the output a bare reference means
+    std::map<std::string, Outputs> dry_;              // the last dry pass's outputs, by node id
+    std::shared_ptr<GpuContext> gpu_;
     EvalStats stats_;
 };
 

@@ -27,7 +27,7 @@ namespace {
 std::string acceptedText(const std::vector<PortType>& accepts)
 {
     std::vector<std::string> names;
-    for (PortType t : accepts) names.push_back(portTypeName(t));
+    for (PortType t : accepts) names.push_back(t.name());
     return join(names, " or ");
 }
 
@@ -76,7 +76,7 @@ Edge resolveReference(const Scene& scene, const NodeSpec& node, const InputDecl&
     if (std::find(in.accepts.begin(), in.accepts.end(), output->type) == in.accepts.end())
         throw scene.error(node, field,
                           "expects " + acceptedText(in.accepts) + ", but '" + ref + "' (" + source->type +
-                              ") outputs " + portTypeName(output->type));
+                              ") outputs " + output->type.name());
     if (!in.valueType.empty() && !output->valueType.empty() && in.valueType != output->valueType)
         throw scene.error(node, field, "expects a " + in.valueType + ", but '" + ref + "' is a " + output->valueType);
     return Edge{id, output->name, output->type, node.id, in.key, index, field};

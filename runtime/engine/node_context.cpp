@@ -61,6 +61,12 @@ const PortValuePtr& NodeContext::input(const std::string& key, std::size_t index
     return it->second[index];
 }
 
+std::shared_ptr<GpuContext> NodeContext::gpu() const
+{
+    if (!gpu_) throw RuntimeError("node '" + id() + "' needs GL, and this command gives it none");
+    return gpu_();
+}
+
 SceneError NodeContext::error(const std::string& field, const std::string& message) const
 {
     return scene_.error(node_, field, message);

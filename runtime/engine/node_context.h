@@ -1,9 +1,11 @@
 #pragma once
 // What a node's evaluate() sees: its parameters (with schema defaults), its resolved files, its
-// inputs, and a way to report bad input at the right line. No GL and no window needed.
+// inputs, and a way to report bad input at the right line. Only GL nodes ask for the GPU.
 #include <glm/glm.hpp>
 
 #include <filesystem>
+#include <functional>
+#include <memory>
 #include <map>
 #include <string>
 #include <vector>
@@ -12,6 +14,10 @@
 #include "runtime/engine/scene.h"
 
 namespace mgr {
+
+class GpuContext;  // runtime/render/gpu_context.h
+// The GL context for nodes that need one: made or found when first asked for.
+using GpuProvider = std::function<std::shared_ptr<GpuContext>()>;
 
 using InputValues = std::map<std::string, std::vector<PortValuePtr>>;  // by parameter key
 
@@ -49,11 +55,16 @@ public:
     // A SceneError at the parameter's line; `field` may be empty for the node itself.
     SceneError error(const std::string& field, const std::string& message) const;
 
+    // The evaluator's GL context (compositors). RuntimeError when the caller gave none.
+    std::shared_ptr<GpuContext> gpu() const;
+    void setGpu(GpuProvider provider) { gpu_ = std::move(provider); }
+
 private:
     const Scene& scene_;
     const NodeSpec& node_;
     const SchemaRegistry& schemas_;
     InputValues inputs_;
+    GpuProvider gpu_;
 };
 
 }  // namespace mgr

@@ -3,6 +3,7 @@
 // node family registers its types from its own folder under nodes/; the runtime has no list.
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,11 @@ class Scene;
 // How far an evaluated result is kept: for this run only, or also on disk by content hash.
 enum class CachePolicy { Memory, Disk };
 
+// Whether a type's evaluate() also runs in the evaluator's dry pass, which runs a graph without
+// its data (`mgr validate`, `mgr glsl`): then every input from a type that does not is null.
+// Fragments do: a compositor's check compiles the program they make, reading no volume.
+enum class DryRun { Skip, Evaluate };
+
 using EvaluateFn = std::function<Outputs(NodeContext&)>;
 // Cheap checks that need no evaluation (file headers, sizes) for `mgr validate`.
 using CheckFn = std::function<void(NodeContext&)>;
@@ -54,6 +60,7 @@ struct NodeTypeDef {
     std::vector<OutputDecl> outputs;      // the first is what a bare reference "id" means
     std::vector<std::string> fileParams;  // dotted paths of parameters that name files or folders
     CachePolicy cache = CachePolicy::Memory;
+    DryRun dryRun = DryRun::Skip;
     CheckFn check;
     EvaluateFn evaluate;
     // For types whose ports or schema depend on the node (a fragment's header): computed from
@@ -65,6 +72,9 @@ struct NodeTypeDef {
     std::function<std::vector<std::filesystem::path>(const NodeSpec&, const Scene&)> implicitFiles = {};
     // Compositors: the GLSL they generate, without evaluating data (`mgr glsl`).
     std::function<std::string(NodeContext&)> glsl = {};
+    // Disk-cached types whose outputs share parts (a catalog and its maps): links outputs loaded
+    // from the disk cache again; nothing means they are unusable and the node is evaluated.
+    std::function<std::optional<Outputs>(Outputs)> restore = {};
 
     // nodes/<family>/<kind>.schema.json
     std::filesystem::path schemaFile() const;

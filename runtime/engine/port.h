@@ -1,17 +1,26 @@
 #pragma once
-// The types that flow along the graph's edges (DESIGN.md "Port types").
+// The values that flow along the graph's edges. A value type is a registered unit
+// (runtime/engine/value_type.h): this header only names them.
 #include <map>
 #include <memory>
-#include <optional>
 #include <string>
-#include <vector>
+#include <string_view>
 
 namespace mgr {
 
-enum class PortType { Volume, Labels, Image2D, Mesh, Medial, Catalog, Fragment, Transform, Camera, Light, Plane, Frame };
+// A port's value type, by its registered name ("volume", "labels", "fragment"). Each value
+// class names its own (`Volume::kType`); what a type can do (cache, export, GPU binding) is in
+// its registration, found by this name.
+class PortType {
+public:
+    constexpr explicit PortType(const char* name) : name_(name) {}
+    constexpr const char* name() const { return name_; }
+    friend bool operator==(PortType a, PortType b) { return std::string_view(a.name_) == b.name_; }
+    friend bool operator<(PortType a, PortType b) { return std::string_view(a.name_) < b.name_; }
 
-const char* portTypeName(PortType type);
-std::optional<PortType> portTypeFromName(const std::string& name);
+private:
+    const char* name_;
+};
 
 // Base of every value a node outputs. Values are immutable once made, shared between the
 // memo cache and consumers.
@@ -21,7 +30,8 @@ public:
     virtual PortType type() const = 0;
     // One line for `mgr info`: "256 x 256 x 108 int16, 0.957 x 0.957 x 1.5 mm".
     virtual std::string describe() const = 0;
-    // What `mgr probe` prints at a world point (mm); empty: the value has no own probe.
+    // What `mgr probe` prints at a world point (mm): lines of "key: value"; empty when the
+    // value cannot be probed.
     virtual std::string probe(double x, double y, double z) const
     {
         (void)x, (void)y, (void)z;

@@ -192,12 +192,13 @@ Scene parseScene(const std::string& text, const std::string& path, const fs::pat
 
 Scene loadScene(const fs::path& file, const LoadOptions& options, SchemaRegistry& schemas)
 {
-    std::ifstream in(file, std::ios::binary);
-    if (!in) throw SceneError({file.string(), 0, 0}, "", "", "cannot open scene file");
-    std::ostringstream text;
-    text << in.rdbuf();
-    return parseScene(text.str(), file.string(), file.parent_path().empty() ? fs::path(".") : file.parent_path(),
-                      options, schemas);
+    std::string text;
+    try {
+        text = readFile(file);
+    } catch (const IoError&) {
+        throw SceneError({file.string(), 0, 0}, "", "", "cannot open scene file");
+    }
+    return parseScene(text, file.string(), file.parent_path().empty() ? fs::path(".") : file.parent_path(), options, schemas);
 }
 
 std::string editedSceneText(const std::string& text, const std::string& path, const std::vector<std::string>& edits)

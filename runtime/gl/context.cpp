@@ -85,9 +85,7 @@ std::unique_ptr<Context> Context::headless()
         out->display_ = c.display;
         out->context_ = context;
         out->platform_ = c.name;
-        out->renderer_ = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
-        out->version_ = reinterpret_cast<const char*>(glGetString(GL_VERSION));
-        if (wantDebug()) installDebugCallback();
+        out->finish();
         return out;
     }
     throw RuntimeError("no OpenGL 4.5 core context through EGL; tried: " + tried);
@@ -109,14 +107,22 @@ std::unique_ptr<Context> Context::window(int width, int height, const std::strin
     std::unique_ptr<Context> out(new Context());
     out->window_ = window;
     out->platform_ = "glfw";
-    out->renderer_ = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
-    out->version_ = reinterpret_cast<const char*>(glGetString(GL_VERSION));
-    if (wantDebug()) installDebugCallback();
+    out->finish();
     return out;
+}
+
+void Context::finish()
+{
+    renderer_ = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    version_ = reinterpret_cast<const char*>(glGetString(GL_VERSION));
+    if (wantDebug()) installDebugCallback();
+    vertices_ = std::make_unique<VertexArray>();
 }
 
 Context::~Context()
 {
+    makeCurrent();
+    vertices_.reset();  // GL objects go before the context they belong to
     if (window_) {
         glfwDestroyWindow(static_cast<GLFWwindow*>(window_));
         glfwTerminate();
@@ -149,26 +155,6 @@ bool Context::windowClosed() const
 {
     glfwPollEvents();
     return window_ && glfwWindowShouldClose(static_cast<GLFWwindow*>(window_));
-}
-
-namespace {
-std::unique_ptr<Context>& current()
-{
-    static std::unique_ptr<Context> context;
-    return context;
-}
-}  // namespace
-
-Context& sharedContext()
-{
-    if (!current()) current() = Context::headless();
-    return *current();
-}
-
-void useWindow(int width, int height, const std::string& title)
-{
-    if (current()) throw RuntimeError("a window must be asked for before any GL work");
-    current() = Context::window(width, height, title);
 }
 
 }  // namespace mgr::gl

@@ -7,6 +7,7 @@
 namespace mgr::gl {
 
 class Framebuffer;
+class VertexArray;
 
 class Context {
 public:
@@ -27,18 +28,17 @@ public:
     const std::string& renderer() const { return renderer_; }  // GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
     const std::string& version() const { return version_; }
     const std::string& platform() const { return platform_; }  // which EGL platform answered
+    // Bound by every draw: vertices come from gl_VertexID. Vertex arrays are per context.
+    const VertexArray& emptyVertices() const { return *vertices_; }
 
 private:
     Context() = default;
+    void finish();  // after the context is current: names, debug output, the vertex array
     void* display_ = nullptr;  // EGL
     void* context_ = nullptr;  // EGL
     void* window_ = nullptr;   // GLFW
     std::string renderer_, version_, platform_;
+    std::unique_ptr<VertexArray> vertices_;
 };
-
-// The context of this thread, made on first use (MGR renders from one thread): headless,
-// unless useWindow() was called before any GL work.
-Context& sharedContext();
-void useWindow(int width, int height, const std::string& title);
 
 }  // namespace mgr::gl

@@ -83,7 +83,7 @@ private:
     Texture depth_;
 };
 
-// One stage's source; `name` only labels messages.
+// One stage's source.
 struct ShaderSource {
     GLenum stage = GL_FRAGMENT_SHADER;
     std::string code;
@@ -105,11 +105,12 @@ class Program {
 public:
     Program() = default;  // no program: for members assigned later
     explicit Program(const std::vector<ShaderSource>& sources);
-    void use() const { glUseProgram(handle_.id()); }
     // -1 when the uniform is absent or optimized away: setting it is then a no-op, as in GL.
     GLint location(const std::string& name) const;
     void set(const std::string& name, float v) const { glProgramUniform1f(handle_.id(), location(name), v); }
     void set(const std::string& name, int v) const { glProgramUniform1i(handle_.id(), location(name), v); }
+    void set(const std::string& name, unsigned v) const { glProgramUniform1ui(handle_.id(), location(name), v); }
+    void set(const std::string& name, const glm::ivec3& v) const { glProgramUniform3i(handle_.id(), location(name), v.x, v.y, v.z); }
     void set(const std::string& name, const glm::vec2& v) const { glProgramUniform2f(handle_.id(), location(name), v.x, v.y); }
     void set(const std::string& name, const glm::vec3& v) const { glProgramUniform3f(handle_.id(), location(name), v.x, v.y, v.z); }
     void set(const std::string& name, const glm::vec4& v) const

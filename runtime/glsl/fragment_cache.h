@@ -1,10 +1,12 @@
 #pragma once
-// Fragment definitions parsed once per file content: the graph asks for a fragment's ports,
-// the loader for its schema and the node for its definition, all from the same parse.
+// Fragment definitions and compositor templates parsed once per file content: the graph asks
+// for a node's ports, the loader for its schema and the node for its definition, all from the
+// same parse. Safe from any thread.
 #include <filesystem>
 #include <memory>
 
 #include "runtime/glsl/fragment_def.h"
+#include "runtime/glsl/program_builder.h"
 
 namespace mgr {
 
@@ -12,9 +14,7 @@ namespace mgr {
 std::shared_ptr<const FragmentDef> cachedFragment(const std::filesystem::path& file);
 // Inline GLSL, keyed by its text; `name` labels messages.
 std::shared_ptr<const FragmentDef> cachedInlineFragment(const std::string& text, const std::filesystem::path& name);
-
-// The JSON schema a node of this fragment is validated against. With `forFile`, the `file`
-// parameter must name this fragment's file (the committed schemas/fragments/*.schema.json).
-Json fragmentSchema(const FragmentDef& def, bool forFile);
+// A compositor template, likewise reparsed when its file changes. Throws RuntimeError.
+std::shared_ptr<const TemplateDef> cachedTemplate(const std::filesystem::path& file);
 
 }  // namespace mgr

@@ -5,6 +5,8 @@
 #include <sstream>
 
 #include "runtime/engine/scene_error.h"
+#include "runtime/engine/value_type.h"
+#include "runtime/base/paths.h"
 #include "runtime/base/text.h"
 
 namespace mgr {
@@ -26,11 +28,6 @@ const std::vector<std::pair<Stage, const char*>>& stageNames()
 [[noreturn]] void fail(const fs::path& file, int line, const std::string& message)
 {
     throw IoError(file.filename().string() + ":" + std::to_string(line) + ": " + message);
-}
-
-int lineOf(const std::string& text, size_t offset)
-{
-    return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(offset), '\n'));
 }
 
 std::string scalar(const YAML::Node& node, const char* key)
@@ -58,7 +55,8 @@ FragmentPort readPort(const std::string& name, const YAML::Node& n, const fs::pa
 {
     FragmentPort p{name, scalar(n, "type"), scalar(n, "doc"), scalar(n, "builtin")};
     if (!isGlslValueType(p.type) && !p.isData())
-        fail(file, line, "port '" + name + "': type '" + p.type + "' is neither a GLSL value type nor volume, labels, image2d");
+        fail(file, line, "port '" + name + "': type '" + p.type + "' is neither a GLSL value type nor one of " +
+                             join(valueTypeNames([](const ValueTypeDef& d) { return d.gpu.has_value(); }), ", "));
     return p;
 }
 
@@ -108,16 +106,17 @@ bool isGlslValueType(const std::string& type)
     return std::find(types.begin(), types.end(), type) != types.end();
 }
 
-bool FragmentPort::isData() const { return type == "volume" || type == "labels" || type == "image2d"; }
-
-std::string samplerFor(const std::string& dataType)
+const GpuBinding* gpuBindingOf(const std::string& dataType)
 {
-    if (dataType == "volume") return "sampler3D";
-    if (dataType == "labels") return "usampler3D";
-    return "sampler2D";
+    const ValueTypeDef* def = ValueTypeRegistry::instance().find(dataType);
+    return def && def->gpu ? &*def->gpu : nullptr;
 }
 
-std::string infoStructFor(const std::string& dataType) { return dataType == "image2d" ? "MgrImage" : "MgrVolume"; }
+bool FragmentPort::isData() const { return gpuBindingOf(type) != nullptr; }
+
+std::string samplerFor(const std::string& dataType) { return gpuBindingOf(dataType)->sampler; }
+
+std::string infoStructFor(const std::string& dataType) { return gpuBindingOf(dataType)->infoStruct; }
 
 std::string FragmentParam::glslType() const
 {
@@ -222,11 +221,13 @@ FragmentDef FragmentDef::parseText(const std::string& text, const fs::path& file
 
 FragmentDef FragmentDef::parse(const fs::path& file)
 {
-    std::ifstream in(file, std::ios::binary);
-    if (!in) throw IoError("'" + file.string() + "': cannot open the fragment");
-    std::ostringstream text;
-    text << in.rdbuf();
-    return parseText(text.str(), file);
+    std::string text;
+    try {
+        text = readFile(file);
+    } catch (const IoError&) {
+        throw IoError("'" + file.string() + "': cannot open the fragment");
+    }
+    return parseText(text, file);
 }
 
 }  // namespace mgr

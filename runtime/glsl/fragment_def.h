@@ -17,7 +17,7 @@ std::optional<Stage> stageFromName(const std::string& name);
 
 struct FragmentPort {
     std::string name;
-    std::string type;     // a GLSL value type (float, vec3, ...) or a port type (volume, labels, image2d)
+    std::string type;     // a GLSL value type (float, vec3, ...) or a value type with a GPU binding (volume, ...)
     std::string doc;
     std::string builtin;  // inputs only: supplied by the compositor ("position", "direction", ...)
     bool isData() const;  // bound as a sampler plus an info struct, not a value
@@ -63,7 +63,8 @@ struct FragmentDef {
     static FragmentDef parseText(const std::string& text, const std::filesystem::path& file);
 };
 
-// GLSL types a fragment port may have, and the sampler a data port becomes.
+// GLSL types a fragment port may have. A data port's type is a registered value type with a
+// GPU binding (runtime/engine/value_type.h), which says its sampler and info struct.
 bool isGlslValueType(const std::string& type);
 std::string samplerFor(const std::string& dataType);   // volume -> sampler3D
 std::string infoStructFor(const std::string& dataType);  // volume -> MgrVolume

@@ -32,7 +32,8 @@ public:
     SourceMark sourceMark;     // inline source: where its first line is in the scene file
     std::string scenePath;
 
-    PortType type() const override { return PortType::Fragment; }
+    static constexpr PortType kType{"fragment"};
+    PortType type() const override { return kType; }
     std::string describe() const override;
 };
 

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "runtime/base/paths.h"
+#include "runtime/engine/value_type.h"
 #include "runtime/base/text.h"
 
 namespace mgr {
@@ -14,12 +15,18 @@ namespace fs = std::filesystem;
 
 fs::path shaderDir() { return resourceDir() / "shaders"; }
 
-namespace {
-
-int lineOf(const std::string& text, size_t offset)
+std::vector<fs::path> valueTypeDeclarations()
 {
-    return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(offset), '\n'));
+    std::vector<fs::path> files;
+    for (const ValueTypeDef* def : ValueTypeRegistry::instance().all()) {
+        if (!def->gpu) continue;
+        const fs::path file = def->gpu->glsl.is_absolute() ? def->gpu->glsl : shaderDir() / def->gpu->glsl;
+        if (std::find(files.begin(), files.end(), file) == files.end()) files.push_back(file);
+    }
+    return files;
 }
+
+namespace {
 
 // Mesa ignores the source-string number of `#line n k` in its messages ("0:12(5): error"), so
 // the source is also encoded in the line number itself: k * kLineStride + n. Every driver
@@ -141,17 +148,24 @@ struct Builder {
         }
     }
 
+    void declareFile(const fs::path& file)
+    {
+        w.lineDirective(1, w.source({file.string(), request.compositorId, request.compositorMark, false}));
+        w.line(readFile(file));
+    }
+
+    // Every value type's info struct (libraries take them too), then the libraries fragments ask for.
     void declareLibraries()
     {
-        std::vector<std::string> libs{"types"};
+        for (const fs::path& file : valueTypeDeclarations()) declareFile(file);
+        std::vector<std::string> libs;
         for (const Instance& f : fragments)
             for (const auto& lib : f->def->libraries)
                 if (std::find(libs.begin(), libs.end(), lib) == libs.end()) libs.push_back(lib);
         for (const auto& lib : libs) {
             const fs::path file = shaderDir() / "lib" / (lib + ".glsl");
             if (!fs::exists(file)) throw RuntimeError("shader library '" + lib + "' not found: " + file.string());
-            w.lineDirective(1, w.source({file.string(), request.compositorId, request.compositorMark, false}));
-            w.line(readFile(file));
+            declareFile(file);
         }
     }
 
@@ -280,7 +294,12 @@ TemplateDef TemplateDef::load(const fs::path& file)
     for (const auto& s : header["sinks"]) {
         const auto after = stageFromName(s.second["after"].Scalar());
         if (!after) throw RuntimeError(file.string() + ": sink '" + s.first.Scalar() + "' has an unknown stage");
-        t.sinks.push_back({s.first.Scalar(), s.second["type"].Scalar(), *after});
+        const std::string doc = s.second["doc"] ? s.second["doc"].Scalar() : std::string();
+        t.sinks.push_back({s.first.Scalar(), s.second["type"].Scalar(), *after, doc});
+    }
+    for (const auto& n : header["needs"]) {
+        if (!t.sink(n.Scalar())) throw RuntimeError(file.string() + ": 'needs' names '" + n.Scalar() + "', which is no sink");
+        t.needs.push_back(n.Scalar());
     }
     // The template proper starts after the header; its first line must be the GLSL version.
     const size_t start = text.find('\n', close) + 1;

@@ -15,18 +15,22 @@
 namespace mgr {
 
 // A compositor template: GLSL with a header naming the builtins it offers fragments and the
-// sinks through which fragments hand values back (shaders/compositors/*.glsl).
+// sinks through which fragments hand values back (shaders/compositors/*.glsl). The sinks are
+// declared only there: a compositor node's sink parameters, their port types and their schema
+// come from its template.
 struct TemplateDef {
     struct Sink {
         std::string name;
         std::string type;
-        Stage after;  // the slot after which the template reads it
+        Stage after;      // the slot after which the template reads it
+        std::string doc;  // for the compositor's schema
     };
     std::filesystem::path file;
     std::string text;  // the template without its header
     int textLine = 1;  // 1-based line of `text` in the file
     std::map<std::string, std::string> builtins;  // name -> GLSL type; the variable is ray_<name>
     std::vector<Sink> sinks;
+    std::vector<std::string> needs;  // at least one of these sinks must be set (header `needs`)
 
     static TemplateDef load(const std::filesystem::path& file);
     const Sink* sink(const std::string& name) const;
@@ -87,5 +91,8 @@ SceneError mapShaderError(const std::string& log, const GeneratedProgram& progra
 
 // shaders/ in the resource folder.
 std::filesystem::path shaderDir();
+// The GLSL files that declare the registered value types' info structs (their GpuBinding's
+// `glsl`, relative to shaderDir() unless absolute): part of every program.
+std::vector<std::filesystem::path> valueTypeDeclarations();
 
 }  // namespace mgr

@@ -21,7 +21,7 @@ Image2D readImage2D(const std::filesystem::path& path)
     image.channels = spec.nchannels;
     if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
         throw IoError("'" + path.string() + "': empty image");
-    if (spec.depth > 1) throw IoError("'" + path.string() + "': a 3-D image; read it with image.volume");
+    if (spec.depth > 1) throw IoError("'" + path.string() + "': a 3-D image; read it as a volume");
     OIIO::TypeDesc type = OIIO::TypeDesc::FLOAT;
     image.scalar = ScalarType::F32;
     if (spec.format == OIIO::TypeDesc::UINT8) {

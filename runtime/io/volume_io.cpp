@@ -353,17 +353,7 @@ Volume readSeries(const fs::path& dir)
     info.geometry.size.z = static_cast<int>(files.size());
     if (info.components != 1) throw IoError(quoted(dir) + ": multi-component DICOM series are not supported");
     checkVolumeSize(info.geometry.size, 1, info.scalar, quoted(dir));
-    switch (info.scalar) {
-    case ScalarType::U8: return readSeriesAs<std::uint8_t>(files, info);
-    case ScalarType::I8: return readSeriesAs<std::int8_t>(files, info);
-    case ScalarType::U16: return readSeriesAs<std::uint16_t>(files, info);
-    case ScalarType::I16: return readSeriesAs<std::int16_t>(files, info);
-    case ScalarType::U32: return readSeriesAs<std::uint32_t>(files, info);
-    case ScalarType::I32: return readSeriesAs<std::int32_t>(files, info);
-    case ScalarType::F32: return readSeriesAs<float>(files, info);
-    case ScalarType::F64: return readSeriesAs<double>(files, info);
-    }
-    throw IoError(quoted(dir) + ": unsupported voxel type");
+    return visitScalar(info.scalar, [&](auto t) { return readSeriesAs<typename decltype(t)::type>(files, info); });
 }
 
 bool hasSuffix(const std::string& name, const std::string& suffix)

@@ -102,7 +102,7 @@ private:
     }
 
     // Every other node's output this input accepts: "id" for a node's first output of a data
-    // type, "id.port" for fragment values (as scenes write them).
+    // type, "id.port" for values with a GLSL type (fragment outputs, as scenes write them).
     std::vector<std::string> references(const InputDecl& in) const
     {
         std::vector<std::string> out;
@@ -118,7 +118,7 @@ private:
                 const OutputDecl& o = ports.outputs[k];
                 if (std::find(in.accepts.begin(), in.accepts.end(), o.type) == in.accepts.end()) continue;
                 if (!in.valueType.empty() && !o.valueType.empty() && in.valueType != o.valueType) continue;
-                out.push_back(k == 0 && o.type != PortType::Fragment ? other.id : other.id + "." + o.name);
+                out.push_back(k == 0 && o.valueType.empty() ? other.id : other.id + "." + o.name);
             }
         }
         return out;

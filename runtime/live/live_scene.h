@@ -54,6 +54,7 @@ public:
     int generation() const { return generation_; }  // counts the sources adopted
     double lastReloadMs() const { return lastReloadMs_; }  // reload() to adoption
     const EvalStats& stats() const { return evaluator_->stats(); }  // of the last reload
+    const Evaluator& evaluator() const { return *evaluator_; }      // GL thread, between reloads
     // The scene file, every file its nodes read, shader libraries and templates: what to watch.
     const std::vector<std::filesystem::path>& files() const { return files_; }
     const std::filesystem::path& path() const { return options_.scene; }

@@ -32,12 +32,12 @@ glm::vec2 unsplitMapping(float q, float s)
 std::string Catalog::probe(double x, double y, double z) const
 {
     const Sample s = at({x, y, z});
-    if (s.object == 0) return "outside every object's collar (t > 2)";
+    if (s.object == 0) return "value:  outside every object's collar (t > 2)\n";
     std::string name;
     for (const auto& o : table)
         if (o.id == s.object) name = o.name;
     char text[200];
-    std::snprintf(text, sizeof text, "object %d (%s)  u %.4f  v %.4f  t %.4f%s", s.object, name.c_str(), s.u, s.v, s.t,
+    std::snprintf(text, sizeof text, "value:  object %d (%s)  u %.4f  v %.4f  t %.4f%s\n", s.object, name.c_str(), s.u, s.v, s.t,
                   s.t <= 1.0f ? "  inside" : "  in the collar");
     return text;
 }

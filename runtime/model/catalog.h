@@ -29,7 +29,8 @@ public:
     std::vector<CatalogObject> table;
     int u2xSize = 64;
 
-    PortType type() const override { return PortType::Catalog; }
+    static constexpr PortType kType{"catalog"};
+    PortType type() const override { return kType; }
     std::string describe() const override;
     std::string probe(double x, double y, double z) const override;
 

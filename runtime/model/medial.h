@@ -41,7 +41,8 @@ public:
     std::string name;
     std::string note;  // how it was made and how well it fits, for `mgr info`
 
-    PortType type() const override { return PortType::Medial; }
+    static constexpr PortType kType{"medial"};
+    PortType type() const override { return kType; }
     std::string describe() const override;
 
     int spokesPerRow() const { return rows.empty() ? 0 : static_cast<int>(rows.front().spokes.size()); }

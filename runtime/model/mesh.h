@@ -19,7 +19,8 @@ public:
     std::vector<glm::vec3> uvt;          // optional: (u, v, t) per vertex, t = 1 on a boundary
     std::vector<glm::vec3> medial;       // optional: the medial point each vertex's spoke starts at
 
-    PortType type() const override { return PortType::Mesh; }
+    static constexpr PortType kType{"mesh"};
+    PortType type() const override { return kType; }
     std::string describe() const override;
 
     // Area-weighted averages of the faces around each vertex.

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <limits>
 #include <map>
+#include <iomanip>
 #include <sstream>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -55,40 +56,22 @@ template <class T> void writeAs(std::byte* p, double value)
 
 double readScalar(ScalarType type, const std::byte* p)
 {
-    switch (type) {
-    case ScalarType::U8: return readAs<std::uint8_t>(p);
-    case ScalarType::I8: return readAs<std::int8_t>(p);
-    case ScalarType::U16: return readAs<std::uint16_t>(p);
-    case ScalarType::I16: return readAs<std::int16_t>(p);
-    case ScalarType::U32: return readAs<std::uint32_t>(p);
-    case ScalarType::I32: return readAs<std::int32_t>(p);
-    case ScalarType::F32: return readAs<float>(p);
-    case ScalarType::F64: return readAs<double>(p);
-    }
-    return 0.0;
+    return visitScalar(type, [p](auto t) { return readAs<typename decltype(t)::type>(p); });
 }
 
 void writeScalar(ScalarType type, std::byte* p, double value)
 {
-    switch (type) {
-    case ScalarType::U8: return writeAs<std::uint8_t>(p, value);
-    case ScalarType::I8: return writeAs<std::int8_t>(p, value);
-    case ScalarType::U16: return writeAs<std::uint16_t>(p, value);
-    case ScalarType::I16: return writeAs<std::int16_t>(p, value);
-    case ScalarType::U32: return writeAs<std::uint32_t>(p, value);
-    case ScalarType::I32: return writeAs<std::int32_t>(p, value);
-    case ScalarType::F32: return writeAs<float>(p, value);
-    case ScalarType::F64: return writeAs<double>(p, value);
-    }
+    visitScalar(type, [p, value](auto t) { writeAs<typename decltype(t)::type>(p, value); });
 }
+}  // namespace
 
 std::string vec3Text(const glm::dvec3& v, const char* separator)
 {
     std::ostringstream out;
-    out << v.x << separator << v.y << separator << v.z;
+    // + 0.0 turns -0 into 0: direction cosines print as "-1 0 0", not "-1 -0 0".
+    out << std::setprecision(6) << v.x + 0.0 << separator << v.y + 0.0 << separator << v.z + 0.0;
     return out.str();
 }
-}  // namespace
 
 std::size_t scalarSize(ScalarType type) { return info(type).size; }
 const char* scalarName(ScalarType type) { return info(type).name; }
@@ -121,6 +104,39 @@ Geometry rigidlyMoved(const Geometry& g, const glm::dvec3& translate, const glm:
 }
 
 glm::dvec3 Geometry::indexToWorld(const glm::dvec3& index) const { return origin + direction * (spacing * index); }
+
+glm::dmat4 indexToWorld(const Geometry& g)
+{
+    const glm::dmat3 m = g.direction * glm::dmat3(glm::dvec3(g.spacing.x, 0, 0), glm::dvec3(0, g.spacing.y, 0),
+                                                  glm::dvec3(0, 0, g.spacing.z));
+    glm::dmat4 out(m);
+    out[3] = glm::dvec4(g.origin, 1.0);
+    return out;
+}
+
+glm::dmat4 worldToTexture(const Geometry& g)
+{
+    glm::dmat4 indexToTex(1.0);
+    for (int a = 0; a < 3; ++a) {
+        indexToTex[a][a] = 1.0 / g.size[a];
+        indexToTex[3][a] = 0.5 / g.size[a];
+    }
+    return indexToTex * glm::inverse(indexToWorld(g));
+}
+
+Bounds boundsOf(const Geometry& g)
+{
+    const glm::dmat4 m = indexToWorld(g);
+    glm::dvec3 lo(1e300), hi(-1e300);
+    for (int corner = 0; corner < 8; ++corner) {
+        const glm::dvec3 index{corner & 1 ? g.size.x - 0.5 : -0.5, corner & 2 ? g.size.y - 0.5 : -0.5,
+                               corner & 4 ? g.size.z - 0.5 : -0.5};
+        const glm::dvec3 w = glm::dvec3(m * glm::dvec4(index, 1.0));
+        lo = glm::min(lo, w);
+        hi = glm::max(hi, w);
+    }
+    return {0.5 * (lo + hi), 0.5 * glm::length(hi - lo)};
+}
 
 glm::dvec3 Geometry::worldToIndex(const glm::dvec3& world) const
 {
@@ -305,6 +321,32 @@ std::vector<std::pair<int, std::size_t>> Labels::histogram() const
     const std::size_t n = voxelCount();
     for (std::size_t v = 0; v < n; ++v) ++counts[static_cast<int>(at(v))];
     return {counts.begin(), counts.end()};
+}
+
+// The voxel index, then each component's value, linear (and nearest) or as a label.
+std::string Volume::probe(double x, double y, double z) const
+{
+    const glm::dvec3 world{x, y, z};
+    const glm::dvec3 index = geometry.worldToIndex(world);
+    std::ostringstream out;
+    out << "index:  " << vec3Text(index, ", ") << "\n";
+    if (!containsIndex(index)) {
+        out << "value:  outside the grid\n";
+        return out.str();
+    }
+    const auto* labels = dynamic_cast<const Labels*>(this);
+    for (int c = 0; c < components; ++c) {
+        const double nearest = sampleNearest(world, c);
+        out << "value" << (components > 1 ? "[" + std::to_string(c) + "]" : std::string()) << ": ";
+        if (labels) {
+            const LabelEntry* e = labels->table.find(static_cast<int>(nearest));
+            out << "label " << nearest << (e ? " " + e->name : std::string()) << "\n";
+        } else {
+            out << sampleLinear(world, c) << (units.empty() ? "" : " " + units) << " (linear), " << nearest
+                << " (nearest voxel)\n";
+        }
+    }
+    return out.str();
 }
 
 std::string Labels::describe() const

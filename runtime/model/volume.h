@@ -9,6 +9,7 @@
 #include <new>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "runtime/engine/port.h"
@@ -23,6 +24,23 @@ const char* scalarName(ScalarType type);  // "uint8", "int16", "float32", ...
 std::optional<ScalarType> scalarFromName(const std::string& name);
 bool isIntegral(ScalarType type);
 
+// Calls f(std::type_identity<T>{}) with the C++ type T of `type`: the one switch over scalar
+// types, for code that needs the type itself (reading, writing, converting).
+template <class F> decltype(auto) visitScalar(ScalarType type, F&& f)
+{
+    switch (type) {
+    case ScalarType::U8: return f(std::type_identity<std::uint8_t>{});
+    case ScalarType::I8: return f(std::type_identity<std::int8_t>{});
+    case ScalarType::U16: return f(std::type_identity<std::uint16_t>{});
+    case ScalarType::I16: return f(std::type_identity<std::int16_t>{});
+    case ScalarType::U32: return f(std::type_identity<std::uint32_t>{});
+    case ScalarType::I32: return f(std::type_identity<std::int32_t>{});
+    case ScalarType::F32: return f(std::type_identity<float>{});
+    case ScalarType::F64: break;
+    }
+    return f(std::type_identity<double>{});
+}
+
 // Where a grid sits in the world (millimetres, LPS): world = origin + direction * (spacing * index).
 // Column i of `direction` is the world direction of index axis i.
 struct Geometry {
@@ -36,6 +54,21 @@ struct Geometry {
     glm::dvec3 worldToIndex(const glm::dvec3& world) const;
     bool sameGrid(const Geometry& other, double tolerance = 1e-6) const;
 };
+
+// "1 x 2 x 3" (or with another separator), 6 significant digits, no "-0".
+std::string vec3Text(const glm::dvec3& v, const char* separator = " x ");
+
+// The grid's transforms as matrices: index -> world mm, and world mm -> texture [0,1]^3 with
+// voxel centres at (i + 0.5) / n (how the GPU samples it).
+glm::dmat4 indexToWorld(const Geometry& g);
+glm::dmat4 worldToTexture(const Geometry& g);
+
+// The world-space box of a grid (voxel edges, not centres): centre and bounding radius.
+struct Bounds {
+    glm::dvec3 center{0.0};
+    double radius = 1.0;
+};
+Bounds boundsOf(const Geometry& g);
 
 // Rotates (degrees about world x, then y, then z) about the grid's centre, then translates (mm).
 Geometry rigidlyMoved(const Geometry& g, const glm::dvec3& translate, const glm::dvec3& rotateDegrees);
@@ -89,8 +122,10 @@ public:
     // A zero-filled volume; checks the size limit first.
     static Volume allocate(const Geometry& geometry, ScalarType scalar, int components = 1);
 
-    PortType type() const override { return PortType::Volume; }
+    static constexpr PortType kType{"volume"};
+    PortType type() const override { return kType; }
     std::string describe() const override;
+    std::string probe(double x, double y, double z) const override;
 
     std::size_t voxelCount() const { return geometry.voxelCount(); }
     std::size_t index(int i, int j, int k) const;
@@ -129,7 +164,8 @@ class Labels : public Volume {
 public:
     LabelTable table;
 
-    PortType type() const override { return PortType::Labels; }
+    static constexpr PortType kType{"labels"};
+    PortType type() const override { return kType; }
     std::string describe() const override;
     // Label values present in the volume, sorted, with their voxel counts.
     std::vector<std::pair<int, std::size_t>> histogram() const;
@@ -147,7 +183,8 @@ public:
     // A lookup table's x axis: the data values at its first and last texel centre.
     std::optional<ValueRange> domain;
 
-    PortType type() const override { return PortType::Image2D; }
+    static constexpr PortType kType{"image2d"};
+    PortType type() const override { return kType; }
     std::string describe() const override;
     double at(int x, int y, int channel) const;
 };

@@ -6,7 +6,7 @@
 
 #include <optional>
 
-#include "runtime/render/gpu_resources.h"
+#include "runtime/model/volume.h"
 
 namespace mgr {
 

@@ -5,14 +5,26 @@
 #include <algorithm>
 #include <cstring>
 
-#include "runtime/gl/context.h"
 #include "runtime/gl/objects.h"
 #include "runtime/base/paths.h"
+#include "runtime/engine/value_type.h"
 #include "runtime/engine/scene_error.h"
 
 namespace mgr {
 
 namespace fs = std::filesystem;
+
+namespace {
+// A compositor's frame source holds its program and textures: made on the GL thread.
+const ValueTypeRegistration frameType{ValueTypeDef{
+    .type = FrameSource::kType,
+    .doc = "renders RGBA + depth for a camera",
+    .madeOn = MadeOn::GlThread,
+    .codec = std::nullopt,
+    .exporter = std::nullopt,
+    .gpu = std::nullopt,
+}};
+}  // namespace
 
 std::vector<float> flipRows(const std::vector<float>& pixels, glm::ivec2 size, int channels)
 {
@@ -31,16 +43,6 @@ Frame frameFrom(const gl::Framebuffer& target)
     frame.rgba = flipRows(target.readColor(), frame.size, 4);
     frame.depth = flipRows(target.readDepth(), frame.size, 1);
     return frame;
-}
-
-void presentFrame(const Frame& frame)
-{
-    const gl::Context& context = gl::sharedContext();
-    if (!context.hasWindow()) return;
-    gl::Framebuffer target(gl::FramebufferDesc{frame.size, GL_RGBA32F, false});
-    const std::vector<float> rows = flipRows(frame.rgba, frame.size, 4);
-    glTextureSubImage2D(target.color().id(), 0, 0, 0, frame.size.x, frame.size.y, GL_RGBA, GL_FLOAT, rows.data());
-    context.present(target);
 }
 
 void writeFrame(const Frame& frame, const fs::path& file)

@@ -29,7 +29,8 @@ struct FrameRequest {
 
 class FrameSource : public PortValue {
 public:
-    PortType type() const override { return PortType::Frame; }
+    static constexpr PortType kType{"frame"};
+    PortType type() const override { return kType; }
     virtual Frame render(const FrameRequest& request) const = 0;
     virtual Bounds bounds() const = 0;  // what the default camera frames
     // True while deferred work remains, which the next frame without `draft` does.
@@ -45,9 +46,6 @@ class Framebuffer;
 }
 // A framebuffer's colour and depth as a frame (read back, top row first).
 Frame frameFrom(const gl::Framebuffer& target);
-
-// Shows a frame in the current context's window (gl::useWindow); a no-op when headless.
-void presentFrame(const Frame& frame);
 
 // GL reads bottom row first; frames are top row first.
 std::vector<float> flipRows(const std::vector<float>& pixels, glm::ivec2 size, int channels);

@@ -2,6 +2,7 @@
 
 #include "runtime/engine/graph.h"
 #include "runtime/base/text.h"
+#include "runtime/render/frame.h"
 
 namespace mgr {
 
@@ -13,7 +14,7 @@ std::string outputView(const Scene& scene, const std::string& requested)
     if (view.empty())
         for (const auto& node : scene.nodes) {
             const NodePorts ports = portsOf(node, scene);
-            if (!ports.outputs.empty() && ports.outputs.front().type == PortType::Frame) view = node.id;
+            if (!ports.outputs.empty() && ports.outputs.front().type == FrameSource::kType) view = node.id;
         }
     if (view.empty()) throw SceneError({scene.path, 0, 0}, "", "", "the scene has no compositor to render");
     const auto [id, port] = splitReference(view);
@@ -21,7 +22,7 @@ std::string outputView(const Scene& scene, const std::string& requested)
     if (!node) throw SceneError({scene.path, 0, 0}, id, "", "no such node" + didYouMean(id, scene.ids()));
     const NodePorts ports = portsOf(*node, scene);  // `out` points into it
     const OutputDecl* out = ports.output(port);
-    if (!out || out->type != PortType::Frame)
+    if (!out || out->type != FrameSource::kType)
         throw SceneError(node->mark, id, "", "is not a compositor: it does not output a frame");
     return view;
 }

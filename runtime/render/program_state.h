@@ -1,30 +1,27 @@
 #pragma once
-// Turning a generated program into a GL program with its data bound: compile (mapping driver
-// errors to scene lines), upload the samplers' images once, set parameter uniforms.
+// Turning a generated program into a GL program with its data bound: compile (once per source,
+// mapping driver errors to scene lines), upload the samplers' values once, set the fragments'
+// parameter uniforms and bind their data.
 #include <memory>
 #include <vector>
 
 #include "runtime/gl/objects.h"
 #include "runtime/glsl/program_builder.h"
-#include "runtime/render/gpu_resources.h"
+#include "runtime/render/gpu_context.h"
 
 namespace mgr {
 
+// The program of `program` with the vertex shader `vertexFile`, from the context's cache.
 // Throws the SceneError mapShaderError makes of a compile or link failure.
-gl::Program compileProgram(const GeneratedProgram& program, const ProgramRequest& request, const std::string& vertexFile);
+std::shared_ptr<const gl::Program> compileProgram(GpuContext& gpu, const GeneratedProgram& program,
+                                                  const ProgramRequest& request, const std::string& vertexFile);
 
-// The GPU copies of a program's samplers, in its sampler order.
-struct BoundData {
-    std::vector<std::shared_ptr<const GpuVolume>> volumes;  // null where the sampler is an image
-    std::vector<std::shared_ptr<const GpuImage>> images;    // null where the sampler is a volume
-};
-BoundData uploadData(const GeneratedProgram& program);
+// The GPU copies of a program's samplers' values, in its sampler order.
+using BoundData = std::vector<std::shared_ptr<const GpuData>>;
+BoundData uploadData(GpuContext& gpu, const GeneratedProgram& program);
 
-// Sets every fragment parameter and sampler info; binds samplers from texture unit `firstUnit`.
-void applyUniforms(const gl::Program& gl, const GeneratedProgram& program);
-void bindData(const gl::Program& gl, const GeneratedProgram& program, const BoundData& data, GLuint firstUnit);
-
-void setUniform(const gl::Program& program, const std::string& name, const std::string& type, const Json& value);
-void setVolumeInfo(const gl::Program& program, const std::string& name, const GpuVolume& v);
+// Sets every fragment parameter uniform and binds each sampler's data, from texture unit
+// `firstUnit` on. Done before every draw: programs are shared by identical sources.
+void bindFragments(const gl::Program& gl, const GeneratedProgram& program, const BoundData& data, unsigned firstUnit);
 
 }  // namespace mgr

@@ -3,9 +3,10 @@ name: raycast
 doc: Front-to-back ray casting through the primary volume's box, one sample every step mm.
 builtins: ray_builtins  # shaders/compositors/ray_builtins.yaml
 sinks:
-  position: {type: vec3, after: warp}
-  color: {type: vec4, after: shade}
-  accumulated: {type: vec4, after: composite}
+  position: {type: vec3, after: warp, doc: "A warp fragment output (vec3): where each sample is really taken."}
+  color: {type: vec4, after: shade, doc: "The fragment output (vec4) that is each sample's colour and opacity."}
+  accumulated: {type: vec4, after: composite, doc: "A composite fragment output (vec4) replacing front-to-back 'over' (e.g. MIP)."}
+needs: [color, accumulated]  # at least one of them
 ---*/
 #version 450 core
 #pragma mgr_declarations

@@ -7,8 +7,9 @@ doc: >
   ray. No composite stage (the blending is the composite) and no depth.
 builtins: ray_builtins  # shaders/compositors/ray_builtins.yaml
 sinks:
-  position: {type: vec3, after: warp}
-  color: {type: vec4, after: shade}
+  position: {type: vec3, after: warp, doc: "A warp fragment output (vec3): where each sample is really taken."}
+  color: {type: vec4, after: shade, doc: "The fragment output (vec4) that is each sample's colour and opacity."}
+needs: [color]  # at least one of them
 ---*/
 #version 450 core
 #pragma mgr_declarations

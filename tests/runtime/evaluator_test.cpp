@@ -149,3 +149,24 @@ TEST_CASE("runtime/hash: a small file's stamp sees an edit that keeps its size a
     std::filesystem::last_write_time(dir / "a.glsl", time);
     CHECK(fileStamp(dir / "a.glsl") != before);
 }
+
+TEST_CASE("runtime/evaluator: a node that left the scene is forgotten with its result")
+{
+    Chain chain;
+    SchemaRegistry schemas;
+    Evaluator evaluator(schemas);
+    Scene scene = loadScene(chain.scene, {}, schemas);
+    evaluator.evaluate(scene, Graph::build(scene));
+    CHECK(evaluator.memoSize() == 3);
+    std::weak_ptr<const PortValue> lo = evaluator.value("lo");
+    REQUIRE(!lo.expired());
+    // The same file without `lo`.
+    writeText(chain.scene, "mgr: 1\nnodes:\n"
+                           "  ct: {type: image.volume, file: ct.nrrd}\n"
+                           "  hi: {type: image.segment, source: ct, threshold: [300, 1000]}\n");
+    Scene fewer = loadScene(chain.scene, {}, schemas);
+    evaluator.evaluate(fewer, Graph::build(fewer));
+    CHECK(lo.expired());
+    CHECK(evaluator.memoSize() == 2);
+    CHECK_THROWS_AS(evaluator.value("lo"), RuntimeError);
+}

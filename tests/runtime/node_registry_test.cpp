@@ -12,6 +12,7 @@ TEST_CASE("runtime/node_registry: every registered type has a schema that names 
     const auto names = NodeRegistry::instance().names();
     CHECK(names.size() >= 5);
     for (const auto& name : names) {
+        if (name.rfind("test.", 0) == 0) continue;  // types tests register, with schemas in memory
         CAPTURE(name);
         const NodeTypeDef* def = NodeRegistry::instance().find(name);
         REQUIRE(def);

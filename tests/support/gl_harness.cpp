@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "runtime/gl/context.h"
+#include "runtime/gl/pipeline.h"
 #include "runtime/glsl/fragment_cache.h"
 #include "runtime/render/program_state.h"
 
@@ -73,33 +73,25 @@ std::shared_ptr<FragmentValue> probeFragment(const std::string& name, const Json
 
 glm::vec4 runFragment(const std::string& name, const Json& params, const ProbeCase& probe, const std::string& output)
 {
-    gl::sharedContext();
+    const auto gpu = GpuContext::shared();
     const auto f = probeFragment(name, params, probe);
     const FragmentPort* out = output.empty() ? &f->def->outputs.front() : f->def->output(output);
     if (!out) throw RuntimeError("runFragment: no output '" + output + "'");
-    const TemplateDef tmpl = TemplateDef::load(fs::path(MGR_TEST_DIR) / "support" / "fragment_probe.glsl");
+    const auto tmpl = cachedTemplate(fs::path(MGR_TEST_DIR) / "support" / "fragment_probe.glsl");
     ProgramRequest request;
-    request.compositorTemplate = &tmpl;
+    request.compositorTemplate = tmpl.get();
     request.compositorId = "probe";
     request.compositorMark = {"test", 1, 1};
     request.sinks["result_" + out->type] = SinkBinding{f, out->name, "result"};
     const GeneratedProgram generated = generateProgram(request);
-    const gl::Program program = compileProgram(generated, request, (shaderDir() / "compositors" / "fullscreen.vert.glsl").string());
-    const BoundData data = uploadData(generated);
+    const auto program = compileProgram(*gpu, generated, request, (shaderDir() / "compositors" / "fullscreen.vert.glsl").string());
     gl::Framebuffer target(gl::FramebufferDesc{{1, 1}, GL_RGBA32F, false});
-    target.bind();
-    glDisable(GL_BLEND);
-    glDisable(GL_DEPTH_TEST);
-    program.use();
-    applyUniforms(program, generated);
-    bindData(program, generated, data, 1);
-    program.set("u_position", probe.position);
-    program.set("u_direction", probe.direction);
-    program.set("u_accumulated", probe.accumulated);
-    program.set("u_step", probe.step);
-    gl::VertexArray vertices;
-    vertices.bind();
-    glDrawArrays(GL_TRIANGLES, 0, 3);
+    bindFragments(*program, generated, uploadData(*gpu, generated), 1);
+    program->set("u_position", probe.position);
+    program->set("u_direction", probe.direction);
+    program->set("u_accumulated", probe.accumulated);
+    program->set("u_step", probe.step);
+    gl::draw(gpu->gl(), {.target = &target, .program = program.get()});
     const auto pixel = target.readColor();
     return {pixel[0], pixel[1], pixel[2], pixel[3]};
 }

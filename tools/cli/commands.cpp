@@ -1,5 +1,6 @@
 #include "tools/cli/commands.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <iostream>
@@ -10,6 +11,7 @@
 #include "runtime/io/mesh_io.h"
 #include "runtime/io/volume_io.h"
 #include "runtime/base/text.h"
+#include "runtime/engine/value_type.h"
 
 namespace mgr::cli {
 
@@ -20,14 +22,6 @@ namespace {
 std::string countText(std::size_t n, const char* noun)
 {
     return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
-}
-
-std::string vec3Text(const glm::dvec3& v, const char* separator = " x ")
-{
-    std::ostringstream out;
-    // + 0.0 turns -0 into 0: direction cosines print as "-1 0 0", not "-1 -0 0".
-    out << std::setprecision(6) << v.x + 0.0 << separator << v.y + 0.0 << separator << v.z + 0.0;
-    return out.str();
 }
 
 std::string directionText(const glm::dmat3& d)
@@ -99,7 +93,7 @@ int infoScene(const SceneOptions& options, bool dot)
         const NodeSpec& node = *s->scene.find(id);
         std::cout << "\n" << id << " (" << node.type << ")\n";
         for (const auto& [port, value] : s->evaluator->outputs(id))
-            std::cout << "  " << port << ": " << portTypeName(value->type()) << ", " << value->describe() << "\n";
+            std::cout << "  " << port << ": " << value->type().name() << ", " << value->describe() << "\n";
     }
     const auto& st = s->evaluator->stats();
     std::cout << "\nevaluated " << st.evaluated << ", from cache " << st.loaded << "\n";
@@ -164,26 +158,34 @@ glm::dvec3 parsePoint(const std::string& text)
     return p;
 }
 
-void probeVolume(const Volume& v, const glm::dvec3& world)
+// A node's output, evaluated with what it needs: what probe and export start from.
+struct Evaluated {
+    std::unique_ptr<Session> session;
+    PortValuePtr value;
+};
+
+Evaluated evaluateOne(const SceneOptions& options, const std::string& reference)
 {
-    const glm::dvec3 index = v.geometry.worldToIndex(world);
-    std::cout << "index:  " << vec3Text(index, ", ") << "\n";
-    if (!v.containsIndex(index)) {
-        std::cout << "value:  outside the grid\n";
-        return;
-    }
-    const auto* labels = dynamic_cast<const Labels*>(&v);
-    for (int c = 0; c < v.components; ++c) {
-        const double nearest = v.sampleNearest(world, c);
-        std::cout << "value" << (v.components > 1 ? "[" + std::to_string(c) + "]" : std::string()) << ": ";
-        if (labels) {
-            const LabelEntry* e = labels->table.find(static_cast<int>(nearest));
-            std::cout << "label " << nearest << (e ? " " + e->name : std::string()) << "\n";
-        } else {
-            std::cout << v.sampleLinear(world, c) << (v.units.empty() ? "" : " " + v.units) << " (linear), " << nearest
-                      << " (nearest voxel)\n";
-        }
-    }
+    Evaluated e{Session::open(options), nullptr};
+    const auto [id, port] = splitReference(reference);
+    Session& s = *e.session;
+    if (!s.scene.find(id)) throw SceneError({s.scene.path, 0, 0}, id, "", "no such node" + didYouMean(id, s.scene.ids()));
+    s.evaluator->check(s.scene, s.graph);
+    s.evaluator->evaluate(s.scene, s.graph, {id});
+    e.value = s.evaluator->value(reference);
+    return e;
+}
+
+std::string lowerCase(std::string s)
+{
+    std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+    return s;
+}
+
+bool hasExtension(const std::string& file, const std::vector<std::string>& extensions)
+{
+    const std::string lower = lowerCase(file);
+    return std::any_of(extensions.begin(), extensions.end(), [&](const std::string& e) { return lower.ends_with(e); });
 }
 
 }  // namespace
@@ -223,42 +225,33 @@ int infoCommand(const std::string& file, const SceneOptions& options, const Info
 int probeCommand(const SceneOptions& options, const std::string& node, const std::string& at)
 {
     const glm::dvec3 world = parsePoint(at);
-    auto s = Session::open(options);
-    const auto [id, port] = splitReference(node);
-    if (!s->scene.find(id))
-        throw SceneError({s->scene.path, 0, 0}, id, "", "no such node" + didYouMean(id, s->scene.ids()));
-    s->evaluator->check(s->scene, s->graph);
-    s->evaluator->evaluate(s->scene, s->graph, {id});
-    const PortValuePtr value = s->evaluator->value(node);
-    std::cout << "node:   " << node << " (" << portTypeName(value->type()) << ")\n"
-              << "world:  " << vec3Text(world, ", ") << " mm\n";
-    if (const std::string own = value->probe(world.x, world.y, world.z); !own.empty()) std::cout << "value:  " << own << "\n";
-    else if (const auto* v = dynamic_cast<const Volume*>(value.get())) probeVolume(*v, world);
-    else throw SceneError({s->scene.path, 0, 0}, id, "", std::string("probe reads volumes and labels, not ") +
-                                                             portTypeName(value->type()));
+    const Evaluated e = evaluateOne(options, node);
+    const std::string probed = e.value->probe(world.x, world.y, world.z);
+    if (probed.empty())
+        throw SceneError({e.session->scene.path, 0, 0}, splitReference(node).first, "",
+                         std::string("a ") + e.value->type().name() + " has no value at a point (probe volumes, labels, catalogs)");
+    std::cout << "node:   " << node << " (" << e.value->type().name() << ")\n"
+              << "world:  " << vec3Text(world, ", ") << " mm\n"
+              << probed;
     return 0;
 }
 
 int exportCommand(const SceneOptions& options, const std::string& node, const std::string& output)
 {
-    auto s = Session::open(options);
-    const auto [id, port] = splitReference(node);
-    if (!s->scene.find(id))
-        throw SceneError({s->scene.path, 0, 0}, id, "", "no such node" + didYouMean(id, s->scene.ids()));
-    s->evaluator->check(s->scene, s->graph);
-    s->evaluator->evaluate(s->scene, s->graph, {id});
-    const PortValuePtr value = s->evaluator->value(node);
+    const Evaluated e = evaluateOne(options, node);
+    const ValueTypeDef& def = valueType(e.value->type());
+    if (!def.exporter)
+        throw SceneError({e.session->scene.path, 0, 0}, splitReference(node).first, "",
+                         "export writes " + join(valueTypeNames([](const ValueTypeDef& d) { return d.exporter.has_value(); }), ", ") +
+                             ", not " + def.type.name());
     try {
-        if (const auto* v = dynamic_cast<const Volume*>(value.get())) writeVolume(*v, output);
-        else if (const auto* image = dynamic_cast<const Image2D*>(value.get())) writeImage2D(*image, output);
-        else if (const auto* mesh = dynamic_cast<const Mesh*>(value.get())) writeMesh(*mesh, output);
-        else
-            throw SceneError({s->scene.path, 0, 0}, id, "", std::string("export writes volumes, labels, images and meshes, not ") +
-                                                                 portTypeName(value->type()));
-    } catch (const IoError& e) {
-        throw SceneError({"command line", 0, 0}, "", "-o", e.what());
+        if (!hasExtension(output, def.exporter->extensions))
+            throw IoError("'" + output + "': a " + def.type.name() + " is written as " + join(def.exporter->extensions, ", "));
+        def.exporter->write(*e.value, output);
+    } catch (const IoError& err) {
+        throw SceneError({"command line", 0, 0}, "", "-o", err.what());
     }
-    std::cout << "wrote " << output << ": " << value->describe() << "\n";
+    std::cout << "wrote " << output << ": " << e.value->describe() << "\n";
     return 0;
 }
 

@@ -5,7 +5,8 @@
 #include <cstdio>
 #include <iostream>
 
-#include "runtime/gl/context.h"
+#include "runtime/render/gpu_context.h"
+#include "nodes/shader/fragment.h"
 #include "runtime/glsl/fragment_cache.h"
 #include "runtime/glsl/program_builder.h"
 #include "runtime/engine/node_context.h"
@@ -65,13 +66,15 @@ int renderCommand(const SceneOptions& sceneOptions, const RenderOptions& options
     const std::string view = outputView(s->scene, options.view);
     FrameRequest base = outputRequest(s->scene);
     if (!options.size.empty()) base.size = parseSize(options.size);
-    if (options.window) gl::useWindow(base.size.x, base.size.y, "mgr: " + s->scene.path);
+    // Before any GL work: the window's context is then the one every node uses.
+    std::shared_ptr<GpuContext> window;
+    if (options.window) window = GpuContext::openWindow(base.size.x, base.size.y, "mgr: " + s->scene.path);
     s->evaluator->check(s->scene, s->graph);
     s->evaluator->evaluate(s->scene, s->graph, {splitReference(view).first});
     const auto source = std::dynamic_pointer_cast<const FrameSource>(s->evaluator->value(view));
     if (options.frames.empty()) {
         const Frame frame = source->render(base);
-        presentFrame(frame);
+        if (window) window->present(frame);
         writeFrame(frame, output);
         std::cout << "wrote " << output.string() << " (" << base.size.x << " x " << base.size.y << ")\n";
         return 0;
@@ -83,7 +86,7 @@ int renderCommand(const SceneOptions& sceneOptions, const RenderOptions& options
         r.camera.azimuth = base.camera.azimuth + 360.0 * u;  // an orbit about the superior axis
         r.time = u;
         const Frame frame = source->render(r);
-        presentFrame(frame);
+        if (window) window->present(frame);
         writeFrame(frame, numbered(output, f));
     }
     std::cout << "wrote " << numbered(output, range.first).string() << " .. " << numbered(output, range.last - 1).string()
@@ -115,18 +118,21 @@ int benchCommand(const SceneOptions& sceneOptions, const BenchOptions& options)
         source->render(r);  // reads the pixels back: the GPU work is done when it returns
     }
     const double total = ms(t4, Clock::now());
+    const auto gpu = s->evaluator->gpuProvider()();
+    const std::string renderer = gpu->gl().renderer();
     const double fps = 1000.0 * options.frames / total;
     if (options.json) {
         std::printf("{\"renderer\": \"mgr %s\", \"gl_renderer\": \"%s\", \"view\": \"%s\", \"frames\": %d, \"fps\": %.3f, "
                     "\"ms_per_frame\": %.2f, \"first_frame_ms\": %.1f, \"load_ms\": %.1f, \"build_ms\": %.1f, "
-                    "\"size\": [%d, %d]}\n",
-                    MGR_VERSION, gl::sharedContext().renderer().c_str(), view.c_str(), options.frames, fps,
-                    total / options.frames, ms(t2, t3), ms(t0, t1), ms(t1, t2), base.size.x, base.size.y);
+                    "\"size\": [%d, %d], \"programs_compiled\": %d, \"compile_ms\": %.1f}\n",
+                    MGR_VERSION, renderer.c_str(), view.c_str(), options.frames, fps,
+                    total / options.frames, ms(t2, t3), ms(t0, t1), ms(t1, t2), base.size.x, base.size.y,
+                    gpu->programsCompiled(), gpu->compileMs());
     } else {
         std::printf("%s: %d frames at %d x %d on %s\n  %.2f fps, %.1f ms per frame (first frame %.1f ms)\n"
-                    "  load and check %.1f ms, evaluate (data, programs, occupancy) %.1f ms\n",
-                    view.c_str(), options.frames, base.size.x, base.size.y, gl::sharedContext().renderer().c_str(), fps,
-                    total / options.frames, ms(t2, t3), ms(t0, t1), ms(t1, t2));
+                    "  load %.1f ms, evaluate (data, programs, occupancy) %.1f ms; %d programs compiled in %.1f ms\n",
+                    view.c_str(), options.frames, base.size.x, base.size.y, renderer.c_str(), fps,
+                    total / options.frames, ms(t2, t3), ms(t0, t1), ms(t1, t2), gpu->programsCompiled(), gpu->compileMs());
     }
     return 0;
 }
@@ -134,10 +140,11 @@ int benchCommand(const SceneOptions& sceneOptions, const BenchOptions& options)
 int glslCommand(const SceneOptions& sceneOptions, const std::string& node)
 {
     auto s = Session::open(sceneOptions);
+    s->evaluator->dryRun(s->scene, s->graph);  // the fragments, without data
     int printed = 0;
     for (const auto& n : s->scene.nodes) {
         if (!n.def->glsl || (!node.empty() && n.id != node)) continue;
-        NodeContext c(s->scene, n, s->schemas);
+        NodeContext c(s->scene, n, s->schemas, s->evaluator->dryInputs(s->graph, n.id));
         std::cout << "// ---- node '" << n.id << "' (" << n.type << ")\n" << n.def->glsl(c);
         ++printed;
     }

@@ -146,9 +146,10 @@ std::vector<Edit> drawControls(const std::vector<NodeControls>& nodes, const std
     for (const auto& node : nodes) {
         if (node.controls.empty()) continue;
         const std::string title = node.id + "  (" + node.type + ")###" + node.id;
-        // Open at first: what is most often tuned (transfer functions, fragments with parameters).
-        const bool tuned = node.type == "transfer.function" ||
-                           std::any_of(node.controls.begin(), node.controls.end(), [](const Control& c) { return c.key.rfind("params.", 0) == 0; });
+        // Open at first: what is most often tuned (curves such as transfer functions, fragments' parameters).
+        const bool tuned = std::any_of(node.controls.begin(), node.controls.end(), [](const Control& c) {
+            return c.kind == ControlKind::Curve || c.key.rfind("params.", 0) == 0;
+        });
         if (!ImGui::CollapsingHeader(title.c_str(), tuned ? ImGuiTreeNodeFlags_DefaultOpen : 0)) continue;
         ImGui::PushID(node.id.c_str());
         for (const auto& c : node.controls) {

@@ -15,6 +15,7 @@
 
 #include "runtime/engine/disk_cache.h"
 #include "runtime/gl/context.h"
+#include "runtime/render/gpu_context.h"
 #include "runtime/gl/objects.h"
 #include "runtime/glsl/program_builder.h"
 #include "runtime/live/controls.h"
@@ -97,6 +98,7 @@ private:
     bool stepAction(const Action& a);
 
     ViewOptions options_;
+    std::shared_ptr<GpuContext> gpu_;  // the window's context: destroyed after every GL object below
     LiveScene live_;
     FileWatcher watcher_;
     GLFWwindow* window_ = nullptr;
@@ -132,8 +134,8 @@ private:
 void Viewer::startUi()
 {
     const glm::ivec2 size = parseWindowSize(options_.size);
-    gl::useWindow(size.x, size.y, "mgr view: " + live_.path().string());
-    window_ = static_cast<GLFWwindow*>(gl::sharedContext().nativeWindow());
+    gpu_ = GpuContext::openWindow(size.x, size.y, "mgr view: " + live_.path().string());
+    window_ = static_cast<GLFWwindow*>(gpu_->gl().nativeWindow());
     glfwSwapInterval(0);  // frame times are the renderer's, not the display's
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();

@@ -73,7 +73,7 @@ TEST_CASE("runtime/live/live_scene: loads, and a GLSL edit re-evaluates only the
     // The files to watch: the scene, the local fragment, the shared fragments and libraries.
     const auto& files = live.files();
     CHECK(std::count(files.begin(), files.end(), watchKey(f.dir / "gray.glsl")) == 1);
-    CHECK(std::count(files.begin(), files.end(), watchKey(shaderDir() / "lib" / "types.glsl")) == 1);
+    CHECK(std::count(files.begin(), files.end(), watchKey(shaderDir() / "values" / "volume.glsl")) == 1);
     CHECK(std::count(files.begin(), files.end(), watchKey(shaderDir() / "compositors" / "raycast.glsl")) == 1);
 
     // Half as bright, in the GLSL.
@@ -205,4 +205,30 @@ TEST_CASE("runtime/live/live_scene: a catalog builds on the worker; the GL threa
     // The fit and the catalog ran while the GL thread kept polling; only the compositor ran on it.
     CHECK(polls > 5);
     CHECK(longestPoll < 0.5 * total);
+}
+
+TEST_CASE("runtime/live/live_scene: a renamed node's old results are let go")
+{
+    LiveFixture f;
+    LiveScene live({f.dir / "scene.yaml", {}, std::nullopt, ""});
+    live.reload();
+    REQUIRE(settle(live));
+    REQUIRE(live.source());
+    const std::size_t kept = live.evaluator().memoSize();
+    std::weak_ptr<const PortValue> phantom = live.evaluator().value("p.intensity");
+    std::weak_ptr<const PortValue> window = live.evaluator().value("w.windowed");
+    REQUIRE(!phantom.expired());
+    // Rename the phantom (p -> q) and give the window fragment another id: the old results must go.
+    std::string text = sceneText();
+    for (const auto& [from, to] : {std::pair<std::string, std::string>{"  p: ", "  q: "}, {"p.intensity", "q.intensity"},
+                                   {"  w: ", "  w2: "}, {"w.windowed", "w2.windowed"}})
+        for (size_t at; (at = text.find(from)) != std::string::npos;) text.replace(at, from.size(), to);
+    writeText(f.dir / "scene.yaml", text);
+    live.reload();
+    REQUIRE(settle(live));
+    CHECK(live.error().empty());
+    CHECK(window.expired());  // w's result carried its id: gone with it
+    // The phantom is cached by content, so q is p's volume again, not a second copy beside it.
+    CHECK(live.evaluator().value("q.intensity") == phantom.lock());
+    CHECK(live.evaluator().memoSize() == kept);
 }

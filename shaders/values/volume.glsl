@@ -1,5 +1,5 @@
-// Types every program shares. A data input `x` of a fragment arrives as a sampler `x` and one
-// of these as `x_info`.
+// The volume and labels value types' info struct (runtime/values/volume.cpp). A data input `x`
+// of a fragment arrives as a sampler `x` and one of these as `x_info`.
 
 // A volume on the GPU: how world millimetres map to its texture, and texels back to data units.
 struct MgrVolume {
@@ -9,10 +9,4 @@ struct MgrVolume {
     float scale;        // data value = texel * scale + offset (16-bit textures are normalized)
     float offset;
     vec2 range;         // smallest and largest data value
-};
-
-// A 2D image; for a transfer function, x spans `domain` in data units.
-struct MgrImage {
-    vec2 size;    // pixels
-    vec2 domain;  // data values at the first and last texel centre
 };
