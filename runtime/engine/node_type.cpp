@@ -14,7 +14,9 @@ std::filesystem::path NodeTypeDef::schemaFile() const
     return nodesDir() / name.substr(0, dot) / (name.substr(dot + 1) + ".schema.json");
 }
 
-const OutputDecl* NodeTypeDef::output(const std::string& port) const
+namespace {
+// `port`, or the first output for a bare reference.
+const OutputDecl* findOutput(const std::vector<OutputDecl>& outputs, const std::string& port)
 {
     if (outputs.empty()) return nullptr;
     if (port.empty()) return &outputs.front();
@@ -22,15 +24,11 @@ const OutputDecl* NodeTypeDef::output(const std::string& port) const
         if (o.name == port) return &o;
     return nullptr;
 }
+}  // namespace
 
-const OutputDecl* NodePorts::output(const std::string& port) const
-{
-    if (outputs.empty()) return nullptr;
-    if (port.empty()) return &outputs.front();
-    for (const auto& o : outputs)
-        if (o.name == port) return &o;
-    return nullptr;
-}
+const OutputDecl* NodeTypeDef::output(const std::string& port) const { return findOutput(outputs, port); }
+
+const OutputDecl* NodePorts::output(const std::string& port) const { return findOutput(outputs, port); }
 
 NodePorts portsOf(const NodeSpec& node, const Scene& scene)
 {
