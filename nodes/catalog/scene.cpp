@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cstring>
 
-#include "nodes/catalog/x2u.h"
+#include "runtime/model/x2u.h"
 #include "runtime/model/catalog.h"
 #include "runtime/engine/node_context.h"
 #include "runtime/base/progress.h"

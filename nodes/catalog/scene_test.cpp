@@ -2,7 +2,7 @@
 
 #include <chrono>
 
-#include "nodes/catalog/x2u.h"
+#include "runtime/model/x2u.h"
 #include "nodes/shape/medial_fit.h"
 #include "runtime/model/catalog.h"
 #include "tests/support/harness.h"

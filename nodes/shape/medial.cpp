@@ -1,6 +1,7 @@
 // shape.medial: a discrete medial model, fitted to a label or read from a Pablo .m3d file.
 #include <cstdio>
 
+#include "nodes/shape/fit_quality.h"
 #include "nodes/shape/m3d.h"
 #include "nodes/shape/medial_fit.h"
 #include "runtime/engine/node_context.h"
@@ -28,11 +29,7 @@ MedialModel fitted(NodeContext& c)
     } catch (const IoError& e) {
         throw c.error("fit.label", e.what());
     }
-    const FitReport r = measureFit(model, field);
-    char note[160];
-    std::snprintf(note, sizeof note, "fit to label %d: boundary mean %.2f, p95 %.2f, max %.2f voxels", field.value(),
-                  r.mean, r.p95, r.max);
-    model.note = note;
+    model.quality = measureQuality(model, labels, field.value());
     if (const LabelEntry* e = labels.table.find(field.value())) model.name = e->name;
     return model;
 }

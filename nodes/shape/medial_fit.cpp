@@ -3,8 +3,12 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <numeric>
+#include <limits>
+#include <queue>
 #include <unordered_map>
 
 #include "runtime/engine/scene_error.h"
@@ -56,25 +60,6 @@ float LabelField::toBoundary(const glm::vec3& from, const glm::vec3& dir) const
 
 namespace {
 
-// The label's voxel centres; above 200 000 of them, an even subsample (every n-th): the axes
-// and the centre line do not need more, and a head's 2 million would take minutes.
-std::vector<glm::vec3> insideVoxels(const LabelField& field)
-{
-    const Volume& v = field.volume();
-    size_t count = 0;
-    for (size_t i = 0; i < v.voxelCount(); ++i) count += static_cast<int>(v.at(i)) == field.value();
-    const size_t stride = std::max<size_t>(1, count / 200000);
-    std::vector<glm::vec3> out;
-    const auto& s = v.geometry.size;
-    size_t seen = 0;
-    for (int k = 0; k < s.z; ++k)
-        for (int j = 0; j < s.y; ++j)
-            for (int i = 0; i < s.x; ++i)
-                if (static_cast<int>(v.at(v.index(i, j, k))) == field.value() && seen++ % stride == 0)
-                    out.push_back(glm::vec3(v.geometry.indexToWorld({i, j, k})));
-    return out;
-}
-
 // Principal axes of a point set, largest variance first (Jacobi rotations on the covariance).
 std::array<glm::vec3, 3> principalAxes(const std::vector<glm::vec3>& points, glm::vec3& mean)
 {
@@ -119,42 +104,6 @@ std::array<glm::vec3, 3> principalAxes(const std::vector<glm::vec3>& points, glm
     return axes;
 }
 
-// A principal curve: points spaced along the main axis, moved to the centroids of the voxels
-// nearest to them, smoothed and re-spaced, a few times. It follows a curved tube.
-std::vector<glm::vec3> principalCurve(const std::vector<glm::vec3>& points, const glm::vec3& mean, const glm::vec3& axis,
-                                      int count)
-{
-    float lo = 1e30f, hi = -1e30f;
-    for (const auto& p : points) {
-        const float s = glm::dot(p - mean, axis);
-        lo = std::min(lo, s);
-        hi = std::max(hi, s);
-    }
-    std::vector<glm::vec3> c(static_cast<size_t>(count));
-    for (int b = 0; b < count; ++b) c[static_cast<size_t>(b)] = mean + axis * (lo + (b + 0.5f) * (hi - lo) / count);
-    for (int iteration = 0; iteration < 8; ++iteration) {
-        std::vector<glm::dvec3> sum(c.size(), glm::dvec3(0.0));
-        std::vector<int> n(c.size(), 0);
-        for (const auto& p : points) {
-            size_t best = 0;
-            float bestD = 1e30f;
-            for (size_t b = 0; b < c.size(); ++b) {
-                const glm::vec3 d = p - c[b];
-                const float dd = glm::dot(d, d);
-                if (dd < bestD) bestD = dd, best = b;
-            }
-            sum[best] += glm::dvec3(p);
-            ++n[best];
-        }
-        for (size_t b = 0; b < c.size(); ++b)
-            if (n[b] > 0) c[b] = glm::vec3(sum[b] / static_cast<double>(n[b]));
-        std::vector<glm::vec3> smooth = c;
-        for (size_t b = 1; b + 1 < c.size(); ++b) smooth[b] = 0.25f * c[b - 1] + 0.5f * c[b] + 0.25f * c[b + 1];
-        c = smooth;
-    }
-    return c;
-}
-
 // A polyline measured by arc length.
 struct Curve {
     std::vector<glm::vec3> points;
@@ -181,20 +130,284 @@ struct Curve {
     }
 };
 
-// The centre line from one end of the object to the other: the principal curve, extended
-// from its end points along its direction to the boundary.
-Curve centreLine(const LabelField& field, const std::vector<glm::vec3>& voxels, int rows)
+// The label's largest 26-connected piece on a crop of its grid: what the fit follows. (A
+// label in two pieces, a bilateral atlas label, fits one of them: split it first, image.segment.)
+struct ObjectGrid {
+    Geometry grid;               // the crop, on the label's own grid
+    std::vector<std::uint8_t> in;  // per crop voxel: 1 in the piece
+    std::vector<int> voxels;       // crop indices of the piece's voxels
+    std::vector<std::array<int, 6>> faces;  // per piece voxel: its face neighbours' positions in `voxels`, -1 outside
+
+    int at(const glm::ivec3& p) const { return (p.z * grid.size.y + p.y) * grid.size.x + p.x; }
+    glm::ivec3 cell(int index) const
+    {
+        return {index % grid.size.x, (index / grid.size.x) % grid.size.y, index / (grid.size.x * grid.size.y)};
+    }
+    bool inside(const glm::ivec3& p) const
+    {
+        return glm::all(glm::greaterThanEqual(p, glm::ivec3(0))) && glm::all(glm::lessThan(p, grid.size)) && in[static_cast<size_t>(at(p))];
+    }
+    glm::vec3 world(int v) const { return glm::vec3(grid.indexToWorld(glm::dvec3(cell(voxels[static_cast<size_t>(v)])))); }
+};
+
+const std::vector<glm::ivec3>& neighbours26()
 {
-    glm::vec3 mean;
-    const auto axes = principalAxes(voxels, mean);
-    std::vector<glm::vec3> c = principalCurve(voxels, mean, axes[0], std::max(8, 3 * rows));
-    const glm::vec3 startDir = glm::normalize(c.front() - c[1]);
-    const glm::vec3 endDir = glm::normalize(c.back() - c[c.size() - 2]);
-    c.insert(c.begin(), c.front() + field.toBoundary(c.front(), startDir) * startDir);
-    c.push_back(c.back() + field.toBoundary(c.back(), endDir) * endDir);
-    return Curve(std::move(c));
+    static const std::vector<glm::ivec3> n = [] {
+        std::vector<glm::ivec3> out;
+        for (int z = -1; z <= 1; ++z)
+            for (int y = -1; y <= 1; ++y)
+                for (int x = -1; x <= 1; ++x)
+                    if (x || y || z) out.push_back({x, y, z});
+        return out;
+    }();
+    return n;
 }
 
+ObjectGrid objectGrid(const LabelField& field)
+{
+    const Volume& v = field.volume();
+    const Geometry& g = v.geometry;
+    glm::ivec3 lo(g.size), hi(-1);
+    for (int k = 0; k < g.size.z; ++k)
+        for (int j = 0; j < g.size.y; ++j)
+            for (int i = 0; i < g.size.x; ++i)
+                if (static_cast<int>(v.at(v.index(i, j, k))) == field.value()) lo = glm::min(lo, {i, j, k}), hi = glm::max(hi, {i, j, k});
+    ObjectGrid o;
+    if (hi.x < 0) return o;
+    o.grid = g;
+    o.grid.size = hi - lo + 1;
+    o.grid.origin = g.indexToWorld(glm::dvec3(lo));
+    std::vector<std::uint8_t> label(o.grid.voxelCount(), 0);
+    for (int k = 0; k < o.grid.size.z; ++k)
+        for (int j = 0; j < o.grid.size.y; ++j)
+            for (int i = 0; i < o.grid.size.x; ++i)
+                label[static_cast<size_t>(o.at({i, j, k}))] =
+                    static_cast<int>(v.at(v.index(lo.x + i, lo.y + j, lo.z + k))) == field.value();
+    // The largest piece, by flood fill.
+    std::vector<int> piece(label.size(), -1), sizes;
+    for (size_t start = 0; start < label.size(); ++start) {
+        if (!label[start] || piece[start] >= 0) continue;
+        const int id = static_cast<int>(sizes.size());
+        sizes.push_back(0);
+        std::vector<int> stack{static_cast<int>(start)};
+        piece[start] = id;
+        while (!stack.empty()) {
+            const glm::ivec3 p = o.cell(stack.back());
+            stack.pop_back();
+            ++sizes.back();
+            for (const auto& d : neighbours26()) {
+                const glm::ivec3 q = p + d;
+                if (glm::any(glm::lessThan(q, glm::ivec3(0))) || glm::any(glm::greaterThanEqual(q, o.grid.size))) continue;
+                const size_t qi = static_cast<size_t>(o.at(q));
+                if (label[qi] && piece[qi] < 0) piece[qi] = id, stack.push_back(static_cast<int>(qi));
+            }
+        }
+    }
+    const int largest = static_cast<int>(std::max_element(sizes.begin(), sizes.end()) - sizes.begin());
+    o.in.assign(label.size(), 0);
+    std::vector<int> position(label.size(), -1);
+    for (size_t i = 0; i < label.size(); ++i)
+        if (piece[i] == largest) o.in[i] = 1, position[i] = static_cast<int>(o.voxels.size()), o.voxels.push_back(static_cast<int>(i));
+    static const glm::ivec3 kFaces[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+    for (int vi : o.voxels) {
+        std::array<int, 6> f;
+        for (int a = 0; a < 6; ++a) {
+            const glm::ivec3 q = o.cell(vi) + kFaces[a];
+            f[static_cast<size_t>(a)] = o.inside(q) ? position[static_cast<size_t>(o.at(q))] : -1;
+        }
+        o.faces.push_back(f);
+    }
+    return o;
+}
+
+// Geodesic distances (mm) inside the piece from `sources` (positions in `voxels`), over the
+// 26-neighbourhood (Dijkstra).
+std::vector<float> geodesic(const ObjectGrid& o, const std::vector<int>& sources)
+{
+    std::vector<int> position(o.in.size(), -1);
+    for (size_t i = 0; i < o.voxels.size(); ++i) position[static_cast<size_t>(o.voxels[i])] = static_cast<int>(i);
+    std::vector<float> step;
+    for (const auto& d : neighbours26()) step.push_back(static_cast<float>(glm::length(glm::dvec3(d) * o.grid.spacing)));
+    std::vector<float> dist(o.voxels.size(), std::numeric_limits<float>::infinity());
+    using Item = std::pair<float, int>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+    for (int s : sources) dist[static_cast<size_t>(s)] = 0, queue.push({0.0f, s});
+    while (!queue.empty()) {
+        const auto [d, v] = queue.top();
+        queue.pop();
+        if (d > dist[static_cast<size_t>(v)]) continue;
+        const glm::ivec3 p = o.cell(o.voxels[static_cast<size_t>(v)]);
+        for (size_t n = 0; n < neighbours26().size(); ++n) {
+            const glm::ivec3 q = p + neighbours26()[n];
+            if (!o.inside(q)) continue;
+            const int w = position[static_cast<size_t>(o.at(q))];
+            const float nd = d + step[n];
+            if (nd < dist[static_cast<size_t>(w)]) dist[static_cast<size_t>(w)] = nd, queue.push({nd, w});
+        }
+    }
+    return dist;
+}
+
+int farthest(const std::vector<float>& dist)
+{
+    int best = 0;
+    for (size_t i = 0; i < dist.size(); ++i)
+        if (dist[i] > dist[static_cast<size_t>(best)]) best = static_cast<int>(i);
+    return best;
+}
+
+// u along the object: harmonic (Laplace's equation, zero flux through the label's surface)
+// between the voxels near one end (u = 0) and near the other (u = 1), by over-relaxed
+// Gauss-Seidel from the ratio of geodesic distances. Its level sets are the object's cross
+// sections: they never cross, whatever the object's pose or bend (Laplace-based coordinates
+// as in UVC and Cobiveco).
+std::vector<float> alongObject(const ObjectGrid& o, const std::vector<float>& fromA, const std::vector<float>& fromB, float cap)
+{
+    const size_t n = o.voxels.size();
+    std::vector<float> u(n);
+    std::vector<std::uint8_t> fixed(n, 0);
+    for (size_t i = 0; i < n; ++i) {
+        u[i] = fromA[i] / std::max(1e-6f, fromA[i] + fromB[i]);
+        if (fromA[i] <= cap) u[i] = 0, fixed[i] = 1;
+        if (fromB[i] <= cap) u[i] = 1, fixed[i] = 1;
+    }
+    const glm::dvec3 h = o.grid.spacing;
+    const float weight[6] = {static_cast<float>(1 / (h.x * h.x)), static_cast<float>(1 / (h.x * h.x)),
+                             static_cast<float>(1 / (h.y * h.y)), static_cast<float>(1 / (h.y * h.y)),
+                             static_cast<float>(1 / (h.z * h.z)), static_cast<float>(1 / (h.z * h.z))};
+    constexpr float kOmega = 1.85f;
+    for (int iteration = 0; iteration < 600; ++iteration) {
+        float change = 0;
+        for (size_t i = 0; i < n; ++i) {
+            if (fixed[i]) continue;
+            float sum = 0, total = 0;
+            for (int a = 0; a < 6; ++a) {
+                const int w = o.faces[i][static_cast<size_t>(a)];
+                if (w < 0) continue;  // zero flux through the surface: the outside neighbour does not count
+                sum += weight[a] * u[static_cast<size_t>(w)];
+                total += weight[a];
+            }
+            if (total == 0) continue;
+            const float next = u[i] + kOmega * (sum / total - u[i]);
+            change = std::max(change, std::abs(next - u[i]));
+            u[i] = next;
+        }
+        if (change < 1e-5f) break;
+    }
+    return u;
+}
+
+// The object's axis: the centroids of thin slices of u (its level sets, the cross-sections)
+// and each slice's mean u gradient, the normal of the section's plane. Smoothed, and extended
+// from its ends to the boundary toward the end voxels. Its smoothness comes from u, not from the
+// model's grid; and a section near an end, where the level sets are caps round a corner, is
+// cut square to the cap rather than along the centroids' path, which turns there.
+struct Axis {
+    Curve curve;
+    std::vector<glm::vec3> normal;  // per curve point: the section plane's normal, along increasing u
+
+    glm::vec3 normalAt(float s) const
+    {
+        size_t i = 1;
+        while (i + 1 < curve.points.size() && curve.length[i] < s) ++i;
+        const float span = curve.length[i] - curve.length[i - 1];
+        const float f = span > 0 ? std::clamp((s - curve.length[i - 1]) / span, 0.0f, 1.0f) : 0.0f;
+        return glm::normalize(glm::mix(normal[i - 1], normal[i], f));
+    }
+};
+
+// The gradient of u at each voxel (world, per mm): central differences where both face
+// neighbours are inside, one-sided where one is.
+std::vector<glm::vec3> gradientOf(const ObjectGrid& o, const std::vector<float>& u)
+{
+    std::vector<glm::vec3> g(u.size(), glm::vec3(0.0f));
+    for (size_t i = 0; i < u.size(); ++i) {
+        glm::dvec3 index(0.0);
+        for (int a = 0; a < 3; ++a) {
+            const int up = o.faces[i][static_cast<size_t>(2 * a)], down = o.faces[i][static_cast<size_t>(2 * a + 1)];
+            const double hi = up >= 0 ? u[static_cast<size_t>(up)] : u[i], lo = down >= 0 ? u[static_cast<size_t>(down)] : u[i];
+            const int steps = (up >= 0) + (down >= 0);
+            index[a] = steps ? (hi - lo) / (steps * o.grid.spacing[a]) : 0.0;
+        }
+        g[i] = glm::vec3(o.grid.direction * index);  // index axes to world (spacing already divided)
+    }
+    return g;
+}
+
+Axis objectAxis(const LabelField& field, const ObjectGrid& o, const std::vector<float>& u, float length,
+                const glm::vec3& endA, const glm::vec3& endB)
+{
+    const int bins = std::clamp(static_cast<int>(length / field.voxel()), 12, 160);
+    const std::vector<glm::vec3> grad = gradientOf(o, u);
+    std::vector<glm::dvec3> sum(static_cast<size_t>(bins), glm::dvec3(0.0)), normal(static_cast<size_t>(bins), glm::dvec3(0.0));
+    std::vector<int> count(static_cast<size_t>(bins), 0);
+    for (size_t i = 0; i < o.voxels.size(); ++i) {
+        const size_t b = static_cast<size_t>(std::min(bins - 1, static_cast<int>(u[i] * static_cast<float>(bins))));
+        sum[b] += glm::dvec3(o.world(static_cast<int>(i)));
+        const float l = glm::length(grad[i]);
+        if (l > 0) normal[b] += glm::dvec3(grad[i] / l);
+        ++count[b];
+    }
+    std::vector<glm::vec3> c, nrm;
+    for (size_t b = 0; b < static_cast<size_t>(bins); ++b)
+        if (count[b] > 0 && glm::length(normal[b]) > 0) {
+            c.push_back(glm::vec3(sum[b] / static_cast<double>(count[b])));
+            nrm.push_back(glm::vec3(glm::normalize(normal[b])));
+        }
+    if (c.size() < 3) throw IoError("label " + std::to_string(field.value()) + " is too small to fit a medial model");
+    for (int pass = 0; pass < 3; ++pass) {
+        auto sc = c;
+        auto sn = nrm;
+        for (size_t b = 1; b + 1 < c.size(); ++b) {
+            sc[b] = 0.25f * c[b - 1] + 0.5f * c[b] + 0.25f * c[b + 1];
+            sn[b] = glm::normalize(nrm[b - 1] + 2.0f * nrm[b] + nrm[b + 1]);
+        }
+        c = sc, nrm = sn;
+    }
+    // To the boundary, toward the end voxels the geodesic sweep found (the first slices'
+    // centroids lie a voxel apart, too close to give a direction).
+    auto toEnd = [&](const glm::vec3& from, const glm::vec3& end, const glm::vec3& inner) {
+        const glm::vec3 d = end - from;
+        return glm::length(d) > 0.5f * field.voxel() ? glm::normalize(d) : glm::normalize(from - inner);
+    };
+    const glm::vec3 startDir = toEnd(c.front(), endA, c[std::min<size_t>(3, c.size() - 1)]);
+    const glm::vec3 endDir = toEnd(c.back(), endB, c[c.size() - 1 - std::min<size_t>(3, c.size() - 1)]);
+    c.insert(c.begin(), c.front() + field.toBoundary(c.front(), startDir) * startDir);
+    c.push_back(c.back() + field.toBoundary(c.back(), endDir) * endDir);
+    nrm.insert(nrm.begin(), nrm.front());
+    nrm.push_back(nrm.back());
+    return Axis{Curve(std::move(c)), std::move(nrm)};
+}
+
+// The ends of the object: the two voxels farthest apart along the inside (a double sweep of
+// geodesic distance), with the distances from each.
+struct Ends {
+    std::vector<float> fromA, fromB;
+    float length = 0;
+    glm::vec3 a{0.0f}, b{0.0f};  // world mm of the two end voxels
+};
+
+Ends objectEnds(const ObjectGrid& o)
+{
+    glm::dvec3 mean(0.0);
+    for (size_t i = 0; i < o.voxels.size(); ++i) mean += glm::dvec3(o.world(static_cast<int>(i)));
+    mean /= static_cast<double>(o.voxels.size());
+    int centre = 0;
+    double best = 1e300;
+    for (size_t i = 0; i < o.voxels.size(); ++i) {
+        const double d = glm::length(glm::dvec3(o.world(static_cast<int>(i))) - mean);
+        if (d < best) best = d, centre = static_cast<int>(i);
+    }
+    const int a = farthest(geodesic(o, {centre}));
+    Ends e;
+    e.fromA = geodesic(o, {a});
+    const int b = farthest(e.fromA);
+    e.fromB = geodesic(o, {b});
+    e.length = e.fromA[static_cast<size_t>(b)];
+    e.a = o.world(a);
+    e.b = o.world(b);
+    return e;
+}
 // Rows denser toward the ends, where the caps curve fastest: half linear, half cosine.
 float rowPosition(int i, int rows)
 {
@@ -217,186 +430,200 @@ std::vector<Spoke> tubeRing(const LabelField& field, const glm::vec3& c, const g
     return ring;
 }
 
-// A slab's cross-section: atoms across the sheet with top and bottom spokes, and at each
-// edge a fan of three crest spokes. Ring order, v ascending: crest of atom 0 (the seam, v = 0),
-// over the top to atom m-1, its crest (v = 0.5), back along the bottom.
-std::vector<Spoke> slabRing(const LabelField& field, const glm::vec3& c, const glm::vec3& n, const glm::vec3& b, int columns)
-{
-    const float plus = field.toBoundary(c, n), minus = field.toBoundary(c, -n);
-    const float width = plus + minus, inset = 0.12f * width;
-    std::vector<glm::vec3> medial, top, bottom;
-    for (int j = 0; j < columns; ++j) {
-        const float a = -minus + inset + (width - 2 * inset) * static_cast<float>(j) / static_cast<float>(columns - 1);
-        const glm::vec3 p = c + a * n;
-        const float up = field.toBoundary(p, b), down = field.toBoundary(p, -b);
-        medial.push_back(p + 0.5f * (up - down) * b);
-        top.push_back(p + up * b);
-        bottom.push_back(p - down * b);
-    }
-    auto fan = [&](const glm::vec3& tail, float side, float degrees) {
-        const float phi = degrees * kPi / 180.0f;
-        return spoke(field, tail, std::cos(phi) * b + side * std::sin(phi) * n);
-    };
-    const glm::vec3 first = medial.front(), last = medial.back();
-    std::vector<Spoke> ring{fan(first, -1, 90), fan(first, -1, 45)};
-    for (int j = 0; j < columns; ++j) ring.push_back({medial[static_cast<size_t>(j)], top[static_cast<size_t>(j)]});
-    ring.push_back(fan(last, 1, 45));
-    ring.push_back(fan(last, 1, 90));
-    ring.push_back(fan(last, 1, 135));
-    for (int j = columns - 1; j >= 0; --j) ring.push_back({medial[static_cast<size_t>(j)], bottom[static_cast<size_t>(j)]});
-    ring.push_back(fan(first, -1, 135));
-    return ring;
-}
-
-// Ericson, Real-Time Collision Detection 5.1.5: the closest point of triangle abc to p.
-glm::vec3 closestOnTriangle(const glm::vec3& p, const glm::vec3& a, const glm::vec3& b, const glm::vec3& c)
-{
-    const glm::vec3 ab = b - a, ac = c - a, ap = p - a;
-    const float d1 = glm::dot(ab, ap), d2 = glm::dot(ac, ap);
-    if (d1 <= 0 && d2 <= 0) return a;
-    const glm::vec3 bp = p - b;
-    const float d3 = glm::dot(ab, bp), d4 = glm::dot(ac, bp);
-    if (d3 >= 0 && d4 <= d3) return b;
-    const float vc = d1 * d4 - d3 * d2;
-    if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + ab * (d1 / (d1 - d3));
-    const glm::vec3 cp = p - c;
-    const float d5 = glm::dot(ab, cp), d6 = glm::dot(ac, cp);
-    if (d6 >= 0 && d5 <= d6) return c;
-    const float vb = d5 * d2 - d1 * d6;
-    if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + ac * (d2 / (d2 - d6));
-    const float va = d3 * d6 - d5 * d4;
-    if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) return b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6)));
-    const float denom = 1.0f / (va + vb + vc);
-    return a + ab * (vb * denom) + ac * (vc * denom);
-}
-
-// Triangles bucketed by the cells their bounding boxes touch, for nearest-surface queries.
-class TriangleGrid {
-public:
-    TriangleGrid(const Mesh& mesh, float cell) : mesh_(mesh), cell_(cell)
-    {
-        for (size_t t = 0; t < mesh.triangles.size(); ++t) {
-            const auto& tri = mesh.triangles[t];
-            glm::vec3 lo = mesh.positions[tri.x], hi = lo;
-            for (int k = 1; k < 3; ++k) lo = glm::min(lo, mesh.positions[tri[k]]), hi = glm::max(hi, mesh.positions[tri[k]]);
-            const glm::ivec3 a = cellOf(lo), b = cellOf(hi);
-            for (int z = a.z; z <= b.z; ++z)
-                for (int y = a.y; y <= b.y; ++y)
-                    for (int x = a.x; x <= b.x; ++x) cells_[key({x, y, z})].push_back(t);
-        }
-    }
-
-    float distance(const glm::vec3& p) const
-    {
-        const glm::ivec3 c = cellOf(p);
-        float best = 1e30f;
-        for (int r = 0; r < 6 && best > (r - 1) * cell_; ++r)
-            for (int z = -r; z <= r; ++z)
-                for (int y = -r; y <= r; ++y)
-                    for (int x = -r; x <= r; ++x) {
-                        if (std::max({std::abs(x), std::abs(y), std::abs(z)}) != r) continue;  // the shell only
-                        const auto it = cells_.find(key(c + glm::ivec3(x, y, z)));
-                        if (it == cells_.end()) continue;
-                        for (size_t t : it->second) {
-                            const auto& tri = mesh_.triangles[t];
-                            const glm::vec3 q = closestOnTriangle(p, mesh_.positions[tri.x], mesh_.positions[tri.y],
-                                                                  mesh_.positions[tri.z]);
-                            best = std::min(best, glm::length(p - q));
-                        }
-                    }
-        return best > 5 * cell_ ? everyTriangle(p) : best;  // far from the surface: shells cost more than all triangles
-    }
-
-    float everyTriangle(const glm::vec3& p) const
-    {
-        float best = 1e30f;
-        for (const auto& tri : mesh_.triangles)
-            best = std::min(best, glm::length(p - closestOnTriangle(p, mesh_.positions[tri.x], mesh_.positions[tri.y],
-                                                                    mesh_.positions[tri.z])));
-        return best;
-    }
-
-private:
-    glm::ivec3 cellOf(const glm::vec3& p) const { return glm::ivec3(glm::floor(p / cell_)); }
-    static std::int64_t key(const glm::ivec3& c)
-    {
-        return (static_cast<std::int64_t>(c.x + 1048576) << 42) | (static_cast<std::int64_t>(c.y + 1048576) << 21) |
-               static_cast<std::int64_t>(c.z + 1048576);
-    }
-    const Mesh& mesh_;
-    float cell_;
-    std::unordered_map<std::int64_t, std::vector<size_t>> cells_;
+// A slab's cross-section through c, in the plane of n (across the sheet) and b (through it):
+// the section of the label sampled on a fine 2D grid, its two ends farthest apart within it,
+// and the centroids of thin slices between them: the sheet's own midline, which may bend (a
+// corpus callosum, a gyrus) where a straight chord would leave the object.
+struct Section {
+    std::vector<glm::vec2> midline;  // (along n, along b) from the end at -n to the end at +n
+    glm::vec2 across{1.0f, 0.0f};    // the section's principal axis, with a positive n part
 };
 
-std::vector<glm::vec3> labelSurface(const LabelField& field)
+Section sectionOf(const LabelField& field, const glm::vec3& c, const glm::vec3& n, const glm::vec3& b, float reach)
 {
-    const Volume& v = field.volume();
-    const auto& s = v.geometry.size;
-    auto inside = [&](int i, int j, int k) {
-        if (i < 0 || j < 0 || k < 0 || i >= s.x || j >= s.y || k >= s.z) return false;
-        return static_cast<int>(v.at(v.index(i, j, k))) == field.value();
+    const float h = 0.5f * field.voxel();
+    const int half = std::max(4, static_cast<int>(std::ceil(reach / h)));
+    const int side = 2 * half + 1;
+    auto coord = [&](int i) { return static_cast<float>(i - half) * h; };
+    std::vector<std::uint8_t> in(static_cast<size_t>(side * side));
+    for (int y = 0; y < side; ++y)
+        for (int x = 0; x < side; ++x) in[static_cast<size_t>(y * side + x)] = field.at(c + coord(x) * n + coord(y) * b) >= 0.5f;
+    // The piece of the section nearest c, by breadth-first geodesic distance (8-neighbourhood).
+    int seed = -1;
+    float best = 1e30f;
+    for (int i = 0; i < side * side; ++i)
+        if (in[static_cast<size_t>(i)]) {
+            const float d = std::hypot(coord(i % side), coord(i / side));
+            if (d < best) best = d, seed = i;
+        }
+    Section s;
+    if (seed < 0) return s;
+    auto distances = [&](int from) {
+        std::vector<float> d(in.size(), -1.0f);
+        using Item = std::pair<float, int>;
+        std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+        d[static_cast<size_t>(from)] = 0;
+        queue.push({0.0f, from});
+        while (!queue.empty()) {
+            const auto [dist, p] = queue.top();
+            queue.pop();
+            if (dist > d[static_cast<size_t>(p)]) continue;
+            const int px = p % side, py = p / side;
+            for (int dy = -1; dy <= 1; ++dy)
+                for (int dx = -1; dx <= 1; ++dx) {
+                    const int qx = px + dx, qy = py + dy;
+                    if ((!dx && !dy) || qx < 0 || qy < 0 || qx >= side || qy >= side) continue;
+                    const int q = qy * side + qx;
+                    if (!in[static_cast<size_t>(q)]) continue;
+                    const float nd = dist + h * ((dx && dy) ? 1.41421356f : 1.0f);
+                    if (d[static_cast<size_t>(q)] < 0 || nd < d[static_cast<size_t>(q)]) d[static_cast<size_t>(q)] = nd, queue.push({nd, q});
+                }
+        }
+        return d;
     };
-    std::vector<glm::vec3> out;
-    const glm::ivec3 steps[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
-    for (int k = 0; k < s.z; ++k)
-        for (int j = 0; j < s.y; ++j)
-            for (int i = 0; i < s.x; ++i) {
-                if (!inside(i, j, k)) continue;
-                for (const auto& d : steps)
-                    if (!inside(i + d.x, j + d.y, k + d.z))
-                        out.push_back(glm::vec3(v.geometry.indexToWorld(glm::dvec3(i, j, k) + 0.5 * glm::dvec3(d))));
-            }
-    return out;
+    // The section's own across direction: its principal axis, signed along n, which the caller
+    // carries from row to row (so a sheet that twists is followed, and v keeps its side).
+    const std::vector<float> fromSeed = distances(seed);
+    glm::dvec2 mean(0.0);
+    int samples = 0;
+    for (int i = 0; i < side * side; ++i)
+        if (fromSeed[static_cast<size_t>(i)] >= 0) mean += glm::dvec2(coord(i % side), coord(i / side)), ++samples;
+    mean /= static_cast<double>(samples);
+    double sxx = 0, sxy = 0, syy = 0;
+    for (int i = 0; i < side * side; ++i) {
+        if (fromSeed[static_cast<size_t>(i)] < 0) continue;
+        const glm::dvec2 d = glm::dvec2(coord(i % side), coord(i / side)) - mean;
+        sxx += d.x * d.x, sxy += d.x * d.y, syy += d.y * d.y;
+    }
+    // The axis's angle from n, in (-90, 90] degrees, weighted by how elongated the section is: a
+    // round one (near an end) has no axis to speak of and keeps n.
+    double angle = 0.5 * std::atan2(2 * sxy, sxx - syy);
+    const double spread = std::sqrt(0.25 * (sxx - syy) * (sxx - syy) + sxy * sxy);
+    const double elongation = sxx + syy > 0 ? 2 * spread / (sxx + syy) : 0.0;  // (l1 - l2) / (l1 + l2)
+    angle *= elongation;
+    const glm::vec2 axis(static_cast<float>(std::cos(angle)), static_cast<float>(std::sin(angle)));
+    s.across = axis;
+    // Its ends: the extreme points along that axis.
+    int p = seed, q = seed;
+    auto along = [&](int i) { return glm::dot(glm::vec2(coord(i % side), coord(i / side)), axis); };
+    for (int i = 0; i < side * side; ++i) {
+        if (fromSeed[static_cast<size_t>(i)] < 0) continue;
+        if (along(i) < along(p)) p = i;
+        if (along(i) > along(q)) q = i;
+    }
+    const std::vector<float> fromP = distances(p), fromQ = distances(q);
+    const float width = fromP[static_cast<size_t>(q)];
+    const int bins = std::clamp(static_cast<int>(width / field.voxel()), 4, 80);
+    std::vector<glm::dvec2> sum(static_cast<size_t>(bins), glm::dvec2(0.0));
+    std::vector<int> count(static_cast<size_t>(bins), 0);
+    for (int i = 0; i < side * side; ++i) {
+        if (fromP[static_cast<size_t>(i)] < 0) continue;
+        const float w = fromP[static_cast<size_t>(i)] / std::max(1e-6f, fromP[static_cast<size_t>(i)] + fromQ[static_cast<size_t>(i)]);
+        const int bin = std::min(bins - 1, static_cast<int>(w * static_cast<float>(bins)));
+        sum[static_cast<size_t>(bin)] += glm::dvec2(coord(i % side), coord(i / side));
+        ++count[static_cast<size_t>(bin)];
+    }
+    for (int bin = 0; bin < bins; ++bin)
+        if (count[static_cast<size_t>(bin)]) s.midline.push_back(glm::vec2(sum[static_cast<size_t>(bin)] / static_cast<double>(count[static_cast<size_t>(bin)])));
+    for (int pass = 0; pass < 2 && s.midline.size() > 2; ++pass) {
+        auto smooth = s.midline;
+        for (size_t i = 1; i + 1 < s.midline.size(); ++i) smooth[i] = 0.25f * s.midline[i - 1] + 0.5f * s.midline[i] + 0.25f * s.midline[i + 1];
+        s.midline = smooth;
+    }
+    return s;
 }
 
-}  // namespace
-
-FitReport measureFit(const MedialModel& model, const LabelField& field, int density)
+// A slab's ring: atoms along the section's midline with top and bottom spokes across it, and
+// at each end a fan of three crest spokes. Ring order, v ascending: crest of atom 0 (the
+// seam, v = 0), over the top to atom m-1, its crest (v = 0.5), back along the bottom.
+std::vector<Spoke> slabRing(const LabelField& field, const glm::vec3& c, glm::vec3& n, const glm::vec3& b, int columns,
+                            float reach)
 {
-    const Mesh boundary = model.surface(1.0f, density);
-    const TriangleGrid grid(boundary, 2.0f * field.voxel());
-    // At most 50 000 surface samples, evenly taken: a head has 400 000 and the figures settle
-    // long before that.
-    const std::vector<glm::vec3> surface = labelSurface(field);
-    const size_t stride = std::max<size_t>(1, surface.size() / 50000);
-    std::vector<float> d;
-    for (size_t i = 0; i < surface.size(); i += stride) d.push_back(grid.distance(surface[i]) / field.voxel());
-    FitReport r;
-    r.samples = d.size();
-    if (d.empty()) return r;
-    std::sort(d.begin(), d.end());
-    r.mean = std::accumulate(d.begin(), d.end(), 0.0) / static_cast<double>(d.size());
-    r.p95 = d[std::min(d.size() - 1, static_cast<size_t>(0.95 * static_cast<double>(d.size())))];
-    r.max = d.back();
-    return r;
+    Section s = sectionOf(field, c, n, b, reach);
+    const glm::vec3 sectionAcross = glm::normalize(s.across.x * n + s.across.y * b);
+    if (s.midline.size() < 2) s.midline = {glm::vec2(-field.voxel(), 0), glm::vec2(field.voxel(), 0)};
+    // Extend the midline from its ends along its own direction to the section's boundary.
+    auto world = [&](const glm::vec2& p) { return c + p.x * n + p.y * b; };
+    auto dir3 = [&](const glm::vec2& d) { return glm::normalize(d.x * n + d.y * b); };
+    const glm::vec2 d0 = glm::normalize(s.midline.front() - s.midline[1]), d1 = glm::normalize(s.midline.back() - s.midline[s.midline.size() - 2]);
+    const float e0 = field.toBoundary(world(s.midline.front()), dir3(d0)), e1 = field.toBoundary(world(s.midline.back()), dir3(d1));
+    std::vector<glm::vec3> line;
+    line.push_back(world(s.midline.front()) + e0 * dir3(d0));
+    for (const auto& p : s.midline) line.push_back(world(p));
+    line.push_back(world(s.midline.back()) + e1 * dir3(d1));
+    const Curve mid(line);
+    const float inset = 0.12f * mid.total();
+    std::vector<glm::vec3> medial, top, bottom, across;
+    for (int j = 0; j < columns; ++j) {
+        const float a = inset + (mid.total() - 2 * inset) * static_cast<float>(j) / static_cast<float>(columns - 1);
+        const glm::vec3 p = mid.at(a), along = mid.tangent(a);
+        // Through the sheet: the midline's direction turned a right angle within the section,
+        // toward +b where the midline runs along +n. Turned, not flipped toward b: a midline that
+        // bends round (a genu) keeps one top side.
+        const glm::vec3 through = glm::normalize(glm::cross(glm::cross(n, b), along));
+        const float up = field.toBoundary(p, through), down = field.toBoundary(p, -through);
+        medial.push_back(p + 0.5f * (up - down) * through);
+        top.push_back(p + up * through);
+        bottom.push_back(p - down * through);
+        across.push_back(through);
+    }
+    auto fan = [&](size_t j, const glm::vec3& outward, float degrees) {
+        const float phi = degrees * kPi / 180.0f;
+        return spoke(field, medial[j], glm::normalize(std::cos(phi) * across[j] + std::sin(phi) * outward));
+    };
+    const size_t last = medial.size() - 1;
+    const glm::vec3 out0 = -mid.tangent(inset), out1 = mid.tangent(mid.total() - inset);
+    std::vector<Spoke> ring{fan(0, out0, 90), fan(0, out0, 45)};
+    for (size_t j = 0; j <= last; ++j) ring.push_back({medial[j], top[j]});
+    ring.push_back(fan(last, out1, 45));
+    ring.push_back(fan(last, out1, 90));
+    ring.push_back(fan(last, out1, 135));
+    for (size_t j = last + 1; j-- > 0;) ring.push_back({medial[j], bottom[j]});
+    ring.push_back(fan(0, out0, 135));
+    n = sectionAcross;  // the next row starts from this section's across direction
+    return ring;
 }
+}  // namespace
 
 MedialModel fitMedial(const LabelField& field, const FitRequest& request)
 {
-    const std::vector<glm::vec3> voxels = insideVoxels(field);
-    if (voxels.size() < 27) throw IoError("label " + std::to_string(field.value()) + " has " + std::to_string(voxels.size()) +
-                                          " voxels: too few to fit a medial model");
+    const ObjectGrid o = objectGrid(field);
+    if (o.voxels.size() < 27)
+        throw IoError("label " + std::to_string(field.value()) + " has " + std::to_string(o.voxels.size()) +
+                      " voxels: too few to fit a medial model");
+    const Ends ends = objectEnds(o);
+    const std::vector<float> u = alongObject(o, ends.fromA, ends.fromB, 1.01f * field.voxel());
+    const Axis axis = objectAxis(field, o, u, ends.length, ends.a, ends.b);
+    const Curve& curve = axis.curve;
+    if (std::getenv("MGR_DEBUG_FIT")) {
+        std::fprintf(stderr, "ends a %g %g %g b %g %g %g length %g\n", ends.a.x, ends.a.y, ends.a.z, ends.b.x, ends.b.y, ends.b.z, ends.length);
+        for (size_t i = 0; i < curve.points.size(); ++i) std::fprintf(stderr, "  c %zu %.2f %.2f %.2f  s %.2f\n", i, curve.points[i].x, curve.points[i].y, curve.points[i].z, curve.length[i]);
+    }
+    std::vector<glm::vec3> points;
+    for (size_t i = 0; i < o.voxels.size(); ++i) points.push_back(o.world(static_cast<int>(i)));
     glm::vec3 mean;
-    const auto axes = principalAxes(voxels, mean);
-    const Curve curve = centreLine(field, voxels, request.rows);
+    const auto axes = principalAxes(points, mean);
+    float reach = 0;
+    for (const auto& p : points) reach = std::max(reach, glm::length(p - mean));
     MedialModel model;
     model.kind = request.kind;
     model.grid = {request.rows, request.kind == MedialKind::Slab ? request.columns : 1};
     const int around = request.kind == MedialKind::Slab ? 2 * request.columns + 6 : request.spokes;
-    glm::vec3 n = glm::normalize(axes[1] - glm::dot(axes[1], curve.tangent(0)) * curve.tangent(0));
+    // The frame is carried along the curve (parallel transport): it turns only as the curve
+    // does, whatever the object's pose. It starts across the sheet (the second principal axis).
+    glm::vec3 n = axes[1];
     for (int i = 0; i < request.rows; ++i) {
         const float s = rowPosition(i, request.rows) * curve.total();
-        const glm::vec3 c = curve.at(s), t = curve.tangent(s);
-        // Tubes carry their frame along the curve (parallel transport); slabs keep the sheet's
-        // across direction, the second principal axis.
-        const glm::vec3 reference = request.kind == MedialKind::Tube ? n : axes[1];
-        n = glm::normalize(reference - glm::dot(reference, t) * t);
+        const glm::vec3 c = curve.at(s), t = axis.normalAt(s);
+        glm::vec3 across = n - glm::dot(n, t) * t;
+        if (glm::length(across) < 1e-4f) across = glm::cross(t, axes[2]);
+        n = glm::normalize(across);
         const glm::vec3 b = glm::cross(t, n);
         MedialRow row;
         row.u = s / curve.total();
         if (i == 0 || i == request.rows - 1) row.spokes.assign(static_cast<size_t>(around), Spoke{c, c});
         else if (request.kind == MedialKind::Tube) row.spokes = tubeRing(field, c, n, b, request.spokes);
-        else row.spokes = slabRing(field, c, n, b, request.columns);
+        else row.spokes = slabRing(field, c, n, b, request.columns, 2.0f * reach);
         model.rows.push_back(std::move(row));
     }
     return model;

@@ -35,12 +35,4 @@ struct FitRequest {
 // Throws IoError when the label is empty or too small to fit.
 MedialModel fitMedial(const LabelField& field, const FitRequest& request);
 
-struct FitReport {
-    double mean = 0, p95 = 0, max = 0;  // voxels: label surface -> model boundary
-    size_t samples = 0;
-};
-// Distances from the label's surface (midpoints between face-neighbouring inside and outside
-// voxel centres, where the field is exactly 0.5) to the model's t = 1 surface.
-FitReport measureFit(const MedialModel& model, const LabelField& field, int density = 4);
-
 }  // namespace mgr

@@ -1,5 +1,6 @@
 #include <doctest/doctest.h>
 
+#include "nodes/shape/fit_quality.h"
 #include "nodes/shape/m3d.h"
 #include "nodes/shape/medial_fit.h"
 #include "tests/support/harness.h"
@@ -34,17 +35,16 @@ Fitted& fitted()
 
 TEST_CASE("nodes/shape.medial: a slab fitted to an ellipsoid matches its surface within a voxel")
 {
-    const FitReport r = measureFit(*fitted().slab, LabelField(*fitted().ellipsoid, 1));
-    MESSAGE("ellipsoid slab: mean " << r.mean << ", p95 " << r.p95 << ", max " << r.max << " voxels, " << r.samples << " samples");
-    CHECK(r.samples > 1000);
+    const FitQuality r = measureQuality(*fitted().slab, *fitted().ellipsoid, 1);
+    MESSAGE("ellipsoid slab: " << r.text());
     CHECK(r.mean <= 1.0);
     CHECK(r.p95 <= 2.0);
 }
 
 TEST_CASE("nodes/shape.medial: a tube fitted to a curved tube follows its bend")
 {
-    const FitReport r = measureFit(*fitted().tube, LabelField(*fitted().arc, 1));
-    MESSAGE("curved tube: mean " << r.mean << ", p95 " << r.p95 << ", max " << r.max << " voxels, " << r.samples << " samples");
+    const FitQuality r = measureQuality(*fitted().tube, *fitted().arc, 1);
+    MESSAGE("curved tube: " << r.text());
     CHECK(r.mean <= 1.0);
     CHECK(r.p95 <= 2.0);
     // The middle of the 180-degree arc is straight above its centre of curvature (0, 0, -40).

@@ -205,6 +205,20 @@ PortValuePtr Evaluator::value(const std::string& reference) const
     return it->second;
 }
 
+std::vector<std::string> Evaluator::warnings(const Scene& scene, const Graph& graph) const
+{
+    std::vector<std::string> out;
+    for (const auto& id : graph.order()) {
+        const auto at = current_.find(id);
+        if (at == current_.end() || !memo_.count(at->second)) continue;
+        std::set<std::string> said;
+        for (const auto& [port, value] : memo_.at(at->second))
+            for (const auto& w : value->warnings())
+                if (said.insert(w).second) out.push_back(formatWarning(scene.find(id)->mark, id, w));
+    }
+    return out;
+}
+
 std::uint64_t Evaluator::hashOf(const std::string& id) const { return current_.at(id); }
 
 }  // namespace mgr

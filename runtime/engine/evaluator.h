@@ -48,6 +48,9 @@ public:
                   EvalPart part = EvalPart::All);
 
     const Outputs& outputs(const std::string& id) const;
+    // The warnings of the values the last evaluations of this scene made ("file:line:col:
+    // warning: node 'id': ..."), in graph order.
+    std::vector<std::string> warnings(const Scene& scene, const Graph& graph) const;
     // "id" (its first output) or "id.port".
     PortValuePtr value(const std::string& reference) const;
     std::uint64_t hashOf(const std::string& id) const;

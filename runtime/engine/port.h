@@ -5,6 +5,7 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace mgr {
 
@@ -37,6 +38,9 @@ public:
         (void)x, (void)y, (void)z;
         return {};
     }
+    // What is wrong with the value though it is usable (a fit worse than its tolerances), one
+    // sentence each; the commands print them as warnings at the node.
+    virtual std::vector<std::string> warnings() const { return {}; }
 };
 
 using PortValuePtr = std::shared_ptr<const PortValue>;

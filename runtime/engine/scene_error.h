@@ -35,6 +35,10 @@ private:
     std::string message_;
 };
 
+// "path:line:col: warning: node 'id': message": for results that are usable but worse than
+// their stated tolerances (a medial fit that folds). Warnings never change the exit code.
+std::string formatWarning(const SourceMark& mark, const std::string& nodeId, const std::string& message);
+
 // A failure that is not the input's fault (no GL, out of memory, a library bug). Exits with code 1.
 class RuntimeError : public std::runtime_error {
 public:

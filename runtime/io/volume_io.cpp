@@ -1,5 +1,7 @@
 #include "runtime/io/volume_io.h"
 
+#include "runtime/io/nifti_header.h"
+
 #include <itkGDCMImageIO.h>
 #include <itkGDCMImageIOFactory.h>
 #include <itkGDCMSeriesFileNames.h>
@@ -417,6 +419,7 @@ void checkGdcmWarnings(const fs::path& path)
 
 VolumeInfo readInfoDirect(const fs::path& path);
 Volume readVolumeDirect(const fs::path& path);
+void applyNiftiOrientation(const fs::path& path, VolumeInfo& info);
 
 // RT dose stores integers and a scale: give the renderer Gy as float32.
 void applyDoseScaling(Volume& v, double scaling)
@@ -475,9 +478,21 @@ VolumeInfo readInfoDirect(const fs::path& path)
     auto io = openImageIo(path);
     VolumeInfo info = infoFromIo(*io, path);
     info.format = formatName(*io);
+    if (info.format == "NIfTI") applyNiftiOrientation(path, info);
     checkVolumeSize(info.geometry.size, info.components, info.scalar, quoted(path));
     checkDataSize(path, info);
     return info;
+}
+
+// FSL's and nibabel's choice of sform, qform or neither, instead of ITK's (docs/io.md).
+void applyNiftiOrientation(const fs::path& path, VolumeInfo& info)
+{
+    const auto nifti = readNiftiOrientation(path);
+    if (!nifti) return;
+    const glm::ivec3 size = info.geometry.size;
+    info.geometry = nifti->geometry;
+    info.geometry.size = size;
+    info.orientation = nifti->method;
 }
 
 Volume readVolumeDirect(const fs::path& path)

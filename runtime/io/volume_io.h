@@ -20,6 +20,7 @@ struct VolumeInfo {
     std::string units;     // "HU" when the file says it is CT
     std::optional<Window> window;  // from the file's own metadata, when it has one
     std::optional<double> doseScaling;  // DICOM RT dose: Gy per stored unit (3004,000E)
+    std::string orientation;  // NIfTI: which transform placed the grid (sform, qform or neither)
     std::uint64_t dataBytes() const;
 };
 

@@ -2,11 +2,23 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 namespace mgr {
 
 const char* medialKindName(MedialKind kind) { return kind == MedialKind::Slab ? "slab" : "tube"; }
+
+std::string FitQuality::text() const
+{
+    char out[320];
+    std::snprintf(out, sizeof out,
+                  "two-sided distance mean %.2f, p95 %.2f, max %.2f voxels (%.2f / %.2f / %.2f mm); folded %.1f %% of the "
+                  "boundary, %.1f %% of the map; Dice %.3f; round trip within 0.5 voxel %.1f %%",
+                  mean, p95, max, mean * voxel, p95 * voxel, max * voxel, 100.0 * folded, 100.0 * mapFolds, dice,
+                  100.0 * roundTrip);
+    return out;
+}
 
 std::string MedialModel::describe() const
 {
@@ -14,7 +26,36 @@ std::string MedialModel::describe() const
     out << medialKindName(kind) << " " << grid.x << " x " << grid.y << " atoms, " << rows.size() << " rows of "
         << spokesPerRow() << " spokes";
     if (!note.empty()) out << "; " << note;
+    if (quality) out << "; fit to label " << quality->label << ": " << quality->text();
     return out.str();
+}
+
+std::vector<std::string> MedialModel::problems(const FitTolerance& tolerance) const
+{
+    std::vector<std::string> out;
+    if (!quality) return out;
+    char text[200];
+    if (quality->p95 > tolerance.p95) {
+        std::snprintf(text, sizeof text, "the fit's two-sided p95 distance is %.2f voxels (tolerance %.2f)", quality->p95,
+                      tolerance.p95);
+        out.push_back(text);
+    }
+    if (quality->dice < tolerance.dice) {
+        std::snprintf(text, sizeof text, "Dice of the model against its label is %.3f (tolerance %.2f)", quality->dice,
+                      tolerance.dice);
+        out.push_back(text);
+    }
+    if (quality->roundTrip < tolerance.roundTrip) {
+        std::snprintf(text, sizeof text, "only %.1f %% of its voxels round-trip within 0.5 voxel (tolerance %.0f %%)",
+                      100.0 * quality->roundTrip, 100.0 * tolerance.roundTrip);
+        out.push_back(text);
+    }
+    if (quality->folded > tolerance.folded || quality->mapFolds > 0) {
+        std::snprintf(text, sizeof text, "the model folds: %.1f %% of its boundary, %.1f %% of its map", 100.0 * quality->folded,
+                      100.0 * quality->mapFolds);
+        out.push_back(text);
+    }
+    return out;
 }
 
 glm::vec3 catmullRom(const glm::vec3& p0, const glm::vec3& p1, const glm::vec3& p2, const glm::vec3& p3, float f)

@@ -13,6 +13,7 @@
 // tips, so a coarse grid of atoms still implies a round boundary; tails go linearly around v.
 #include <glm/glm.hpp>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,17 +34,41 @@ struct MedialRow {
     std::vector<Spoke> spokes;  // in v order; spoke k sits at v = k / spokes.size()
 };
 
+// How well a fitted model matches its label, and whether its map folds (docs/medial.md).
+struct FitQuality {
+    int label = 0;              // the label value fitted
+    double voxel = 1.0;         // mm: the label grid's smallest spacing
+    double mean = 0, p95 = 0, max = 0;  // voxels: two-sided distance between the model's t = 1 surface and the label's
+    double folded = 0;          // share of the boundary's area that faces into the solid or is turned inside out
+    double mapFolds = 0;        // share of the map's samples (cells x t in (0, 1]) whose Jacobian has the minority sign
+    double dice = 0;            // of the model's inside (t <= 1 at voxel centres) against the label
+    double roundTrip = 0;       // share of the model's voxels x with |u2x(x2u(x)) - x| <= 0.5 voxel
+    std::string text() const;   // "two-sided mean 0.31, p95 0.92, max 2.1 voxels (0.3 / 0.9 / 2.1 mm), folded 0.0 %"
+};
+
+// The tolerances a fit is held to; outside them `mgr info` and the viewer warn.
+struct FitTolerance {
+    double p95 = 1.5;       // voxels
+    double folded = 0.001;  // of the boundary area
+    double dice = 0.92;
+    double roundTrip = 0.99;
+};
+
 class MedialModel : public PortValue {
 public:
     MedialKind kind = MedialKind::Slab;
     glm::ivec2 grid{0};  // the atoms it was made from: rows x columns (tubes: columns = 1)
     std::vector<MedialRow> rows;
     std::string name;
-    std::string note;  // how it was made and how well it fits, for `mgr info`
+    std::string note;  // how it was made, for `mgr info`
+    std::optional<FitQuality> quality;  // fitted models: measured against their label
 
     static constexpr PortType kType{"medial"};
     PortType type() const override { return kType; }
     std::string describe() const override;
+    // What falls outside FitTolerance, one sentence each; empty for a good fit.
+    std::vector<std::string> problems(const FitTolerance& tolerance = {}) const;
+    std::vector<std::string> warnings() const override { return problems(); }
 
     int spokesPerRow() const { return rows.empty() ? 0 : static_cast<int>(rows.front().spokes.size()); }
     // The medial point, the boundary point and any point of the model, world mm.

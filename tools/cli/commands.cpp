@@ -85,8 +85,7 @@ int infoScene(const SceneOptions& options, bool dot)
         std::cout << s->graph.toDot(s->scene);
         return 0;
     }
-    s->evaluator->check(s->scene, s->graph);
-    s->evaluator->evaluate(s->scene, s->graph);
+    s->evaluate();
     std::cout << "scene:      " << s->scene.path << " (" << countText(s->scene.nodes.size(), "node") << ")\n"
               << "order:      " << join(s->graph.order(), " -> ") << "\n";
     for (const auto& id : s->graph.order()) {
@@ -127,6 +126,7 @@ int describeFile(std::ostream& out, const fs::path& path, const InfoOptions& opt
     const VolumeInfo info = readVolumeInfo(path);
     out << "format:     " << info.format << (info.files > 1 ? " (" + std::to_string(info.files) + " files)" : "")
               << "\n";
+    if (!info.orientation.empty()) out << "placed by:  " << info.orientation << "\n";
     Labels v;
     static_cast<Volume&>(v) = readVolume(path);
     printVolume(out, v);
@@ -170,8 +170,7 @@ Evaluated evaluateOne(const SceneOptions& options, const std::string& reference)
     const auto [id, port] = splitReference(reference);
     Session& s = *e.session;
     if (!s.scene.find(id)) throw SceneError({s.scene.path, 0, 0}, id, "", "no such node" + didYouMean(id, s.scene.ids()));
-    s.evaluator->check(s.scene, s.graph);
-    s.evaluator->evaluate(s.scene, s.graph, {id});
+    s.evaluate({id});
     e.value = s.evaluator->value(reference);
     return e;
 }

@@ -69,8 +69,7 @@ int renderCommand(const SceneOptions& sceneOptions, const RenderOptions& options
     // Before any GL work: the window's context is then the one every node uses.
     std::shared_ptr<GpuContext> window;
     if (options.window) window = GpuContext::openWindow(base.size.x, base.size.y, "mgr: " + s->scene.path);
-    s->evaluator->check(s->scene, s->graph);
-    s->evaluator->evaluate(s->scene, s->graph, {splitReference(view).first});
+    s->evaluate({splitReference(view).first});
     const auto source = std::dynamic_pointer_cast<const FrameSource>(s->evaluator->value(view));
     if (options.frames.empty()) {
         const Frame frame = source->render(base);

@@ -15,6 +15,13 @@ std::unique_ptr<Session> Session::open(const SceneOptions& options)
     return s;
 }
 
+void Session::evaluate(const std::vector<std::string>& targets)
+{
+    evaluator->check(scene, graph);
+    evaluator->evaluate(scene, graph, targets);
+    for (const auto& w : evaluator->warnings(scene, graph)) std::cerr << w << "\n";
+}
+
 int guarded(const std::function<int()>& body)
 {
     try {

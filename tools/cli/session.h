@@ -24,6 +24,9 @@ struct Session {
     std::unique_ptr<Evaluator> evaluator;
 
     static std::unique_ptr<Session> open(const SceneOptions& options);
+    // Checks and evaluates what `targets` need (everything when empty), then prints the
+    // warnings of what was made to stderr.
+    void evaluate(const std::vector<std::string>& targets = {});
 };
 
 // Runs `body`, printing errors the way the CLI contract says: SceneError -> stderr, exit 2;

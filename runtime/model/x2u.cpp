@@ -1,4 +1,4 @@
-#include "nodes/catalog/x2u.h"
+#include "runtime/model/x2u.h"
 
 #include <algorithm>
 #include <atomic>

@@ -1,0 +1,252 @@
+#include "nodes/shape/fit_quality.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <unordered_map>
+
+#include "nodes/shape/label_surface.h"
+#include "runtime/engine/scene_error.h"
+#include "runtime/model/catalog.h"
+#include "runtime/model/x2u.h"
+
+namespace mgr {
+
+namespace {
+
+// Ericson, Real-Time Collision Detection 5.1.5: the closest point of triangle abc to p.
+glm::vec3 closestOnTriangle(const glm::vec3& p, const glm::vec3& a, const glm::vec3& b, const glm::vec3& c)
+{
+    const glm::vec3 ab = b - a, ac = c - a, ap = p - a;
+    const float d1 = glm::dot(ab, ap), d2 = glm::dot(ac, ap);
+    if (d1 <= 0 && d2 <= 0) return a;
+    const glm::vec3 bp = p - b;
+    const float d3 = glm::dot(ab, bp), d4 = glm::dot(ac, bp);
+    if (d3 >= 0 && d4 <= d3) return b;
+    const float vc = d1 * d4 - d3 * d2;
+    if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + ab * (d1 / (d1 - d3));
+    const glm::vec3 cp = p - c;
+    const float d5 = glm::dot(ab, cp), d6 = glm::dot(ac, cp);
+    if (d6 >= 0 && d5 <= d6) return c;
+    const float vb = d5 * d2 - d1 * d6;
+    if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + ac * (d2 / (d2 - d6));
+    const float va = d3 * d6 - d5 * d4;
+    if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) return b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6)));
+    const float denom = 1.0f / (va + vb + vc);
+    return a + ab * (vb * denom) + ac * (vc * denom);
+}
+
+// Triangles bucketed by the cells their bounding boxes touch, for nearest-surface queries.
+class TriangleGrid {
+public:
+    TriangleGrid(const Mesh& mesh, float cell) : mesh_(mesh), cell_(cell)
+    {
+        for (size_t t = 0; t < mesh.triangles.size(); ++t) {
+            const auto& tri = mesh.triangles[t];
+            glm::vec3 lo = mesh.positions[tri.x], hi = lo;
+            for (int k = 1; k < 3; ++k) lo = glm::min(lo, mesh.positions[tri[k]]), hi = glm::max(hi, mesh.positions[tri[k]]);
+            const glm::ivec3 a = cellOf(lo), b = cellOf(hi);
+            for (int z = a.z; z <= b.z; ++z)
+                for (int y = a.y; y <= b.y; ++y)
+                    for (int x = a.x; x <= b.x; ++x) cells_[key({x, y, z})].push_back(t);
+        }
+    }
+
+    float distance(const glm::vec3& p) const
+    {
+        const glm::ivec3 c = cellOf(p);
+        float best = 1e30f;
+        for (int r = 0; r < 6 && best > (r - 1) * cell_; ++r)
+            for (int z = -r; z <= r; ++z)
+                for (int y = -r; y <= r; ++y)
+                    for (int x = -r; x <= r; ++x) {
+                        if (std::max({std::abs(x), std::abs(y), std::abs(z)}) != r) continue;  // the shell only
+                        const auto it = cells_.find(key(c + glm::ivec3(x, y, z)));
+                        if (it == cells_.end()) continue;
+                        for (size_t t : it->second) {
+                            const auto& tri = mesh_.triangles[t];
+                            const glm::vec3 q = closestOnTriangle(p, mesh_.positions[tri.x], mesh_.positions[tri.y],
+                                                                  mesh_.positions[tri.z]);
+                            best = std::min(best, glm::length(p - q));
+                        }
+                    }
+        return best > 5 * cell_ ? everyTriangle(p) : best;  // far from the surface: shells cost more than all triangles
+    }
+
+    float everyTriangle(const glm::vec3& p) const
+    {
+        float best = 1e30f;
+        for (const auto& tri : mesh_.triangles)
+            best = std::min(best, glm::length(p - closestOnTriangle(p, mesh_.positions[tri.x], mesh_.positions[tri.y],
+                                                                    mesh_.positions[tri.z])));
+        return best;
+    }
+
+private:
+    glm::ivec3 cellOf(const glm::vec3& p) const { return glm::ivec3(glm::floor(p / cell_)); }
+    static std::int64_t key(const glm::ivec3& c)
+    {
+        return (static_cast<std::int64_t>(c.x + 1048576) << 42) | (static_cast<std::int64_t>(c.y + 1048576) << 21) |
+               static_cast<std::int64_t>(c.z + 1048576);
+    }
+    const Mesh& mesh_;
+    float cell_;
+    std::unordered_map<std::int64_t, std::vector<size_t>> cells_;
+};
+
+// Every distance from `points` to `mesh`, in voxels.
+void distances(const std::vector<glm::vec3>& points, const Mesh& mesh, float voxel, std::vector<float>& out)
+{
+    const TriangleGrid grid(mesh, 2.0f * voxel);
+    const size_t stride = std::max<size_t>(1, points.size() / 40000);  // evenly, at most 40 000 a side
+    for (size_t i = 0; i < points.size(); i += stride) out.push_back(grid.distance(points[i]) / voxel);
+}
+
+// The label's bounding box grown by `margin` voxels, on the label's own grid.
+Geometry aroundLabel(const Labels& labels, int value, int margin)
+{
+    const Geometry& g = labels.geometry;
+    glm::ivec3 lo(g.size), hi(-1);
+    for (int k = 0; k < g.size.z; ++k)
+        for (int j = 0; j < g.size.y; ++j)
+            for (int i = 0; i < g.size.x; ++i)
+                if (labels.at(labels.index(i, j, k)) == value) lo = glm::min(lo, glm::ivec3(i, j, k)), hi = glm::max(hi, glm::ivec3(i, j, k));
+    Geometry box = g;
+    box.size = hi - lo + 1 + 2 * margin;
+    box.origin = g.indexToWorld(glm::dvec3(lo - margin));
+    return box;
+}
+
+// Dice and round trip on the label's grid: the model's own x2u (as the catalog builds it),
+// against the label voxel by voxel, and back through the model.
+void measureCoverage(const MedialModel& model, const Labels& labels, int value, FitQuality& q)
+{
+    const Geometry box = aroundLabel(labels, value, 3);
+    X2UGrid grid(box);
+    rasterize(model, 1, 4, grid);
+    Labels objects;
+    static_cast<Volume&>(objects) = Volume::allocate(box, ScalarType::U8);
+    finish(grid, objects);
+    const auto* x2u = grid.x2u.as<std::uint16_t>();
+    size_t both = 0, modelVoxels = 0, labelVoxels = 0, back = 0;
+    const double tolerance = 0.5 * q.voxel;
+    for (int k = 0; k < box.size.z; ++k)
+        for (int j = 0; j < box.size.y; ++j)
+            for (int i = 0; i < box.size.x; ++i) {
+                const size_t at = objects.index(i, j, k);
+                const glm::dvec3 x = box.indexToWorld({i, j, k});
+                const bool inLabel = labels.sampleNearest(x) == value;
+                const bool inModel = objects.as<std::uint8_t>()[at] != 0;
+                labelVoxels += inLabel, modelVoxels += inModel, both += inLabel && inModel;
+                if (!inModel) continue;
+                const float u = x2u[4 * at] / kCatalogScale;
+                const glm::vec2 vt = unsplitMapping(x2u[4 * at + 1] / kCatalogScale, x2u[4 * at + 2] / kCatalogScale);
+                back += glm::length(glm::dvec3(model.at(u, vt.x, vt.y)) - x) <= tolerance;
+            }
+    q.dice = labelVoxels + modelVoxels ? 2.0 * static_cast<double>(both) / static_cast<double>(labelVoxels + modelVoxels) : 0.0;
+    q.roundTrip = modelVoxels ? static_cast<double>(back) / static_cast<double>(modelVoxels) : 0.0;
+}
+
+}  // namespace
+
+double windingNumber(const Mesh& m, const glm::dvec3& p)
+{
+    double sum = 0;
+    for (const auto& t : m.triangles) {
+        const glm::dvec3 a = glm::dvec3(m.positions[t.x]) - p, b = glm::dvec3(m.positions[t.y]) - p,
+                         c = glm::dvec3(m.positions[t.z]) - p;
+        const double la = glm::length(a), lb = glm::length(b), lc = glm::length(c);
+        const double numerator = glm::dot(a, glm::cross(b, c));
+        const double denominator = la * lb * lc + glm::dot(a, b) * lc + glm::dot(b, c) * la + glm::dot(c, a) * lb;
+        sum += 2.0 * std::atan2(numerator, denominator);
+    }
+    return sum / (4.0 * 3.14159265358979323846);
+}
+
+double foldedShare(const Mesh& m, float epsilon)
+{
+    // At most 1500 faces, evenly taken by index: the share settles long before.
+    const size_t stride = std::max<size_t>(1, m.triangles.size() / 1500);
+    double total = 0, folded = 0;
+    for (size_t f = 0; f < m.triangles.size(); f += stride) {
+        const auto& t = m.triangles[f];
+        const glm::dvec3 a(m.positions[t.x]), b(m.positions[t.y]), c(m.positions[t.z]);
+        const glm::dvec3 n = glm::cross(b - a, c - a);
+        const double area = 0.5 * glm::length(n);
+        if (!(area > 1e-12)) continue;  // the end caps' points
+        const glm::dvec3 centre = (a + b + c) / 3.0, unit = n / (2.0 * area);
+        const bool outsideIsOut = windingNumber(m, centre + double(epsilon) * unit) < 0.5;
+        const bool insideIsIn = windingNumber(m, centre - double(epsilon) * unit) > 0.5;
+        total += area;
+        if (!outsideIsOut || !insideIsIn) folded += area;
+    }
+    return total > 0 ? folded / total : 0.0;
+}
+
+double mapFoldShare(const MedialModel& model, int density)
+{
+    const MedialModel::Dense d = model.dense(density);
+    // The cell map x(a, b, t) = mix(bilinear tails, bilinear tips, t) over [0,1]^2; its
+    // Jacobian by central differences at a few interior points and depths.
+    std::vector<double> dets;
+    const double h = 1e-3;
+    for (int i = 0; i + 1 < d.rows; ++i)
+        for (int k = 0; k < d.around; ++k) {
+            const int k1 = (k + 1) % d.around;
+            auto at = [&](double a, double b, double t) {
+                auto bl = [&](const glm::vec3& p00, const glm::vec3& p01, const glm::vec3& p10, const glm::vec3& p11) {
+                    return glm::mix(glm::mix(glm::dvec3(p00), glm::dvec3(p01), b), glm::mix(glm::dvec3(p10), glm::dvec3(p11), b), a);
+                };
+                const glm::dvec3 tail = bl(d.tail(i, k), d.tail(i, k1), d.tail(i + 1, k), d.tail(i + 1, k1));
+                const glm::dvec3 tip = bl(d.tip(i, k), d.tip(i, k1), d.tip(i + 1, k), d.tip(i + 1, k1));
+                return glm::mix(tail, tip, t);
+            };
+            for (const double a : {0.25, 0.75})
+                for (const double b : {0.25, 0.75})
+                    for (const double t : {0.1, 0.55, 1.0}) {
+                        const glm::dvec3 da = (at(a + h, b, t) - at(a - h, b, t)) / (2 * h);
+                        const glm::dvec3 db = (at(a, b + h, t) - at(a, b - h, t)) / (2 * h);
+                        const glm::dvec3 dt = (at(a, b, std::min(1.0, t + h)) - at(a, b, t - h)) / (std::min(1.0, t + h) - (t - h));
+                        dets.push_back(glm::dot(da, glm::cross(db, dt)));
+                    }
+        }
+    if (dets.empty()) return 0.0;
+    // A degenerate sample (a cap's point, a crest fan's shared tail) has no sign: below a small
+    // fraction of the typical size it is left out.
+    std::vector<double> sizes;
+    for (double v : dets) sizes.push_back(std::abs(v));
+    std::nth_element(sizes.begin(), sizes.begin() + static_cast<long>(sizes.size() / 2), sizes.end());
+    const double tiny = 1e-3 * sizes[sizes.size() / 2];
+    size_t positive = 0, negative = 0;
+    for (double v : dets) {
+        if (v > tiny) ++positive;
+        else if (v < -tiny) ++negative;
+    }
+    const size_t signed_ = positive + negative;
+    return signed_ ? static_cast<double>(std::min(positive, negative)) / static_cast<double>(signed_) : 0.0;
+}
+
+FitQuality measureQuality(const MedialModel& model, const Labels& labels, int value)
+{
+    const std::optional<Mesh> label = labelSurface(labels, value);
+    if (!label) throw IoError("no voxel has the label " + std::to_string(value));
+    const auto& g = labels.geometry;
+    const float voxel = static_cast<float>(std::min({g.spacing.x, g.spacing.y, g.spacing.z}));
+    const Mesh boundary = model.surface(1.0f, 4);
+    std::vector<float> d;
+    distances(label->positions, boundary, voxel, d);
+    distances(boundary.positions, *label, voxel, d);
+    FitQuality q;
+    q.label = value;
+    q.voxel = voxel;
+    std::sort(d.begin(), d.end());
+    q.mean = std::accumulate(d.begin(), d.end(), 0.0) / static_cast<double>(d.size());
+    q.p95 = d[std::min(d.size() - 1, static_cast<size_t>(0.95 * static_cast<double>(d.size())))];
+    q.max = d.back();
+    q.folded = foldedShare(model.surface(1.0f, 2), 0.3f * voxel);
+    q.mapFolds = mapFoldShare(model, 2);
+    measureCoverage(model, labels, value, q);
+    return q;
+}
+
+}  // namespace mgr

@@ -1,0 +1,27 @@
+#pragma once
+// How well a medial model fits its label and whether its map folds (issue: object coordinates
+// that hold on real anatomy). Shared by shape.medial, its tests and the benchmark.
+#include "runtime/model/medial.h"
+#include "runtime/model/mesh.h"
+#include "runtime/model/volume.h"
+
+namespace mgr {
+
+// The two-sided distance between the model's t = 1 surface and the label's marching-cubes
+// surface, the folded share of the boundary and of the map. Throws IoError for an empty label.
+FitQuality measureQuality(const MedialModel& model, const Labels& labels, int value);
+
+// The share of a closed surface's area that is folded: a face whose outside (a point `epsilon`
+// mm along its normal) lies inside the surface by generalized winding number, or whose inside
+// lies outside (a pocket turned inside out). 0 for a well-formed surface.
+double foldedShare(const Mesh& surface, float epsilon);
+
+// The share of the medial map's samples (each cell of `density`, at t in (0, 1]) whose
+// Jacobian det(dx/da, dx/db, dx/dt) has the minority sign: spokes that cross.
+double mapFoldShare(const MedialModel& model, int density);
+
+// Generalized winding number of a triangle mesh at p (Jacobson et al. 2013): 1 inside a closed
+// surface, 0 outside, by summed solid angles (Van Oosterom and Strackee 1983).
+double windingNumber(const Mesh& surface, const glm::dvec3& p);
+
+}  // namespace mgr

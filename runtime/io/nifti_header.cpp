@@ -1,0 +1,176 @@
+#include "runtime/io/nifti_header.h"
+
+#include <zlib.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "runtime/engine/scene_error.h"
+
+namespace mgr {
+
+namespace {
+
+constexpr std::size_t kHeaderBytes = 348;
+
+// Fields of the NIfTI-1 header (nifti1.h) by byte offset, in either byte order.
+class Fields {
+public:
+    Fields(const unsigned char* bytes, bool swap) : bytes_(bytes), swap_(swap) {}
+    template <class T> T get(std::size_t offset) const
+    {
+        unsigned char raw[sizeof(T)];
+        std::memcpy(raw, bytes_ + offset, sizeof(T));
+        if (swap_) std::reverse(raw, raw + sizeof(T));
+        T v;
+        std::memcpy(&v, raw, sizeof(T));
+        return v;
+    }
+    float f(std::size_t offset) const { return get<float>(offset); }
+    short s(std::size_t offset) const { return get<short>(offset); }
+
+private:
+    const unsigned char* bytes_;
+    bool swap_;
+};
+
+// index -> world (RAS mm) as a 3 x 4 affine: columns i, j, k, then the offset.
+struct Affine {
+    glm::dmat3 linear{1.0};
+    glm::dvec3 offset{0.0};
+};
+
+Affine sform(const Fields& h)
+{
+    Affine a;
+    for (int row = 0; row < 3; ++row)
+        for (int col = 0; col < 4; ++col) {
+            const double v = h.f(280 + static_cast<std::size_t>(16 * row + 4 * col));
+            if (col < 3) a.linear[col][row] = v;
+            else a.offset[row] = v;
+        }
+    return a;
+}
+
+// nifti1_io's quatern_to_mat44: the rotation from (b, c, d), then the voxel sizes, with qfac
+// (pixdim[0], -1 or 1) on k.
+Affine qform(const Fields& h, const glm::dvec3& pixdim)
+{
+    double b = h.f(256), c = h.f(260), d = h.f(264);
+    double a = 1.0 - (b * b + c * c + d * d);
+    if (a < 1e-7) {  // a 180-degree rotation: normalize (b, c, d), a = 0
+        const double n = std::sqrt(b * b + c * c + d * d);
+        if (n > 0) b /= n, c /= n, d /= n;
+        a = 0.0;
+    } else {
+        a = std::sqrt(a);
+    }
+    const glm::dmat3 r(glm::dvec3(a * a + b * b - c * c - d * d, 2 * (b * c + a * d), 2 * (b * d - a * c)),
+                       glm::dvec3(2 * (b * c - a * d), a * a + c * c - b * b - d * d, 2 * (c * d + a * b)),
+                       glm::dvec3(2 * (b * d + a * c), 2 * (c * d - a * b), a * a + d * d - c * c - b * b));
+    const double qfac = h.f(76) < 0 ? -1.0 : 1.0;
+    Affine out;
+    out.linear = glm::dmat3(r[0] * pixdim.x, r[1] * pixdim.y, r[2] * (pixdim.z * qfac));
+    out.offset = {h.f(268), h.f(272), h.f(276)};
+    return out;
+}
+
+// nibabel's base affine for a header with neither: Analyze's radiological x, the grid centred.
+Affine analyzeDefault(const glm::dvec3& pixdim, const glm::ivec3& size)
+{
+    Affine out;
+    out.linear = glm::dmat3(glm::dvec3(-pixdim.x, 0, 0), glm::dvec3(0, pixdim.y, 0), glm::dvec3(0, 0, pixdim.z));
+    out.offset = {(size.x - 1) * pixdim.x / 2.0, -(size.y - 1) * pixdim.y / 2.0, -(size.z - 1) * pixdim.z / 2.0};
+    return out;
+}
+
+// RAS -> LPS, then columns split into voxel sizes and unit directions (kept as the file has
+// them, sheared or not: every MGR transform inverts the matrix).
+Geometry geometryOf(const Affine& ras, const glm::ivec3& size)
+{
+    Geometry g;
+    g.size = size;
+    const glm::dmat3 flip(glm::dvec3(-1, 0, 0), glm::dvec3(0, -1, 0), glm::dvec3(0, 0, 1));
+    const glm::dmat3 lps = flip * ras.linear;
+    for (int col = 0; col < 3; ++col) {
+        const double length = glm::length(lps[col]);
+        if (!(length > 1e-9) || !std::isfinite(length)) throw IoError("maps index axis " + std::to_string(col) + " to no length");
+        g.spacing[col] = length;
+        g.direction[col] = lps[col] / length;
+    }
+    const double det = glm::determinant(g.direction);
+    if (!(std::abs(det) > 1e-6)) throw IoError("maps the grid onto a plane (its axes are parallel)");
+    g.origin = flip * ras.offset;
+    return g;
+}
+
+std::string codeName(short code)
+{
+    switch (code) {
+    case 1: return "scanner";
+    case 2: return "aligned";
+    case 3: return "Talairach";
+    case 4: return "MNI";
+    default: return "code " + std::to_string(code);
+    }
+}
+
+}  // namespace
+
+std::optional<NiftiOrientation> niftiOrientation(const unsigned char* bytes, std::size_t count)
+{
+    if (count < kHeaderBytes) return std::nullopt;
+    int sizeofHdr = 0;
+    std::memcpy(&sizeofHdr, bytes, sizeof sizeofHdr);
+    bool swap = false;
+    if (sizeofHdr != static_cast<int>(kHeaderBytes)) {
+        std::reverse(reinterpret_cast<unsigned char*>(&sizeofHdr), reinterpret_cast<unsigned char*>(&sizeofHdr) + 4);
+        if (sizeofHdr != static_cast<int>(kHeaderBytes)) return std::nullopt;  // NIfTI-2, or not NIfTI
+        swap = true;
+    }
+    const Fields h(bytes, swap);
+    glm::ivec3 size;
+    glm::dvec3 pixdim;
+    for (int a = 0; a < 3; ++a) {
+        const short n = h.s(42 + static_cast<std::size_t>(2 * a));
+        size[a] = n > 0 ? n : 1;
+        const float p = h.f(80 + static_cast<std::size_t>(4 * a));
+        pixdim[a] = std::isfinite(p) && p > 0 ? p : 1.0;  // nibabel and FSL take a zero or missing pixdim as 1
+    }
+    const short qcode = h.s(252), scode = h.s(254);
+    NiftiOrientation out;
+    const char* used = scode > 0 ? "sform" : qcode > 0 ? "qform" : "Analyze default";
+    try {
+        if (scode > 0) {
+            out.geometry = geometryOf(sform(h), size);
+            out.method = "sform (" + codeName(scode) + ")" + (qcode > 0 ? ", preferred to the qform" : "");
+        } else if (qcode > 0) {
+            out.geometry = geometryOf(qform(h, pixdim), size);
+            out.method = "qform (" + codeName(qcode) + ")";
+        } else {
+            out.geometry = geometryOf(analyzeDefault(pixdim, size), size);
+            out.method = "neither sform nor qform: the Analyze default (x flipped, centred)";
+        }
+    } catch (const IoError& e) {
+        throw IoError(std::string("its ") + used + " " + e.what());
+    }
+    return out;
+}
+
+std::optional<NiftiOrientation> readNiftiOrientation(const std::filesystem::path& path)
+{
+    gzFile in = gzopen(path.c_str(), "rb");  // reads plain files as they are
+    if (!in) throw IoError("'" + path.string() + "': cannot open");
+    unsigned char header[kHeaderBytes];
+    const int got = gzread(in, header, sizeof header);
+    gzclose(in);
+    if (got < static_cast<int>(kHeaderBytes)) return std::nullopt;  // ITK reports the short file
+    try {
+        return niftiOrientation(header, kHeaderBytes);
+    } catch (const IoError& e) {
+        throw IoError("'" + path.string() + "': " + e.what());
+    }
+}
+
+}  // namespace mgr
