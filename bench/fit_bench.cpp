@@ -24,21 +24,24 @@ struct Case {
     int label;
     MedialKind kind;
     int rows, columns, spokes;
+    int side = 0;  // -1: keep world x < 0 only, +1: x > 0 only (a bilateral label's one hemisphere)
 };
 
 const std::vector<Case> kCases = {
-    {"AAL caudate L (71)", "aal.nii.gz", 71, MedialKind::Tube, 16, 1, 16},
-    {"AAL putamen L (73)", "aal.nii.gz", 73, MedialKind::Slab, 12, 6, 0},
-    {"AAL hippocampus L (37)", "aal.nii.gz", 37, MedialKind::Tube, 16, 1, 16},
-    {"AAL hippocampus R (38)", "aal.nii.gz", 38, MedialKind::Tube, 16, 1, 16},
-    {"AAL thalamus L (77)", "aal.nii.gz", 77, MedialKind::Slab, 10, 6, 0},
-    {"AAL amygdala L (41)", "aal.nii.gz", 41, MedialKind::Tube, 10, 1, 16},
-    {"AAL pallidum L (75)", "aal.nii.gz", 75, MedialKind::Slab, 10, 5, 0},
-    {"JHU body of corpus callosum (4)", "JHU-WhiteMatter-labels-1mm.nii.gz", 4, MedialKind::Slab, 14, 8, 0},
-    {"JHU cingulum L (36)", "JHU-WhiteMatter-labels-1mm.nii.gz", 36, MedialKind::Tube, 16, 1, 12},
-    {"JHU genu of corpus callosum (3)", "JHU-WhiteMatter-labels-1mm.nii.gz", 3, MedialKind::Slab, 12, 6, 0},
-    {"HO cortical 7 (precentral)", "HarvardOxford-cort-maxprob-thr0-1mm.nii.gz", 7, MedialKind::Slab, 16, 8, 0},
-    {"HO cortical 45 (Heschl)", "HarvardOxford-cort-maxprob-thr0-1mm.nii.gz", 45, MedialKind::Tube, 10, 1, 16},
+    {"AAL caudate L (71)", "aal.nii.gz", 71, MedialKind::Tube, 0, 0, 0},
+    {"AAL putamen L (73)", "aal.nii.gz", 73, MedialKind::Slab, 0, 0, 0},
+    {"AAL hippocampus L (37)", "aal.nii.gz", 37, MedialKind::Tube, 0, 0, 0},
+    {"AAL hippocampus R (38)", "aal.nii.gz", 38, MedialKind::Tube, 0, 0, 0},
+    {"AAL thalamus L (77)", "aal.nii.gz", 77, MedialKind::Slab, 0, 0, 0},
+    {"AAL amygdala L (41)", "aal.nii.gz", 41, MedialKind::Tube, 0, 0, 0},
+    {"AAL pallidum L (75)", "aal.nii.gz", 75, MedialKind::Slab, 0, 0, 0},
+    {"JHU body of corpus callosum (4)", "JHU-WhiteMatter-labels-1mm.nii.gz", 4, MedialKind::Slab, 0, 0, 0},
+    {"JHU cingulum L (36)", "JHU-WhiteMatter-labels-1mm.nii.gz", 36, MedialKind::Tube, 0, 0, 0},
+    {"JHU genu of corpus callosum (3)", "JHU-WhiteMatter-labels-1mm.nii.gz", 3, MedialKind::Slab, 0, 0, 0},
+    {"HO precentral gyrus (7), x > 0", "HarvardOxford-cort-maxprob-thr0-1mm.nii.gz", 7, MedialKind::Slab, 0, 0, 0, 1},
+    {"HO Heschl's gyrus (45), x > 0", "HarvardOxford-cort-maxprob-thr0-1mm.nii.gz", 45, MedialKind::Tube, 0, 0, 0, 1},
+    {"HO sup. temporal post. (10), x < 0", "HarvardOxford-cort-maxprob-thr0-1mm.nii.gz", 10, MedialKind::Slab, 0, 0, 0, -1},
+    {"HO parahippocampal ant. (34), x > 0", "HarvardOxford-cort-maxprob-thr0-1mm.nii.gz", 34, MedialKind::Slab, 0, 0, 0, 1},
 };
 
 double ms(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); }
@@ -49,7 +52,7 @@ int main(int argc, char** argv)
 {
     const fs::path data = argc > 1 ? fs::path(argv[1]) : fs::path(MGR_DATA_DIR) / "mricron";
     const std::string filter = argc > 2 ? argv[2] : "";
-    std::printf("%-34s %-10s %7s %6s %6s %6s %7s %7s %6s %6s\n", "structure", "model", "fit ms", "mean", "p95", "max",
+    std::printf("%-36s %-10s %7s %6s %6s %6s %7s %7s %6s %6s\n", "structure", "model", "fit ms", "mean", "p95", "max",
                 "fold%", "mapf%", "Dice", "trip%");
     std::string loaded;
     Labels labels;
@@ -59,20 +62,27 @@ int main(int argc, char** argv)
             static_cast<Volume&>(labels) = readVolume(data / c.file);
             loaded = c.file;
         }
-        FitRequest request{c.kind, c.rows, c.kind == MedialKind::Slab ? c.columns : 1, c.spokes ? c.spokes : 12};
+        Labels one = labels;
+        if (c.side != 0)
+            for (int k = 0; k < one.geometry.size.z; ++k)
+                for (int j = 0; j < one.geometry.size.y; ++j)
+                    for (int i = 0; i < one.geometry.size.x; ++i)
+                        if (one.geometry.indexToWorld({i, j, k}).x * c.side < 0) one.set(one.index(i, j, k), 0, 0);
+        const FitRequest request{c.kind, c.rows, c.columns, c.spokes};  // 0: sized from the object
         const auto t0 = Clock::now();
         MedialModel model;
         try {
-            model = fitMedial(LabelField(labels, c.label), request);
+            model = fitMedial(LabelField(one, c.label), request);
         } catch (const std::exception& e) {
             std::printf("%-34s failed: %s\n", c.name, e.what());
             continue;
         }
         const auto t1 = Clock::now();
-        const FitQuality q = measureQuality(model, labels, c.label);
+        const FitQuality q = measureQuality(model, one, c.label);
         char kind[32];
-        std::snprintf(kind, sizeof kind, "%s %dx%d", medialKindName(c.kind), request.rows, request.columns);
-        std::printf("%-34s %-10s %7.0f %6.2f %6.2f %6.2f %7.1f %7.1f %6.3f %6.1f   (measured in %.0f ms)\n", c.name, kind,
+        if (c.kind == MedialKind::Tube) std::snprintf(kind, sizeof kind, "tube %dx%d", model.grid.x, model.spokesPerRow());
+        else std::snprintf(kind, sizeof kind, "slab %dx%d", model.grid.x, model.grid.y);
+        std::printf("%-36s %-10s %7.0f %6.2f %6.2f %6.2f %7.1f %7.1f %6.3f %6.1f   (measured in %.0f ms)\n", c.name, kind,
                     ms(t0, t1), q.mean, q.p95, q.max, 100 * q.folded, 100 * q.mapFolds, q.dice, 100 * q.roundTrip,
                     ms(t1, Clock::now()));
         std::fflush(stdout);

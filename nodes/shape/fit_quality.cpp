@@ -165,8 +165,8 @@ double windingNumber(const Mesh& m, const glm::dvec3& p)
 
 double foldedShare(const Mesh& m, float epsilon)
 {
-    // At most 1500 faces, evenly taken by index: the share settles long before.
-    const size_t stride = std::max<size_t>(1, m.triangles.size() / 1500);
+    // At most 600 faces, evenly taken by index: the share settles long before.
+    const size_t stride = std::max<size_t>(1, m.triangles.size() / 600);
     double total = 0, folded = 0;
     for (size_t f = 0; f < m.triangles.size(); f += stride) {
         const auto& t = m.triangles[f];
@@ -174,21 +174,39 @@ double foldedShare(const Mesh& m, float epsilon)
         const glm::dvec3 n = glm::cross(b - a, c - a);
         const double area = 0.5 * glm::length(n);
         if (!(area > 1e-12)) continue;  // the end caps' points
+        // No farther in than a third of the way to the medial locus: a thin crest or an end
+        // cap is thinner than epsilon, and an offset through it would be no fold.
+        double depth = epsilon;
+        if (m.medial.size() == m.positions.size())
+            for (const auto v : {t.x, t.y, t.z}) depth = std::min(depth, glm::length(glm::dvec3(m.positions[v] - m.medial[v])) / 3.0);
+        depth = std::max(depth, 1e-3 * double(epsilon));
         const glm::dvec3 centre = (a + b + c) / 3.0, unit = n / (2.0 * area);
         const bool outsideIsOut = windingNumber(m, centre + double(epsilon) * unit) < 0.5;
-        const bool insideIsIn = windingNumber(m, centre - double(epsilon) * unit) > 0.5;
+        const bool insideIsIn = windingNumber(m, centre - depth * unit) > 0.5;
         total += area;
         if (!outsideIsOut || !insideIsIn) folded += area;
     }
     return total > 0 ? folded / total : 0.0;
 }
 
-double mapFoldShare(const MedialModel& model, int density)
+namespace {
+
+// The Jacobian det(dx/da, dx/db, dx/dt) of the cell map x(a, b, t) = mix(bilinear tails,
+// bilinear tips, t) at a few interior points and depths of every dense cell, each with the
+// model's cell (row, spoke) it lies in; and the size below which a sample has no sign (a cap's
+// point, a crest fan's shared tail: degenerate, not folded).
+struct Jacobians {
+    std::vector<double> dets;
+    std::vector<int> cell;  // (row * spokes + spoke) of the model's grid
+    double tiny = 0;
+    int majority = 1;       // the model's orientation: +1 or -1
+};
+
+Jacobians jacobians(const MedialModel& model, int density)
 {
     const MedialModel::Dense d = model.dense(density);
-    // The cell map x(a, b, t) = mix(bilinear tails, bilinear tips, t) over [0,1]^2; its
-    // Jacobian by central differences at a few interior points and depths.
-    std::vector<double> dets;
+    const int spokes = model.spokesPerRow();
+    Jacobians out;
     const double h = 1e-3;
     for (int i = 0; i + 1 < d.rows; ++i)
         for (int k = 0; k < d.around; ++k) {
@@ -201,29 +219,49 @@ double mapFoldShare(const MedialModel& model, int density)
                 const glm::dvec3 tip = bl(d.tip(i, k), d.tip(i, k1), d.tip(i + 1, k), d.tip(i + 1, k1));
                 return glm::mix(tail, tip, t);
             };
+            const int cell = (i / density) * spokes + (k / density);
             for (const double a : {0.25, 0.75})
                 for (const double b : {0.25, 0.75})
                     for (const double t : {0.1, 0.55, 1.0}) {
                         const glm::dvec3 da = (at(a + h, b, t) - at(a - h, b, t)) / (2 * h);
                         const glm::dvec3 db = (at(a, b + h, t) - at(a, b - h, t)) / (2 * h);
                         const glm::dvec3 dt = (at(a, b, std::min(1.0, t + h)) - at(a, b, t - h)) / (std::min(1.0, t + h) - (t - h));
-                        dets.push_back(glm::dot(da, glm::cross(db, dt)));
+                        out.dets.push_back(glm::dot(da, glm::cross(db, dt)));
+                        out.cell.push_back(cell);
                     }
         }
-    if (dets.empty()) return 0.0;
-    // A degenerate sample (a cap's point, a crest fan's shared tail) has no sign: below a small
-    // fraction of the typical size it is left out.
+    if (out.dets.empty()) return out;
     std::vector<double> sizes;
-    for (double v : dets) sizes.push_back(std::abs(v));
+    for (double v : out.dets) sizes.push_back(std::abs(v));
     std::nth_element(sizes.begin(), sizes.begin() + static_cast<long>(sizes.size() / 2), sizes.end());
-    const double tiny = 1e-3 * sizes[sizes.size() / 2];
+    out.tiny = 1e-3 * sizes[sizes.size() / 2];
     size_t positive = 0, negative = 0;
-    for (double v : dets) {
-        if (v > tiny) ++positive;
-        else if (v < -tiny) ++negative;
+    for (double v : out.dets) positive += v > out.tiny, negative += v < -out.tiny;
+    out.majority = positive >= negative ? 1 : -1;
+    return out;
+}
+
+}  // namespace
+
+double mapFoldShare(const MedialModel& model, int density)
+{
+    const Jacobians j = jacobians(model, density);
+    size_t signed_ = 0, minority = 0;
+    for (double v : j.dets) {
+        if (std::abs(v) <= j.tiny) continue;
+        ++signed_;
+        minority += (v > 0 ? 1 : -1) != j.majority;
     }
-    const size_t signed_ = positive + negative;
-    return signed_ ? static_cast<double>(std::min(positive, negative)) / static_cast<double>(signed_) : 0.0;
+    return signed_ ? static_cast<double>(minority) / static_cast<double>(signed_) : 0.0;
+}
+
+std::vector<std::uint8_t> foldedCells(const MedialModel& model, int density)
+{
+    std::vector<std::uint8_t> out(model.rows.size() > 0 ? (model.rows.size() - 1) * static_cast<size_t>(model.spokesPerRow()) : 0, 0);
+    const Jacobians j = jacobians(model, density);
+    for (size_t s = 0; s < j.dets.size(); ++s)
+        if (std::abs(j.dets[s]) > j.tiny && (j.dets[s] > 0 ? 1 : -1) != j.majority) out[static_cast<size_t>(j.cell[s])] = 1;
+    return out;
 }
 
 FitQuality measureQuality(const MedialModel& model, const Labels& labels, int value)

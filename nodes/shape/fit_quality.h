@@ -1,6 +1,9 @@
 #pragma once
 // How well a medial model fits its label and whether its map folds (issue: object coordinates
 // that hold on real anatomy). Shared by shape.medial, its tests and the benchmark.
+#include <cstdint>
+#include <vector>
+
 #include "runtime/model/medial.h"
 #include "runtime/model/mesh.h"
 #include "runtime/model/volume.h"
@@ -19,6 +22,9 @@ double foldedShare(const Mesh& surface, float epsilon);
 // The share of the medial map's samples (each cell of `density`, at t in (0, 1]) whose
 // Jacobian det(dx/da, dx/db, dx/dt) has the minority sign: spokes that cross.
 double mapFoldShare(const MedialModel& model, int density);
+// Per cell of the model's grid (row * spokesPerRow() + spoke, between rows row and row + 1
+// and spokes spoke and spoke + 1): 1 where a sample of the map in it has the minority sign.
+std::vector<std::uint8_t> foldedCells(const MedialModel& model, int density);
 
 // Generalized winding number of a triangle mesh at p (Jacobson et al. 2013): 1 inside a closed
 // surface, 0 outside, by summed solid angles (Van Oosterom and Strackee 1983).

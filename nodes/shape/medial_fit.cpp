@@ -11,6 +11,7 @@
 #include <queue>
 #include <unordered_map>
 
+#include "nodes/shape/fit_quality.h"
 #include "runtime/engine/scene_error.h"
 
 namespace mgr {
@@ -305,15 +306,54 @@ std::vector<float> alongObject(const ObjectGrid& o, const std::vector<float>& fr
 struct Axis {
     Curve curve;
     std::vector<glm::vec3> normal;  // per curve point: the section plane's normal, along increasing u
+    std::vector<float> level;       // per curve point: its slice's mean u
 
-    glm::vec3 normalAt(float s) const
+    // The segment and fraction of arc length s.
+    std::pair<size_t, float> segment(float s) const
     {
         size_t i = 1;
         while (i + 1 < curve.points.size() && curve.length[i] < s) ++i;
         const float span = curve.length[i] - curve.length[i - 1];
-        const float f = span > 0 ? std::clamp((s - curve.length[i - 1]) / span, 0.0f, 1.0f) : 0.0f;
+        return {i, span > 0 ? std::clamp((s - curve.length[i - 1]) / span, 0.0f, 1.0f) : 0.0f};
+    }
+    glm::vec3 normalAt(float s) const
+    {
+        const auto [i, f] = segment(s);
         return glm::normalize(glm::mix(normal[i - 1], normal[i], f));
     }
+    float levelAt(float s) const
+    {
+        const auto [i, f] = segment(s);
+        return glm::mix(level[i - 1], level[i], f);
+    }
+};
+
+// u anywhere in the piece: trilinear over the voxel centres that are in it; NaN elsewhere.
+class Harmonic {
+public:
+    Harmonic(const ObjectGrid& o, const std::vector<float>& u) : o_(o), grid_(o.in.size(), std::nanf(""))
+    {
+        for (size_t i = 0; i < o.voxels.size(); ++i) grid_[static_cast<size_t>(o.voxels[i])] = u[i];
+    }
+    float at(const glm::vec3& world) const
+    {
+        const glm::dvec3 p = o_.grid.worldToIndex(glm::dvec3(world));
+        const glm::ivec3 lo = glm::ivec3(glm::floor(p));
+        const glm::dvec3 f = p - glm::dvec3(lo);
+        double sum = 0, weight = 0;
+        for (int c = 0; c < 8; ++c) {
+            const glm::ivec3 q = lo + glm::ivec3(c & 1, (c >> 1) & 1, (c >> 2) & 1);
+            if (!o_.inside(q)) continue;
+            const double w = (c & 1 ? f.x : 1 - f.x) * (c & 2 ? f.y : 1 - f.y) * (c & 4 ? f.z : 1 - f.z);
+            sum += w * grid_[static_cast<size_t>(o_.at(q))];
+            weight += w;
+        }
+        return weight > 1e-9 ? static_cast<float>(sum / weight) : std::nanf("");
+    }
+
+private:
+    const ObjectGrid& o_;
+    std::vector<float> grid_;
 };
 
 // The gradient of u at each voxel (world, per mm): central differences where both face
@@ -340,19 +380,23 @@ Axis objectAxis(const LabelField& field, const ObjectGrid& o, const std::vector<
     const int bins = std::clamp(static_cast<int>(length / field.voxel()), 12, 160);
     const std::vector<glm::vec3> grad = gradientOf(o, u);
     std::vector<glm::dvec3> sum(static_cast<size_t>(bins), glm::dvec3(0.0)), normal(static_cast<size_t>(bins), glm::dvec3(0.0));
+    std::vector<double> levels(static_cast<size_t>(bins), 0.0);
     std::vector<int> count(static_cast<size_t>(bins), 0);
     for (size_t i = 0; i < o.voxels.size(); ++i) {
         const size_t b = static_cast<size_t>(std::min(bins - 1, static_cast<int>(u[i] * static_cast<float>(bins))));
         sum[b] += glm::dvec3(o.world(static_cast<int>(i)));
+        levels[b] += u[i];
         const float l = glm::length(grad[i]);
         if (l > 0) normal[b] += glm::dvec3(grad[i] / l);
         ++count[b];
     }
     std::vector<glm::vec3> c, nrm;
+    std::vector<float> lvl;
     for (size_t b = 0; b < static_cast<size_t>(bins); ++b)
         if (count[b] > 0 && glm::length(normal[b]) > 0) {
             c.push_back(glm::vec3(sum[b] / static_cast<double>(count[b])));
             nrm.push_back(glm::vec3(glm::normalize(normal[b])));
+            lvl.push_back(static_cast<float>(levels[b] / count[b]));
         }
     if (c.size() < 3) throw IoError("label " + std::to_string(field.value()) + " is too small to fit a medial model");
     for (int pass = 0; pass < 3; ++pass) {
@@ -376,7 +420,9 @@ Axis objectAxis(const LabelField& field, const ObjectGrid& o, const std::vector<
     c.push_back(c.back() + field.toBoundary(c.back(), endDir) * endDir);
     nrm.insert(nrm.begin(), nrm.front());
     nrm.push_back(nrm.back());
-    return Axis{Curve(std::move(c)), std::move(nrm)};
+    lvl.insert(lvl.begin(), 0.0f);
+    lvl.push_back(1.0f);
+    return Axis{Curve(std::move(c)), std::move(nrm), std::move(lvl)};
 }
 
 // The ends of the object: the two voxels farthest apart along the inside (a double sweep of
@@ -436,10 +482,24 @@ std::vector<Spoke> tubeRing(const LabelField& field, const glm::vec3& c, const g
 // corpus callosum, a gyrus) where a straight chord would leave the object.
 struct Section {
     std::vector<glm::vec2> midline;  // (along n, along b) from the end at -n to the end at +n
+    std::vector<glm::vec2> through;  // per midline point: through the sheet, along w's level line
     glm::vec2 across{1.0f, 0.0f};    // the section's principal axis, with a positive n part
 };
 
-Section sectionOf(const LabelField& field, const glm::vec3& c, const glm::vec3& n, const glm::vec3& b, float reach)
+// Where a row's section may reach: the slice of u between the rows around it, so that no two
+// rows' sections meet.
+struct Band {
+    const Harmonic* u = nullptr;
+    float lo = 0, hi = 1;
+    bool contains(const glm::vec3& p) const
+    {
+        const float v = u->at(p);
+        return v >= lo && v <= hi;  // false for NaN: outside the piece
+    }
+};
+
+Section sectionOf(const LabelField& field, const glm::vec3& c, const glm::vec3& n, const glm::vec3& b, float reach,
+                  const Band& band)
 {
     const float h = 0.5f * field.voxel();
     const int half = std::max(4, static_cast<int>(std::ceil(reach / h)));
@@ -447,7 +507,10 @@ Section sectionOf(const LabelField& field, const glm::vec3& c, const glm::vec3& 
     auto coord = [&](int i) { return static_cast<float>(i - half) * h; };
     std::vector<std::uint8_t> in(static_cast<size_t>(side * side));
     for (int y = 0; y < side; ++y)
-        for (int x = 0; x < side; ++x) in[static_cast<size_t>(y * side + x)] = field.at(c + coord(x) * n + coord(y) * b) >= 0.5f;
+        for (int x = 0; x < side; ++x) {
+            const glm::vec3 p = c + coord(x) * n + coord(y) * b;
+            in[static_cast<size_t>(y * side + x)] = field.at(p) >= 0.5f && band.contains(p);
+        }
     // The piece of the section nearest c, by breadth-first geodesic distance (8-neighbourhood).
     int seed = -1;
     float best = 1e30f;
@@ -513,22 +576,71 @@ Section sectionOf(const LabelField& field, const glm::vec3& c, const glm::vec3& 
     }
     const std::vector<float> fromP = distances(p), fromQ = distances(q);
     const float width = fromP[static_cast<size_t>(q)];
-    const int bins = std::clamp(static_cast<int>(width / field.voxel()), 4, 80);
-    std::vector<glm::dvec2> sum(static_cast<size_t>(bins), glm::dvec2(0.0));
-    std::vector<int> count(static_cast<size_t>(bins), 0);
+    // w across the section: harmonic between its two ends, as u is along the object, so that
+    // its level lines (the directions through the sheet) never cross.
+    std::vector<float> w(in.size(), -1.0f);
+    std::vector<std::uint8_t> fixed(in.size(), 0);
     for (int i = 0; i < side * side; ++i) {
         if (fromP[static_cast<size_t>(i)] < 0) continue;
-        const float w = fromP[static_cast<size_t>(i)] / std::max(1e-6f, fromP[static_cast<size_t>(i)] + fromQ[static_cast<size_t>(i)]);
-        const int bin = std::min(bins - 1, static_cast<int>(w * static_cast<float>(bins)));
-        sum[static_cast<size_t>(bin)] += glm::dvec2(coord(i % side), coord(i / side));
-        ++count[static_cast<size_t>(bin)];
+        w[static_cast<size_t>(i)] = fromP[static_cast<size_t>(i)] / std::max(1e-6f, fromP[static_cast<size_t>(i)] + fromQ[static_cast<size_t>(i)]);
+        if (fromP[static_cast<size_t>(i)] <= 1.01f * h) w[static_cast<size_t>(i)] = 0, fixed[static_cast<size_t>(i)] = 1;
+        if (fromQ[static_cast<size_t>(i)] <= 1.01f * h) w[static_cast<size_t>(i)] = 1, fixed[static_cast<size_t>(i)] = 1;
     }
-    for (int bin = 0; bin < bins; ++bin)
-        if (count[static_cast<size_t>(bin)]) s.midline.push_back(glm::vec2(sum[static_cast<size_t>(bin)] / static_cast<double>(count[static_cast<size_t>(bin)])));
+    const int steps[4] = {1, -1, side, -side};
+    auto neighbour = [&](int i, int k) {
+        const int x = i % side, j = i + steps[k];
+        if ((k == 0 && x == side - 1) || (k == 1 && x == 0) || j < 0 || j >= side * side) return -1;
+        return w[static_cast<size_t>(j)] >= 0 ? j : -1;
+    };
+    std::vector<int> free;  // the section's samples that are not held at 0 or 1
+    for (int i = 0; i < side * side; ++i)
+        if (w[static_cast<size_t>(i)] >= 0 && !fixed[static_cast<size_t>(i)]) free.push_back(i);
+    for (int iteration = 0; iteration < 400; ++iteration) {
+        float change = 0;
+        for (const int i : free) {
+            float sum = 0;
+            int count = 0;
+            for (int k = 0; k < 4; ++k)
+                if (const int j = neighbour(i, k); j >= 0) sum += w[static_cast<size_t>(j)], ++count;
+            if (!count) continue;
+            const float next = w[static_cast<size_t>(i)] + 1.85f * (sum / static_cast<float>(count) - w[static_cast<size_t>(i)]);
+            change = std::max(change, std::abs(next - w[static_cast<size_t>(i)]));
+            w[static_cast<size_t>(i)] = next;
+        }
+        if (change < 1e-5f) break;
+    }
+    // Centroids of thin slices of w, and each slice's mean gradient.
+    const int bins = std::clamp(static_cast<int>(width / field.voxel()), 4, 80);
+    std::vector<glm::dvec2> sum(static_cast<size_t>(bins), glm::dvec2(0.0)), grad(static_cast<size_t>(bins), glm::dvec2(0.0));
+    std::vector<int> count(static_cast<size_t>(bins), 0);
+    for (int i = 0; i < side * side; ++i) {
+        const float wi = w[static_cast<size_t>(i)];
+        if (wi < 0) continue;
+        const size_t bin = static_cast<size_t>(std::min(bins - 1, static_cast<int>(wi * static_cast<float>(bins))));
+        sum[bin] += glm::dvec2(coord(i % side), coord(i / side));
+        ++count[bin];
+        glm::dvec2 g(0.0);
+        for (int axis = 0; axis < 2; ++axis) {
+            const int up = neighbour(i, 2 * axis), down = neighbour(i, 2 * axis + 1);
+            const int n = (up >= 0) + (down >= 0);
+            if (n) g[axis] = ((up >= 0 ? w[static_cast<size_t>(up)] : wi) - (down >= 0 ? w[static_cast<size_t>(down)] : wi)) / (n * h);
+        }
+        if (glm::length(g) > 0) grad[bin] += glm::normalize(g);
+    }
+    for (size_t bin = 0; bin < static_cast<size_t>(bins); ++bin)
+        if (count[bin] && glm::length(grad[bin]) > 0) {
+            s.midline.push_back(glm::vec2(sum[bin] / static_cast<double>(count[bin])));
+            const glm::vec2 g = glm::vec2(glm::normalize(grad[bin]));
+            s.through.push_back(glm::vec2(-g.y, g.x));  // a right angle on from increasing w: +b where w runs along +n
+        }
     for (int pass = 0; pass < 2 && s.midline.size() > 2; ++pass) {
-        auto smooth = s.midline;
-        for (size_t i = 1; i + 1 < s.midline.size(); ++i) smooth[i] = 0.25f * s.midline[i - 1] + 0.5f * s.midline[i] + 0.25f * s.midline[i + 1];
-        s.midline = smooth;
+        auto sm = s.midline;
+        auto st = s.through;
+        for (size_t i = 1; i + 1 < s.midline.size(); ++i) {
+            sm[i] = 0.25f * s.midline[i - 1] + 0.5f * s.midline[i] + 0.25f * s.midline[i + 1];
+            st[i] = glm::normalize(s.through[i - 1] + 2.0f * s.through[i] + s.through[i + 1]);
+        }
+        s.midline = sm, s.through = st;
     }
     return s;
 }
@@ -537,53 +649,136 @@ Section sectionOf(const LabelField& field, const glm::vec3& c, const glm::vec3& 
 // at each end a fan of three crest spokes. Ring order, v ascending: crest of atom 0 (the
 // seam, v = 0), over the top to atom m-1, its crest (v = 0.5), back along the bottom.
 std::vector<Spoke> slabRing(const LabelField& field, const glm::vec3& c, glm::vec3& n, const glm::vec3& b, int columns,
-                            float reach)
+                            float reach, const Band& band)
 {
-    Section s = sectionOf(field, c, n, b, reach);
+    Section s = sectionOf(field, c, n, b, reach, band);
     const glm::vec3 sectionAcross = glm::normalize(s.across.x * n + s.across.y * b);
-    if (s.midline.size() < 2) s.midline = {glm::vec2(-field.voxel(), 0), glm::vec2(field.voxel(), 0)};
+    if (s.midline.size() < 2) {
+        s.midline = {glm::vec2(-field.voxel(), 0), glm::vec2(field.voxel(), 0)};
+        s.through = {glm::vec2(0, 1), glm::vec2(0, 1)};
+    }
     // Extend the midline from its ends along its own direction to the section's boundary.
     auto world = [&](const glm::vec2& p) { return c + p.x * n + p.y * b; };
     auto dir3 = [&](const glm::vec2& d) { return glm::normalize(d.x * n + d.y * b); };
     const glm::vec2 d0 = glm::normalize(s.midline.front() - s.midline[1]), d1 = glm::normalize(s.midline.back() - s.midline[s.midline.size() - 2]);
     const float e0 = field.toBoundary(world(s.midline.front()), dir3(d0)), e1 = field.toBoundary(world(s.midline.back()), dir3(d1));
-    std::vector<glm::vec3> line;
-    line.push_back(world(s.midline.front()) + e0 * dir3(d0));
-    for (const auto& p : s.midline) line.push_back(world(p));
+    std::vector<glm::vec3> line{world(s.midline.front()) + e0 * dir3(d0)}, throughLine{dir3(s.through.front())};
+    for (size_t i = 0; i < s.midline.size(); ++i) line.push_back(world(s.midline[i])), throughLine.push_back(dir3(s.through[i]));
     line.push_back(world(s.midline.back()) + e1 * dir3(d1));
+    throughLine.push_back(dir3(s.through.back()));
     const Curve mid(line);
+    auto throughAt = [&](float a) {
+        size_t i = 1;
+        while (i + 1 < line.size() && mid.length[i] < a) ++i;
+        const float span = mid.length[i] - mid.length[i - 1];
+        const float f = span > 0 ? std::clamp((a - mid.length[i - 1]) / span, 0.0f, 1.0f) : 0.0f;
+        return glm::normalize(glm::mix(throughLine[i - 1], throughLine[i], f));
+    };
     const float inset = 0.12f * mid.total();
     std::vector<glm::vec3> medial, top, bottom, across;
     for (int j = 0; j < columns; ++j) {
         const float a = inset + (mid.total() - 2 * inset) * static_cast<float>(j) / static_cast<float>(columns - 1);
-        const glm::vec3 p = mid.at(a), along = mid.tangent(a);
-        // Through the sheet: the midline's direction turned a right angle within the section,
-        // toward +b where the midline runs along +n. Turned, not flipped toward b: a midline that
-        // bends round (a genu) keeps one top side.
-        const glm::vec3 through = glm::normalize(glm::cross(glm::cross(n, b), along));
+        const glm::vec3 p = mid.at(a), through = throughAt(a);
         const float up = field.toBoundary(p, through), down = field.toBoundary(p, -through);
         medial.push_back(p + 0.5f * (up - down) * through);
         top.push_back(p + up * through);
         bottom.push_back(p - down * through);
         across.push_back(through);
     }
-    auto fan = [&](size_t j, const glm::vec3& outward, float degrees) {
-        const float phi = degrees * kPi / 180.0f;
-        return spoke(field, medial[j], glm::normalize(std::cos(phi) * across[j] + std::sin(phi) * outward));
+    // The crest fans: from the end atoms' tails to the midline's ends on the boundary, and to
+    // the boundary between those and the end atoms' top and bottom tips, so that going round v
+    // the tips follow the section's outline in order.
+    auto toward = [&](size_t j, const glm::vec3& target) {
+        const glm::vec3 d = target - medial[j];
+        return glm::length(d) > 1e-6f ? spoke(field, medial[j], glm::normalize(d)) : Spoke{medial[j], medial[j]};
     };
     const size_t last = medial.size() - 1;
-    const glm::vec3 out0 = -mid.tangent(inset), out1 = mid.tangent(mid.total() - inset);
-    std::vector<Spoke> ring{fan(0, out0, 90), fan(0, out0, 45)};
+    const glm::vec3 crest0 = line.front(), crest1 = line.back();
+    std::vector<Spoke> ring{toward(0, crest0), toward(0, 0.5f * (crest0 + top[0]))};
     for (size_t j = 0; j <= last; ++j) ring.push_back({medial[j], top[j]});
-    ring.push_back(fan(last, out1, 45));
-    ring.push_back(fan(last, out1, 90));
-    ring.push_back(fan(last, out1, 135));
+    ring.push_back(toward(last, 0.5f * (top[last] + crest1)));
+    ring.push_back(toward(last, crest1));
+    ring.push_back(toward(last, 0.5f * (crest1 + bottom[last])));
     for (size_t j = last + 1; j-- > 0;) ring.push_back({medial[j], bottom[j]});
-    ring.push_back(fan(0, out0, 135));
+    ring.push_back(toward(0, 0.5f * (bottom[0] + crest0)));
     n = sectionAcross;  // the next row starts from this section's across direction
     return ring;
 }
 }  // namespace
+
+// Where the map still folds (spokes crossing, fit_quality.h), the atoms at the corners of
+// each folded cell move toward the mean of their neighbours along u, and their spokes turn
+// toward the mean direction of their neighbours along u and around v and are cast again to
+// the boundary; a few passes. An atom is the spokes of a row that share a tail (a tube's
+// centre, a slab's top, bottom and crest spokes at one point of the sheet): they move together.
+int repairFolds(MedialModel& model, const LabelField& field)
+{
+    const int spokes = model.spokesPerRow(), rows = static_cast<int>(model.rows.size());
+    int passes = 0;
+    for (; passes < 8; ++passes) {
+        const std::vector<std::uint8_t> folded = foldedCells(model, 2);
+        std::vector<std::uint8_t> mark(static_cast<size_t>(rows * spokes), 0);
+        bool any = false;
+        for (int i = 0; i + 1 < rows; ++i)
+            for (int k = 0; k < spokes; ++k) {
+                if (!folded[static_cast<size_t>(i * spokes + k)]) continue;
+                any = true;
+                for (int di = 0; di < 2; ++di)
+                    for (int dk = 0; dk < 2; ++dk) mark[static_cast<size_t>((i + di) * spokes + (k + dk) % spokes)] = 1;
+            }
+        if (!any) break;
+        const std::vector<MedialRow> before = model.rows;
+        auto spokeAt = [&](int i, int k) -> const Spoke& { return before[static_cast<size_t>(i)].spokes[static_cast<size_t>((k + spokes) % spokes)]; };
+        auto direction = [&](int i, int k) -> glm::vec3 {
+            const glm::vec3 d = spokeAt(i, k).tip - spokeAt(i, k).tail;
+            return glm::length(d) > 1e-6f ? glm::normalize(d) : glm::vec3(0.0f);
+        };
+        for (int i = 1; i + 1 < rows; ++i) {
+            std::vector<std::uint8_t> done(static_cast<size_t>(spokes), 0);
+            for (int k = 0; k < spokes; ++k) {
+                if (!mark[static_cast<size_t>(i * spokes + k)] || done[static_cast<size_t>(k)]) continue;
+                const glm::vec3 tail = spokeAt(i, k).tail;
+                glm::vec3 moved = 0.25f * (spokeAt(i - 1, k).tail + spokeAt(i + 1, k).tail) + 0.5f * tail;
+                if (field.at(moved) < 0.5f) moved = tail;
+                for (int m = 0; m < spokes; ++m) {
+                    if (spokeAt(i, m).tail != tail) continue;
+                    done[static_cast<size_t>(m)] = 1;
+                    glm::vec3 d = direction(i, m);
+                    if (mark[static_cast<size_t>(i * spokes + m)])
+                        d += 0.5f * (direction(i - 1, m) + direction(i + 1, m)) + 0.25f * (direction(i, m - 1) + direction(i, m + 1));
+                    if (glm::length(d) < 1e-6f) continue;
+                    d = glm::normalize(d);
+                    Spoke& sp = model.rows[static_cast<size_t>(i)].spokes[static_cast<size_t>(m)];
+                    sp.tail = moved;
+                    sp.tip = moved + field.toBoundary(moved, d) * d;
+                }
+            }
+        }
+    }
+    return passes;
+}
+
+// The grid a request leaves open (0), from the object's size: its length along the inside
+// (geodesic), and its spread across (second principal axis) and through (third), each
+// standard deviation being width / sqrt(12) for an even slab and radius / 2 for a round tube.
+FitRequest sized(FitRequest r, const LabelField& field, float length, const std::vector<glm::vec3>& points,
+                 const glm::vec3& mean, const std::array<glm::vec3, 3>& axes)
+{
+    double s1 = 0, s2 = 0;
+    for (const auto& p : points) {
+        s1 += std::pow(glm::dot(p - mean, axes[1]), 2.0f);
+        s2 += std::pow(glm::dot(p - mean, axes[2]), 2.0f);
+    }
+    const float voxel = field.voxel(), n = static_cast<float>(points.size());
+    const float width = 3.46f * std::sqrt(static_cast<float>(s1) / n);
+    const float radius = std::sqrt(static_cast<float>(s1 + s2) / n) * 1.41f;  // both across axes
+    auto clamp = [](float x, int lo, int hi) { return std::clamp(static_cast<int>(std::lround(x)), lo, hi); };
+    if (r.rows <= 0) r.rows = clamp(length / (2.0f * voxel), 8, 40);
+    if (r.kind == MedialKind::Slab && r.columns <= 0) r.columns = clamp(width / (2.5f * voxel), 4, 16);
+    if (r.kind == MedialKind::Tube) r.columns = 1;
+    if (r.spokes <= 0) r.spokes = clamp(6.2832f * radius / (1.5f * voxel), 12, 32);
+    return r;
+}
 
 MedialModel fitMedial(const LabelField& field, const FitRequest& request)
 {
@@ -593,27 +788,30 @@ MedialModel fitMedial(const LabelField& field, const FitRequest& request)
                       " voxels: too few to fit a medial model");
     const Ends ends = objectEnds(o);
     const std::vector<float> u = alongObject(o, ends.fromA, ends.fromB, 1.01f * field.voxel());
+    const Harmonic harmonic(o, u);
     const Axis axis = objectAxis(field, o, u, ends.length, ends.a, ends.b);
     const Curve& curve = axis.curve;
-    if (std::getenv("MGR_DEBUG_FIT")) {
-        std::fprintf(stderr, "ends a %g %g %g b %g %g %g length %g\n", ends.a.x, ends.a.y, ends.a.z, ends.b.x, ends.b.y, ends.b.z, ends.length);
-        for (size_t i = 0; i < curve.points.size(); ++i) std::fprintf(stderr, "  c %zu %.2f %.2f %.2f  s %.2f\n", i, curve.points[i].x, curve.points[i].y, curve.points[i].z, curve.length[i]);
-    }
     std::vector<glm::vec3> points;
     for (size_t i = 0; i < o.voxels.size(); ++i) points.push_back(o.world(static_cast<int>(i)));
     glm::vec3 mean;
     const auto axes = principalAxes(points, mean);
     float reach = 0;
     for (const auto& p : points) reach = std::max(reach, glm::length(p - mean));
+    const FitRequest r = sized(request, field, ends.length, points, mean, axes);
     MedialModel model;
-    model.kind = request.kind;
-    model.grid = {request.rows, request.kind == MedialKind::Slab ? request.columns : 1};
-    const int around = request.kind == MedialKind::Slab ? 2 * request.columns + 6 : request.spokes;
+    model.kind = r.kind;
+    model.grid = {r.rows, r.kind == MedialKind::Slab ? r.columns : 1};
+    const int around = r.kind == MedialKind::Slab ? 2 * r.columns + 6 : r.spokes;
+    std::vector<float> along, level;
+    for (int i = 0; i < r.rows; ++i) {
+        along.push_back(rowPosition(i, r.rows) * curve.total());
+        level.push_back(axis.levelAt(along.back()));
+    }
     // The frame is carried along the curve (parallel transport): it turns only as the curve
     // does, whatever the object's pose. It starts across the sheet (the second principal axis).
     glm::vec3 n = axes[1];
-    for (int i = 0; i < request.rows; ++i) {
-        const float s = rowPosition(i, request.rows) * curve.total();
+    for (int i = 0; i < r.rows; ++i) {
+        const float s = along[static_cast<size_t>(i)];
         const glm::vec3 c = curve.at(s), t = axis.normalAt(s);
         glm::vec3 across = n - glm::dot(n, t) * t;
         if (glm::length(across) < 1e-4f) across = glm::cross(t, axes[2]);
@@ -621,11 +819,16 @@ MedialModel fitMedial(const LabelField& field, const FitRequest& request)
         const glm::vec3 b = glm::cross(t, n);
         MedialRow row;
         row.u = s / curve.total();
-        if (i == 0 || i == request.rows - 1) row.spokes.assign(static_cast<size_t>(around), Spoke{c, c});
-        else if (request.kind == MedialKind::Tube) row.spokes = tubeRing(field, c, n, b, request.spokes);
-        else row.spokes = slabRing(field, c, n, b, request.columns, 2.0f * reach);
+        const size_t at = static_cast<size_t>(i);
+        const Band band{&harmonic, i > 0 ? 0.5f * (level[at - 1] + level[at]) : 0.0f,
+                        at + 1 < level.size() ? 0.5f * (level[at] + level[at + 1]) : 1.0f};
+        if (i == 0 || i == r.rows - 1) row.spokes.assign(static_cast<size_t>(around), Spoke{c, c});
+        else if (r.kind == MedialKind::Tube) row.spokes = tubeRing(field, c, n, b, r.spokes);
+        else row.spokes = slabRing(field, c, n, b, r.columns, 2.0f * reach, band);
         model.rows.push_back(std::move(row));
     }
+    const int repairs = repairFolds(model, field);
+    if (repairs > 0) model.note = "folds repaired in " + std::to_string(repairs) + " passes";
     return model;
 }
 

@@ -25,11 +25,14 @@ private:
     float reach_;  // no spoke is longer than the grid's diagonal
 };
 
+// 0 in rows, columns or spokes: chosen from the object's size (docs/medial.md: about one row
+// every 2 voxels along it, one atom every 2.5 voxels across a slab, one spoke every 1.5
+// voxels around a tube).
 struct FitRequest {
     MedialKind kind = MedialKind::Slab;
-    int rows = 8;     // atoms along u
-    int columns = 5;  // slabs: atoms across the sheet
-    int spokes = 12;  // tubes: spokes around each atom
+    int rows = 0;     // atoms along u
+    int columns = 0;  // slabs: atoms across the sheet
+    int spokes = 0;   // tubes: spokes around each atom
 };
 
 // Throws IoError when the label is empty or too small to fit.
