@@ -11,10 +11,10 @@ nodes:
     table: ../data/mricron/aal.nii.txt
   caudate:
     type: shape.medial
-    fit: {labels: aal, label: 71, kind: tube, grid: [16, 1], spokes: 16}
+    fit: {labels: aal, label: 71, kind: tube}
   putamen:
     type: shape.medial
-    fit: {labels: aal, label: 73, kind: slab, grid: [12, 6]}
+    fit: {labels: aal, label: 73, kind: slab}
   catalog:
     type: catalog.scene
     shapes: [caudate, putamen]

@@ -51,6 +51,38 @@ std::shared_ptr<Image2D> u2xMap(const std::vector<const MedialModel*>& shapes, i
     return map;
 }
 
+// A shape none of whose inside lies on the grid is an error (an atlas placed by a broken
+// transform, a reference of another patient); one partly off it is a warning.
+void requireInside(const NodeContext& c, const std::vector<const MedialModel*>& shapes, const Labels& objects,
+                   const Geometry& grid)
+{
+    std::vector<std::size_t> voxels(shapes.size() + 1, 0);
+    for (const auto& [value, count] : objects.histogram())
+        if (value > 0 && static_cast<std::size_t>(value) <= shapes.size()) voxels[static_cast<std::size_t>(value)] = count;
+    const Bounds box = boundsOf(grid);
+    for (std::size_t o = 0; o < shapes.size(); ++o) {
+        if (voxels[o + 1] > 0) continue;
+        const glm::vec3 centre = shapes[o]->medial(0.5f, 0.25f);
+        char text[240];
+        std::snprintf(text, sizeof text, "shape '%s' (object %zu, centred near %.0f, %.0f, %.0f mm) lies outside the grid "
+                                         "(centre %.0f, %.0f, %.0f mm, radius %.0f mm); were both placed by the same transform?",
+                      c.param("shapes")[o].get<std::string>().c_str(), o + 1, centre.x, centre.y, centre.z, box.center.x,
+                      box.center.y, box.center.z, box.radius);
+        throw c.error("shapes", text);
+    }
+}
+
+// Each shape once: a shape listed twice would be two objects in one place.
+void check(NodeContext& c)
+{
+    const Json& shapes = c.param("shapes");
+    for (std::size_t i = 0; i < shapes.size(); ++i)
+        for (std::size_t j = 0; j < i; ++j)
+            if (shapes[i] == shapes[j])
+                throw c.error("shapes." + std::to_string(i), "'" + shapes[i].get<std::string>() + "' is listed twice (also at " +
+                                                                 std::to_string(j) + ")");
+}
+
 Outputs evaluate(NodeContext& c)
 {
     std::vector<const MedialModel*> shapes;
@@ -80,6 +112,7 @@ Outputs evaluate(NodeContext& c)
     x2u->range[3] = ValueRange{0, static_cast<double>(shapes.size())};
     objects->range.assign(1, ValueRange{0, static_cast<double>(shapes.size())});
     for (const auto& o : catalog->table) objects->table.entries.push_back({o.id, o.name, o.color, std::nullopt});
+    requireInside(c, shapes, *objects, geometry);
     catalog->x2u = x2u;
     catalog->objects = objects;
     catalog->u2xMedial = u2xMap(shapes, catalog->u2xSize, false);
@@ -115,7 +148,7 @@ const NodeRegistration registration{NodeTypeDef{
                 {"u2x_boundary", Image2D::kType, "the same for the boundary point"}},
     .fileParams = {},
     .cache = CachePolicy::Disk,
-    .check = {},
+    .check = check,
     .evaluate = evaluate,
     .restore = relink,
 }};

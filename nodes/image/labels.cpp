@@ -32,15 +32,19 @@ void makeIntegral(const NodeContext& c, Volume& v)
     v.scalar = ScalarType::I32;
 }
 
-LabelTable loadTable(const NodeContext& c)
+// The table, coloured by the lut when there is one. Without a table, a lut colours the
+// values present in `labels` (named by their value): tables are optional.
+LabelTable loadTable(const NodeContext& c, const Labels* labels)
 {
     LabelTable table;
     try {
         if (c.has("table")) table = readLabelTable(c.file("table"));
         if (c.has("lut")) {
-            if (table.entries.empty())
-                throw c.error("lut", "a lut colors a label table: give 'table' too");
-            applyLut(table, readColorLut(c.file("lut")));
+            const ColorLut lut = readColorLut(c.file("lut"));
+            if (!c.has("table") && labels)
+                for (const auto& [value, count] : labels->histogram())
+                    if (value != 0) table.entries.push_back({value, labels->table.nameOf(value), paletteColor(value), std::nullopt});
+            applyLut(table, lut);
         }
     } catch (const IoError& e) {
         throw c.error(c.has("lut") ? "lut" : "table", e.what());
@@ -56,7 +60,7 @@ void check(NodeContext& c)
     } catch (const IoError& e) {
         throw c.error("file", e.what());
     }
-    loadTable(c);
+    loadTable(c, nullptr);
 }
 
 Outputs evaluate(NodeContext& c)
@@ -69,7 +73,7 @@ Outputs evaluate(NodeContext& c)
     }
     makeIntegral(c, *labels);
     labels->window.reset();
-    labels->table = loadTable(c);
+    labels->table = loadTable(c, labels.get());
     return {{"labels", labels}};
 }
 

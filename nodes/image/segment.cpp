@@ -58,6 +58,37 @@ void check(NodeContext& c)
     const Json& range = c.param("threshold");
     if (range[0].get<double>() > range[1].get<double>())
         throw c.error("threshold", "low " + range[0].dump() + " is above high " + range[1].dump());
+    if (c.has("within.half_space") && !(glm::length(c.vec3("within.half_space.normal")) > 0))
+        throw c.error("within.half_space.normal", "a half-space needs a normal that is not zero");
+    if (c.has("within.box")) {
+        const glm::dvec3 lo = c.vec3("within.box.min"), hi = c.vec3("within.box.max");
+        if (lo.x > hi.x || lo.y > hi.y || lo.z > hi.z) throw c.error("within.box", "min is above max on an axis");
+    }
+}
+
+// Whether voxel centre `world` is in the node's `within` region (everywhere without one).
+std::function<bool(const glm::dvec3&)> region(const NodeContext& c)
+{
+    const bool half = c.has("within.half_space"), box = c.has("within.box");
+    const glm::dvec3 point = half ? c.vec3("within.half_space.point") : glm::dvec3(0.0);
+    const glm::dvec3 normal = half ? c.vec3("within.half_space.normal") : glm::dvec3(0.0);
+    const glm::dvec3 lo = box ? c.vec3("within.box.min") : glm::dvec3(0.0), hi = box ? c.vec3("within.box.max") : glm::dvec3(0.0);
+    return [=](const glm::dvec3& x) {
+        if (half && glm::dot(x - point, normal) < 0) return false;
+        return !box || (glm::all(glm::greaterThanEqual(x, lo)) && glm::all(glm::lessThanEqual(x, hi)));
+    };
+}
+
+// Clears the mask outside the region, before morphology and components see it.
+void restrict(const NodeContext& c, const Volume& v, MaskImage& mask)
+{
+    if (!c.has("within")) return;
+    const auto keep = region(c);
+    std::uint8_t* m = mask.GetBufferPointer();
+    for (int k = 0; k < v.geometry.size.z; ++k)
+        for (int j = 0; j < v.geometry.size.y; ++j)
+            for (int i = 0; i < v.geometry.size.x; ++i)
+                if (!keep(v.geometry.indexToWorld({i, j, k}))) m[v.index(i, j, k)] = 0;
 }
 
 MaskImage::Pointer threshold(const NodeContext& c, const Volume& v)
@@ -132,6 +163,7 @@ Outputs evaluate(NodeContext& c)
     const auto& source = c.inputAs<Volume>("source");
     if (source.components != 1) throw c.error("source", "segmentation needs a scalar volume");
     MaskImage::Pointer mask = threshold(c, source);
+    restrict(c, source, *mask);
     mask = morphology<itk::BinaryMorphologicalOpeningImageFilter<MaskImage, MaskImage, decltype(ball(source, 1))>>(
         mask, source, c.number("open"));
     mask = morphology<itk::BinaryMorphologicalClosingImageFilter<MaskImage, MaskImage, decltype(ball(source, 1))>>(

@@ -1,6 +1,4 @@
 // shape.medial: a discrete medial model, fitted to a label or read from a Pablo .m3d file.
-#include <cstdio>
-
 #include "nodes/shape/fit_quality.h"
 #include "nodes/shape/m3d.h"
 #include "nodes/shape/medial_fit.h"
@@ -9,28 +7,46 @@
 namespace mgr {
 namespace {
 
+// The request as the scene writes it; what it leaves out is sized from the object (0).
+FitRequest requestOf(const NodeContext& c)
+{
+    FitRequest request;
+    request.kind = c.text("fit.kind") == "tube" ? MedialKind::Tube : MedialKind::Slab;
+    if (c.has("fit.grid")) {
+        const Json& grid = c.param("fit.grid");
+        request.rows = grid[0].get<int>();
+        request.columns = grid[1].get<int>();
+        if (request.rows < 3) throw c.error("fit.grid", "a model needs at least 3 rows of atoms (the two ends and one between)");
+        if (request.kind == MedialKind::Slab && request.columns < 2)
+            throw c.error("fit.grid", "a slab needs at least 2 atoms across; a tube is [n, 1] with kind: tube");
+        if (request.kind == MedialKind::Tube && request.columns != 1) throw c.error("fit.grid", "a tube's grid is [n, 1]");
+    }
+    if (c.has("fit.spokes")) {
+        if (request.kind == MedialKind::Slab) throw c.error("fit.spokes", "spokes are a tube's; a slab's follow from its grid");
+        request.spokes = c.integer("fit.spokes");
+    }
+    return request;
+}
+
+// `mgr validate` finds what a fit would refuse without fitting.
+void check(NodeContext& c)
+{
+    if (c.has("fit")) requestOf(c);
+}
+
 MedialModel fitted(NodeContext& c)
 {
     const auto& labels = c.inputAs<Labels>("fit.labels");
     const LabelField field(labels, c.integer("fit.label"));
-    FitRequest request;
-    request.kind = c.text("fit.kind") == "tube" ? MedialKind::Tube : MedialKind::Slab;
-    const Json& grid = c.param("fit.grid");
-    request.rows = grid[0].get<int>();
-    request.columns = grid[1].get<int>();
-    request.spokes = c.integer("fit.spokes");
-    if (request.rows < 3) throw c.error("fit.grid", "a model needs at least 3 rows of atoms (the two ends and one between)");
-    if (request.kind == MedialKind::Slab && request.columns < 2)
-        throw c.error("fit.grid", "a slab needs at least 2 atoms across; a tube is [n, 1] with kind: tube");
-    if (request.kind == MedialKind::Tube && request.columns != 1) throw c.error("fit.grid", "a tube's grid is [n, 1]");
+    const FitRequest request = requestOf(c);
     MedialModel model;
     try {
         model = fitMedial(field, request);
+        model.quality = measureQuality(model, labels, field.value());
     } catch (const IoError& e) {
         throw c.error("fit.label", e.what());
     }
-    model.quality = measureQuality(model, labels, field.value());
-    if (const LabelEntry* e = labels.table.find(field.value())) model.name = e->name;
+    model.name = labels.table.nameOf(field.value());
     return model;
 }
 
@@ -58,8 +74,8 @@ const NodeRegistration registration{NodeTypeDef{
     .outputs = {{"medial", MedialModel::kType, "the model: rows of spokes in (u, v, t)"},
                 {"surface", Mesh::kType, "the surface at t, with (u, v, t) and medial positions"}},
     .fileParams = {"file"},
-    .cache = CachePolicy::Memory,
-    .check = {},
+    .cache = CachePolicy::Disk,  // fits take a few hundred milliseconds each
+    .check = check,
     .evaluate = evaluate,
 }};
 

@@ -221,14 +221,32 @@ ObjectGrid objectGrid(const LabelField& field)
     return o;
 }
 
-// Geodesic distances (mm) inside the piece from `sources` (positions in `voxels`), over the
-// 26-neighbourhood (Dijkstra).
+// The moves of the geodesic metric: every step in the 5 x 5 x 5 neighbourhood that is not a
+// multiple of a shorter one. With the 26-neighbourhood alone distances are up to 8 % long in
+// some directions, and the farthest pair of a round object lands off its axis; with these, 2 %.
+const std::vector<glm::ivec3>& moves()
+{
+    static const std::vector<glm::ivec3> m = [] {
+        std::vector<glm::ivec3> out;
+        for (int z = -2; z <= 2; ++z)
+            for (int y = -2; y <= 2; ++y)
+                for (int x = -2; x <= 2; ++x) {
+                    const int g = std::gcd(std::gcd(std::abs(x), std::abs(y)), std::abs(z));
+                    if (g == 1) out.push_back({x, y, z});
+                }
+        return out;
+    }();
+    return m;
+}
+
+// Geodesic distances (mm) inside the piece from `sources` (positions in `voxels`), Dijkstra over
+// moves(); a long move needs the voxels it passes between inside too.
 std::vector<float> geodesic(const ObjectGrid& o, const std::vector<int>& sources)
 {
     std::vector<int> position(o.in.size(), -1);
     for (size_t i = 0; i < o.voxels.size(); ++i) position[static_cast<size_t>(o.voxels[i])] = static_cast<int>(i);
     std::vector<float> step;
-    for (const auto& d : neighbours26()) step.push_back(static_cast<float>(glm::length(glm::dvec3(d) * o.grid.spacing)));
+    for (const auto& d : moves()) step.push_back(static_cast<float>(glm::length(glm::dvec3(d) * o.grid.spacing)));
     std::vector<float> dist(o.voxels.size(), std::numeric_limits<float>::infinity());
     using Item = std::pair<float, int>;
     std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
@@ -238,9 +256,11 @@ std::vector<float> geodesic(const ObjectGrid& o, const std::vector<int>& sources
         queue.pop();
         if (d > dist[static_cast<size_t>(v)]) continue;
         const glm::ivec3 p = o.cell(o.voxels[static_cast<size_t>(v)]);
-        for (size_t n = 0; n < neighbours26().size(); ++n) {
-            const glm::ivec3 q = p + neighbours26()[n];
+        for (size_t n = 0; n < moves().size(); ++n) {
+            const glm::ivec3 m = moves()[n], q = p + m;
             if (!o.inside(q)) continue;
+            const bool far = glm::any(glm::greaterThan(glm::abs(m), glm::ivec3(1)));
+            if (far && (!o.inside(p + m / 2) || !o.inside(p + (m - m / 2)))) continue;
             const int w = position[static_cast<size_t>(o.at(q))];
             const float nd = d + step[n];
             if (nd < dist[static_cast<size_t>(w)]) dist[static_cast<size_t>(w)] = nd, queue.push({nd, w});
@@ -433,17 +453,28 @@ struct Ends {
     glm::vec3 a{0.0f}, b{0.0f};  // world mm of the two end voxels
 };
 
-Ends objectEnds(const ObjectGrid& o)
+// The voxel of `region` (a predicate on voxel positions) nearest the region's centroid.
+template <class Region> int centreOf(const ObjectGrid& o, Region region)
 {
     glm::dvec3 mean(0.0);
-    for (size_t i = 0; i < o.voxels.size(); ++i) mean += glm::dvec3(o.world(static_cast<int>(i)));
-    mean /= static_cast<double>(o.voxels.size());
-    int centre = 0;
-    double best = 1e300;
+    int count = 0;
+    for (size_t i = 0; i < o.voxels.size(); ++i)
+        if (region(i)) mean += glm::dvec3(o.world(static_cast<int>(i))), ++count;
+    mean /= std::max(1, count);
+    int best = -1;
+    double nearest = 1e300;
     for (size_t i = 0; i < o.voxels.size(); ++i) {
+        if (!region(i)) continue;
         const double d = glm::length(glm::dvec3(o.world(static_cast<int>(i))) - mean);
-        if (d < best) best = d, centre = static_cast<int>(i);
+        if (d < nearest) nearest = d, best = static_cast<int>(i);
     }
+    return best;
+}
+
+Ends objectEnds(const ObjectGrid& o, float voxel)
+{
+    (void)voxel;
+    const int centre = centreOf(o, [](size_t) { return true; });
     const int a = farthest(geodesic(o, {centre}));
     Ends e;
     e.fromA = geodesic(o, {a});
@@ -603,7 +634,8 @@ Section sectionOf(const LabelField& field, const glm::vec3& c, const glm::vec3& 
             for (int k = 0; k < 4; ++k)
                 if (const int j = neighbour(i, k); j >= 0) sum += w[static_cast<size_t>(j)], ++count;
             if (!count) continue;
-            const float next = w[static_cast<size_t>(i)] + 1.85f * (sum / static_cast<float>(count) - w[static_cast<size_t>(i)]);
+            // Over-relaxation may overshoot; w stays in [0, 1] (below 0 would read as outside).
+            const float next = std::clamp(w[static_cast<size_t>(i)] + 1.85f * (sum / static_cast<float>(count) - w[static_cast<size_t>(i)]), 0.0f, 1.0f);
             change = std::max(change, std::abs(next - w[static_cast<size_t>(i)]));
             w[static_cast<size_t>(i)] = next;
         }
@@ -615,8 +647,8 @@ Section sectionOf(const LabelField& field, const glm::vec3& c, const glm::vec3& 
     std::vector<int> count(static_cast<size_t>(bins), 0);
     for (int i = 0; i < side * side; ++i) {
         const float wi = w[static_cast<size_t>(i)];
-        if (wi < 0) continue;
-        const size_t bin = static_cast<size_t>(std::min(bins - 1, static_cast<int>(wi * static_cast<float>(bins))));
+        if (!(wi >= 0)) continue;  // outside the section (or no value)
+        const size_t bin = static_cast<size_t>(std::clamp(static_cast<int>(std::min(wi, 1.0f) * static_cast<float>(bins)), 0, bins - 1));
         sum[bin] += glm::dvec2(coord(i % side), coord(i / side));
         ++count[bin];
         glm::dvec2 g(0.0);
@@ -786,11 +818,15 @@ MedialModel fitMedial(const LabelField& field, const FitRequest& request)
     if (o.voxels.size() < 27)
         throw IoError("label " + std::to_string(field.value()) + " has " + std::to_string(o.voxels.size()) +
                       " voxels: too few to fit a medial model");
-    const Ends ends = objectEnds(o);
+    const Ends ends = objectEnds(o, field.voxel());
     const std::vector<float> u = alongObject(o, ends.fromA, ends.fromB, 1.01f * field.voxel());
     const Harmonic harmonic(o, u);
     const Axis axis = objectAxis(field, o, u, ends.length, ends.a, ends.b);
     const Curve& curve = axis.curve;
+    if (std::getenv("MGR_DEBUG_FIT")) {
+        std::fprintf(stderr, "ends a %g %g %g b %g %g %g length %g\n", ends.a.x, ends.a.y, ends.a.z, ends.b.x, ends.b.y, ends.b.z, ends.length);
+        for (size_t i = 0; i < curve.points.size(); ++i) std::fprintf(stderr, "  c %zu %.2f %.2f %.2f  s %.2f n %.2f %.2f %.2f lvl %.3f\n", i, curve.points[i].x, curve.points[i].y, curve.points[i].z, curve.length[i], axis.normal[i].x, axis.normal[i].y, axis.normal[i].z, axis.level[i]);
+    }
     std::vector<glm::vec3> points;
     for (size_t i = 0; i < o.voxels.size(); ++i) points.push_back(o.world(static_cast<int>(i)));
     glm::vec3 mean;

@@ -129,3 +129,37 @@ TEST_CASE("nodes/shape.medial: errors name the field and the line")
     e = expectSceneErrorInFile(dir / "s.yaml");
     CHECK(e.message().find("is never closed") != std::string::npos);
 }
+
+TEST_CASE("nodes/shape.medial: validate finds a bad grid; a tube needs no grid; fits are cached on disk")
+{
+    const std::string scene = "mgr: 1\nnodes:\n  ell: {type: image.phantom, kind: tube}\n"
+                              "  m: {type: shape.medial, fit: {labels: ell.labels, kind: tube}}\n";
+    TempDir dir;
+    writeText(dir / "ok.yaml", scene);
+    CHECK(runMgr("validate " + (dir / "ok.yaml").string()).code == 0);
+    writeText(dir / "bad.yaml", "mgr: 1\nnodes:\n  ell: {type: image.phantom, kind: tube}\n"
+                                "  m: {type: shape.medial, fit: {labels: ell.labels, kind: tube, grid: [8, 3]}}\n");
+    const CommandResult bad = runMgr("validate " + (dir / "bad.yaml").string());
+    CHECK(bad.code == 2);
+    CHECK(bad.err.find("bad.yaml:4:") != std::string::npos);
+    CHECK(bad.err.find("a tube's grid is [n, 1]") != std::string::npos);
+    // Evaluated twice with one cache folder: the second reads the fit back.
+    const std::string cache = " --cache " + (dir / "cache").string();
+    const CommandResult first = runMgr("info " + (dir / "ok.yaml").string() + cache);
+    const CommandResult second = runMgr("info " + (dir / "ok.yaml").string() + cache);
+    CHECK(first.out.find("evaluated 2, from cache 0") != std::string::npos);
+    CHECK(second.out.find("evaluated 0, from cache 2") != std::string::npos);
+    CHECK(second.out.find("two-sided distance") != std::string::npos);  // the fit's quality is kept too
+}
+
+TEST_CASE("nodes/shape.medial: a fit worse than its tolerances is a warning naming the node")
+{
+    TempDir dir;
+    // Three rows and four spokes cannot follow a bent tube.
+    writeText(dir / "s.yaml", "mgr: 1\nnodes:\n  arc: {type: image.phantom, kind: tube}\n"
+                              "  coarse: {type: shape.medial, fit: {labels: arc.labels, kind: tube, grid: [3, 1], spokes: 4}}\n");
+    const CommandResult r = runMgr("info " + (dir / "s.yaml").string() + " --no-cache");
+    CHECK(r.code == 0);
+    CHECK(r.err.find("s.yaml:4:3: warning: node 'coarse': the fit's two-sided p95 distance") != std::string::npos);
+    CHECK(r.err.find("Dice") != std::string::npos);
+}

@@ -309,6 +309,12 @@ glm::vec4 paletteColor(int value)
     return glm::vec4(rgb + m, 1.0f);
 }
 
+std::string LabelTable::nameOf(int value) const
+{
+    const LabelEntry* e = find(value);
+    return e && !e->name.empty() ? e->name : "label " + std::to_string(value);
+}
+
 glm::vec4 LabelTable::colorOf(int value) const
 {
     if (const LabelEntry* e = find(value)) return e->color;

@@ -152,6 +152,8 @@ struct LabelEntry {
 struct LabelTable {
     std::vector<LabelEntry> entries;
     const LabelEntry* find(int value) const;
+    // The table's name, else "label <value>": tables are optional everywhere.
+    std::string nameOf(int value) const;
     // The table's color, else a deterministic distinct color per value (0 is transparent).
     glm::vec4 colorOf(int value) const;
 };

@@ -1,0 +1,147 @@
+// Object coordinates that hold: fits that do not fold on curved and bent shapes in any pose,
+// and the measures that would see it if they did (fit_quality.h).
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "nodes/shape/fit_quality.h"
+#include "nodes/shape/medial_fit.h"
+#include "tests/support/harness.h"
+
+using namespace mgr;
+using namespace mgr::test;
+
+namespace {
+
+// A label volume of 1 mm voxels centred on the origin where `inside(world)` holds.
+Labels shapeLabels(glm::ivec3 size, const std::function<bool(const glm::dvec3&)>& inside)
+{
+    Geometry g;
+    g.size = size;
+    g.origin = -0.5 * glm::dvec3(size - 1);
+    Labels l;
+    static_cast<Volume&>(l) = makeVolume(g, ScalarType::U8, [&](int i, int j, int k) { return inside(g.indexToWorld({i, j, k})) ? 1 : 0; });
+    return l;
+}
+
+FitQuality fitAndMeasure(const Labels& labels, MedialKind kind, FitRequest request = {})
+{
+    request.kind = kind;
+    const MedialModel model = fitMedial(LabelField(labels, 1), request);
+    return measureQuality(model, labels, 1);
+}
+
+void checkGood(const FitQuality& q)
+{
+    CHECK(q.mapFolds == 0.0);
+    CHECK(q.folded <= 0.002);
+    CHECK(q.dice >= 0.92);
+    CHECK(q.roundTrip >= 0.99);
+    CHECK(q.p95 <= 1.5);
+}
+
+// A 30 x 20 x 10 mm ellipsoid turned `degrees` about z.
+Labels ellipsoid(double degrees)
+{
+    const double a = degrees * std::numbers::pi / 180.0, c = std::cos(a), s = std::sin(a);
+    return shapeLabels({72, 72, 28}, [=](const glm::dvec3& p) {
+        const glm::dvec3 q{c * p.x + s * p.y, -s * p.x + c * p.y, p.z};
+        return glm::dot(q / glm::dvec3(30, 20, 10), q / glm::dvec3(30, 20, 10)) <= 1.0;
+    });
+}
+
+// A tube of radius `r` around the arc of radius R through `degrees`, in the x-y plane.
+Labels bentTube(double R, double r, double degrees)
+{
+    const double half = 0.5 * degrees * std::numbers::pi / 180.0;
+    return shapeLabels({96, 96, 2 * static_cast<int>(r) + 8}, [=](const glm::dvec3& p) {
+        const glm::dvec3 q = p + glm::dvec3(0, R * std::cos(half) * 0.5, 0);  // keep the bend in the grid
+        const double angle = std::atan2(q.x, q.y);
+        if (std::abs(angle) > half) return false;
+        return std::hypot(std::hypot(q.x, q.y) - R, q.z) <= r;
+    });
+}
+
+}  // namespace
+
+TEST_CASE("nodes/shape.medial: a folded map and a folded boundary are detected; a good one is not")
+{
+    // A straight tube along x: rows at x = -10 .. 10, rings of radius 3.
+    auto tube = [](bool folded) {
+        MedialModel m;
+        m.kind = MedialKind::Tube;
+        m.grid = {7, 1};
+        for (int i = 0; i < 7; ++i) {
+            MedialRow row;
+            row.u = static_cast<float>(i) / 6.0f;
+            // Folded: the middle row is put back behind the row before it.
+            const float x = -10.0f + 20.0f * row.u - (folded && i == 3 ? 6.0f : 0.0f);
+            const float r = i == 0 || i == 6 ? 0.0f : 3.0f;
+            for (int k = 0; k < 12; ++k) {
+                const float a = 2.0f * std::numbers::pi_v<float> * static_cast<float>(k) / 12.0f;
+                row.spokes.push_back({{x, 0, 0}, {x, r * std::cos(a), r * std::sin(a)}});
+            }
+            m.rows.push_back(row);
+        }
+        return m;
+    };
+    CHECK(mapFoldShare(tube(false), 2) == 0.0);
+    CHECK(foldedShare(tube(false).surface(1.0f, 2), 0.3f) == doctest::Approx(0.0));
+    CHECK(mapFoldShare(tube(true), 2) > 0.05);
+    CHECK(foldedShare(tube(true).surface(1.0f, 2), 0.3f) > 0.05);
+    // The winding number itself: 1 inside a closed surface, 0 outside.
+    const Mesh s = tube(false).surface(1.0f, 4);
+    CHECK(windingNumber(s, {0, 0, 0}) == doctest::Approx(1.0).epsilon(0.01));
+    CHECK(windingNumber(s, {0, 0, 5}) == doctest::Approx(0.0).epsilon(0.01));
+}
+
+TEST_CASE("nodes/shape.medial: the fit does not depend on the object's pose")
+{
+    const FitQuality straight = fitAndMeasure(ellipsoid(0), MedialKind::Slab);
+    const FitQuality turned = fitAndMeasure(ellipsoid(23), MedialKind::Slab);
+    MESSAGE("axis-aligned: " << straight.text());
+    MESSAGE("turned 23 degrees: " << turned.text());
+    checkGood(straight);
+    checkGood(turned);
+    CHECK(std::abs(straight.p95 - turned.p95) < 0.5);
+    CHECK(std::abs(straight.dice - turned.dice) < 0.02);
+}
+
+TEST_CASE("nodes/shape.medial: fold-free on a tube bent through 137 degrees, a banana and a bent slab")
+{
+    const FitQuality bent = fitAndMeasure(bentTube(24, 6, 137), MedialKind::Tube);
+    MESSAGE("bent tube: " << bent.text());
+    checkGood(bent);
+    // A banana: thick in the middle, thin at the ends, along a 120-degree arc.
+    const Labels banana = shapeLabels({96, 80, 36}, [](const glm::dvec3& p) {
+        const glm::dvec3 q = p + glm::dvec3(0, 14, 0);
+        const double angle = std::atan2(q.x, q.y), span = std::numbers::pi / 3.0;
+        if (std::abs(angle) > span) return false;
+        const double r = 2.0 + 9.0 * std::cos(0.5 * std::numbers::pi * angle / span);
+        return std::hypot(std::hypot(q.x, q.y) - 30.0, q.z) <= r;
+    });
+    const FitQuality b = fitAndMeasure(banana, MedialKind::Tube);
+    MESSAGE("banana: " << b.text());
+    checkGood(b);
+    // A slab 40 mm wide, 6 mm thick, bent round half a cylinder of radius 20 mm (a corpus callosum's arch).
+    const Labels arch = shapeLabels({64, 52, 40}, [](const glm::dvec3& p) {
+        const glm::dvec3 q = p + glm::dvec3(0, 0, 8);
+        return q.z >= 0 && std::abs(std::hypot(q.x, q.z) - 20.0) <= 3.0 && std::abs(q.y) <= 20.0;
+    });
+    const FitQuality a = fitAndMeasure(arch, MedialKind::Slab);
+    MESSAGE("bent slab: " << a.text());
+    checkGood(a);
+}
+
+TEST_CASE("nodes/shape.medial: the grid follows the kind and the object's size")
+{
+    const Labels labels = bentTube(24, 6, 137);
+    const MedialModel tube = fitMedial(LabelField(labels, 1), FitRequest{MedialKind::Tube, 0, 0, 0});
+    CHECK(tube.grid.y == 1);
+    CHECK(tube.grid.x >= 8);
+    CHECK(tube.spokesPerRow() >= 12);
+    const MedialModel asked = fitMedial(LabelField(labels, 1), FitRequest{MedialKind::Tube, 9, 1, 14});
+    CHECK(asked.grid.x == 9);
+    CHECK(asked.spokesPerRow() == 14);
+}
