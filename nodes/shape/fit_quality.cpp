@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <future>
 #include <numeric>
 #include <unordered_map>
 
@@ -270,20 +271,24 @@ FitQuality measureQuality(const MedialModel& model, const Labels& labels, int va
     if (!label) throw IoError("no voxel has the label " + std::to_string(value));
     const auto& g = labels.geometry;
     const float voxel = static_cast<float>(std::min({g.spacing.x, g.spacing.y, g.spacing.z}));
+    FitQuality q;
+    q.label = value;
+    q.voxel = voxel;
+    // Folds and coverage on a second thread while the distances are measured here.
+    auto side = std::async(std::launch::async, [&] {
+        q.folded = foldedShare(model.surface(1.0f, 2), 0.3f * voxel);
+        q.mapFolds = mapFoldShare(model, 2);
+        measureCoverage(model, labels, value, q);
+    });
     const Mesh boundary = model.surface(1.0f, 4);
     std::vector<float> d;
     distances(label->positions, boundary, voxel, d);
     distances(boundary.positions, *label, voxel, d);
-    FitQuality q;
-    q.label = value;
-    q.voxel = voxel;
+    side.get();
     std::sort(d.begin(), d.end());
     q.mean = std::accumulate(d.begin(), d.end(), 0.0) / static_cast<double>(d.size());
     q.p95 = d[std::min(d.size() - 1, static_cast<size_t>(0.95 * static_cast<double>(d.size())))];
     q.max = d.back();
-    q.folded = foldedShare(model.surface(1.0f, 2), 0.3f * voxel);
-    q.mapFolds = mapFoldShare(model, 2);
-    measureCoverage(model, labels, value, q);
     return q;
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <future>
 #include <cstdio>
 #include <cstdlib>
 #include <map>
@@ -812,13 +813,39 @@ FitRequest sized(FitRequest r, const LabelField& field, float length, const std:
     return r;
 }
 
-MedialModel fitMedial(const LabelField& field, const FitRequest& request)
+// A sheet's ends are faces, not points: the 3 % of its voxels farthest along its long axis
+// at each end, u held at 0 and 1 over them. A plate cut from a larger structure (an atlas's
+// corpus callosum body) has flat ends whose corners a geodesic diameter would run between,
+// diagonally, with slivers for its first sections.
+Ends sheetEnds(const ObjectGrid& o, const std::vector<glm::vec3>& points, const glm::vec3& mean, const glm::vec3& axis)
 {
-    const ObjectGrid o = objectGrid(field);
-    if (o.voxels.size() < 27)
-        throw IoError("label " + std::to_string(field.value()) + " has " + std::to_string(o.voxels.size()) +
-                      " voxels: too few to fit a medial model");
-    const Ends ends = objectEnds(o, field.voxel());
+    std::vector<float> along;
+    for (const auto& p : points) along.push_back(glm::dot(p - mean, axis));
+    std::vector<float> sorted = along;
+    const size_t k = sorted.size() * 3 / 100;
+    std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(k), sorted.end());
+    const float lo = sorted[k];
+    std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() - 1 - k), sorted.end());
+    const float hi = sorted[sorted.size() - 1 - k];
+    std::vector<int> a, b;
+    for (size_t i = 0; i < along.size(); ++i) {
+        if (along[i] <= lo) a.push_back(static_cast<int>(i));
+        if (along[i] >= hi) b.push_back(static_cast<int>(i));
+    }
+    Ends e;
+    e.fromA = geodesic(o, a);
+    e.fromB = geodesic(o, b);
+    const int ca = centreOf(o, [&](size_t i) { return along[i] <= lo; }), cb = centreOf(o, [&](size_t i) { return along[i] >= hi; });
+    e.a = o.world(ca);
+    e.b = o.world(cb);
+    e.length = e.fromA[static_cast<size_t>(cb)];
+    return e;
+}
+
+// The model between the given ends.
+MedialModel fitBetween(const LabelField& field, const FitRequest& request, const ObjectGrid& o, const Ends& ends,
+                       const std::vector<glm::vec3>& points, const glm::vec3& mean, const std::array<glm::vec3, 3>& axes)
+{
     const std::vector<float> u = alongObject(o, ends.fromA, ends.fromB, 1.01f * field.voxel());
     const Harmonic harmonic(o, u);
     const Axis axis = objectAxis(field, o, u, ends.length, ends.a, ends.b);
@@ -827,10 +854,6 @@ MedialModel fitMedial(const LabelField& field, const FitRequest& request)
         std::fprintf(stderr, "ends a %g %g %g b %g %g %g length %g\n", ends.a.x, ends.a.y, ends.a.z, ends.b.x, ends.b.y, ends.b.z, ends.length);
         for (size_t i = 0; i < curve.points.size(); ++i) std::fprintf(stderr, "  c %zu %.2f %.2f %.2f  s %.2f n %.2f %.2f %.2f lvl %.3f\n", i, curve.points[i].x, curve.points[i].y, curve.points[i].z, curve.length[i], axis.normal[i].x, axis.normal[i].y, axis.normal[i].z, axis.level[i]);
     }
-    std::vector<glm::vec3> points;
-    for (size_t i = 0; i < o.voxels.size(); ++i) points.push_back(o.world(static_cast<int>(i)));
-    glm::vec3 mean;
-    const auto axes = principalAxes(points, mean);
     float reach = 0;
     for (const auto& p : points) reach = std::max(reach, glm::length(p - mean));
     const FitRequest r = sized(request, field, ends.length, points, mean, axes);
@@ -866,6 +889,28 @@ MedialModel fitMedial(const LabelField& field, const FitRequest& request)
     const int repairs = repairFolds(model, field);
     if (repairs > 0) model.note = "folds repaired in " + std::to_string(repairs) + " passes";
     return model;
+}
+
+MedialModel fitMedial(const LabelField& field, const FitRequest& request)
+{
+    const ObjectGrid o = objectGrid(field);
+    if (o.voxels.size() < 27)
+        throw IoError("label " + std::to_string(field.value()) + " has " + std::to_string(o.voxels.size()) +
+                      " voxels: too few to fit a medial model");
+    std::vector<glm::vec3> points;
+    for (size_t i = 0; i < o.voxels.size(); ++i) points.push_back(o.world(static_cast<int>(i)));
+    glm::vec3 mean;
+    const auto axes = principalAxes(points, mean);
+    if (request.kind != MedialKind::Slab) return fitBetween(field, request, o, objectEnds(o, field.voxel()), points, mean, axes);
+    // A sheet may end in points (a lens) or in faces (a plate cut from a larger structure):
+    // both are fitted, side by side, and the one whose map folds less is kept (points on a tie).
+    auto faces = std::async(std::launch::async, [&] {
+        return fitBetween(field, request, o, sheetEnds(o, points, mean, axes[0]), points, mean, axes);
+    });
+    MedialModel best = fitBetween(field, request, o, objectEnds(o, field.voxel()), points, mean, axes);
+    MedialModel other = faces.get();
+    if (mapFoldShare(other, 2) < mapFoldShare(best, 2)) best = std::move(other);
+    return best;
 }
 
 }  // namespace mgr
