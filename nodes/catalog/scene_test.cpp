@@ -205,3 +205,25 @@ TEST_CASE("nodes/catalog.scene: builds are cached on disk by content hash")
     CHECK(b->probe(0, 0, 9) == a->probe(0, 0, 9));
     CHECK(b->toWorld(1, 0.5f, 0.25f, 1.0f) == a->toWorld(1, 0.5f, 0.25f, 1.0f));
 }
+
+TEST_CASE("nodes/catalog.scene: a shape listed twice, or off the reference grid, is an error at the node")
+{
+    const std::string head = "mgr: 1\nnodes:\n"
+                             "  ell: {type: image.phantom, kind: ellipsoid, size: [40, 30, 20], spacing: [1, 1, 1],"
+                             " ellipsoid: {radii: [15, 10, 5], value: 1000}}\n"
+                             "  slab: {type: shape.medial, fit: {labels: ell.labels, kind: slab}}\n";
+    TempDir dir;
+    writeText(dir / "twice.yaml", head + "  cat: {type: catalog.scene, shapes: [slab, slab]}\n");
+    const CommandResult twice = runMgr("validate " + (dir / "twice.yaml").string());
+    CHECK(twice.code == 2);
+    CHECK(twice.err.find("node 'cat'") != std::string::npos);
+    CHECK(twice.err.find("'slab' is listed twice") != std::string::npos);
+    // A reference grid 500 mm away: none of the shape lies on it.
+    SceneError e = expectSceneError(head + "  far: {type: image.phantom, kind: ellipsoid, size: [20, 20, 20],"
+                                           " spacing: [1, 1, 1], center: [500, 500, 500],"
+                                           " ellipsoid: {center: [500, 500, 500]}}\n"
+                                           "  cat: {type: catalog.scene, shapes: [slab], reference: far.labels}\n");
+    CHECK(e.nodeId() == "cat");
+    CHECK(e.field() == "shapes");
+    CHECK(e.message().find("lies outside the grid") != std::string::npos);
+}

@@ -54,3 +54,22 @@ TEST_CASE("nodes/image.labels: the AAL atlas with its names")
     CHECK(aal->histogram().size() == 117);  // 116 structures and background
     CHECK(aal->table.find(71)->name == "Caudate_L");
 }
+
+TEST_CASE("nodes/image.labels: a lut without a table colours the values present, named by value")
+{
+    TempDir dir;
+    Geometry g;
+    g.size = {4, 4, 4};
+    writeVolumeFile(dir / "l.nrrd", g, ScalarType::U8, [](int i, int, int) { return i < 2 ? 0 : i - 1; });
+    std::string lut(768, '\0');
+    lut[2] = static_cast<char>(255);        // label 2: red
+    lut[256 + 1] = static_cast<char>(255);  // label 1: green
+    writeText(dir / "l.lut", lut);
+    writeText(dir / "s.yaml", "mgr: 1\nnodes:\n  atlas: {type: image.labels, file: l.nrrd, lut: l.lut}\n");
+    auto atlas = loadFile(dir / "s.yaml")->evaluateAs<Labels>("atlas");
+    REQUIRE(atlas->table.entries.size() == 2);
+    CHECK(atlas->table.find(2)->color == glm::vec4(1, 0, 0, 1));
+    CHECK(atlas->table.find(1)->color == glm::vec4(0, 1, 0, 1));
+    CHECK(atlas->table.nameOf(2) == "label 2");
+    CHECK(atlas->table.nameOf(9) == "label 9");
+}

@@ -91,3 +91,25 @@ TEST_CASE("nodes/image.segment: a seed outside the thresholded region is an erro
         CHECK(e.message().find("not inside the thresholded region") != std::string::npos);
     }
 }
+
+TEST_CASE("nodes/image.segment: within a half-space or a box (one hemisphere of a bilateral label)")
+{
+    Balls b;
+    const std::size_t all = inside(*b.segment(""));
+    const std::size_t bigBall = inside(*b.segment(", component: largest"));
+    // x >= 16: the small ball and the speck only.
+    const auto right = b.segment(", within: {half_space: {point: [16, 0, 0], normal: [1, 0, 0]}}");
+    CHECK(inside(*right) == all - bigBall);
+    CHECK(right->at(right->index(8, 8, 8)) == 0);
+    CHECK(right->at(right->index(24, 8, 8)) != 0);
+    // The box round the big ball.
+    CHECK(inside(*b.segment(", within: {box: {min: [0, 0, 0], max: [15, 15, 15]}}")) == bigBall);
+    // Both: nothing is in the box and beyond x = 16.
+    CHECK(inside(*b.segment(", within: {box: {min: [0, 0, 0], max: [15, 15, 15]}, half_space: {point: [16, 0, 0], normal: [1, 0, 0]}}")) == 0);
+    writeText(b.dir / "bad.yaml", "mgr: 1\nnodes:\n  ct: {type: image.volume, file: ct.nrrd}\n"
+                                  "  seg: {type: image.segment, source: ct, threshold: [0, 1000],\n"
+                                  "        within: {half_space: {normal: [0, 0, 0]}}}\n");
+    const SceneError e = expectSceneErrorInFile(b.dir / "bad.yaml");
+    CHECK(e.nodeId() == "seg");
+    CHECK(e.message().find("normal that is not zero") != std::string::npos);
+}
