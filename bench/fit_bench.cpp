@@ -36,7 +36,7 @@ const std::vector<Case> kCases = {
     {"AAL amygdala L (41)", "aal.nii.gz", 41, MedialKind::Tube, 0, 0, 0},
     {"AAL pallidum L (75)", "aal.nii.gz", 75, MedialKind::Slab, 0, 0, 0},
     {"JHU body of corpus callosum (4)", "JHU-WhiteMatter-labels-1mm.nii.gz", 4, MedialKind::Slab, 0, 0, 0},
-    {"JHU cingulum L (36)", "JHU-WhiteMatter-labels-1mm.nii.gz", 36, MedialKind::Tube, 0, 0, 0},
+    {"JHU cingulum 36 (\"_L\", at right)", "JHU-WhiteMatter-labels-1mm.nii.gz", 36, MedialKind::Tube, 0, 0, 0},
     {"JHU genu of corpus callosum (3)", "JHU-WhiteMatter-labels-1mm.nii.gz", 3, MedialKind::Slab, 0, 0, 0},
     {"HO precentral gyrus (7), x > 0", "HarvardOxford-cort-maxprob-thr0-1mm.nii.gz", 7, MedialKind::Slab, 0, 0, 0, 1},
     {"HO Heschl's gyrus (45), x > 0", "HarvardOxford-cort-maxprob-thr0-1mm.nii.gz", 45, MedialKind::Tube, 0, 0, 0, 1},

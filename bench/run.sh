@@ -6,3 +6,4 @@ cd "$root"
 bash tools/build.sh >/dev/null
 ./build/bench/mgr_bench_runtime "${1:-3}"
 ./build/bench/mgr_bench_catalog "${1:-3}"
+./build/bench/mgr_bench_fit
