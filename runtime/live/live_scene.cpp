@@ -110,6 +110,7 @@ void LiveScene::adopt(Attempt a)
             evaluator_->evaluate(*a.scene, *a.graph, {splitReference(a.view).first});
             auto source = std::dynamic_pointer_cast<const FrameSource>(evaluator_->value(a.view));
             if (!source) throw RuntimeError("node '" + a.view + "' does not render frames");
+            for (const auto& w : evaluator_->warnings(*a.scene, *a.graph)) std::cerr << "mgr view: " << w << "\n";
             controls_ = controlsOf(*a.scene, schemas_);
             source_ = std::move(source);
             scene_ = std::move(a.scene);
