@@ -761,6 +761,7 @@ int repairFolds(MedialModel& model, const LabelField& field)
             }
         if (!any) break;
         const std::vector<MedialRow> before = model.rows;
+        const float strength = 1.0f + 0.5f * static_cast<float>(passes);  // folds that resist are smoothed harder
         auto spokeAt = [&](int i, int k) -> const Spoke& { return before[static_cast<size_t>(i)].spokes[static_cast<size_t>((k + spokes) % spokes)]; };
         auto direction = [&](int i, int k) -> glm::vec3 {
             const glm::vec3 d = spokeAt(i, k).tip - spokeAt(i, k).tail;
@@ -778,7 +779,8 @@ int repairFolds(MedialModel& model, const LabelField& field)
                     done[static_cast<size_t>(m)] = 1;
                     glm::vec3 d = direction(i, m);
                     if (mark[static_cast<size_t>(i * spokes + m)])
-                        d += 0.5f * (direction(i - 1, m) + direction(i + 1, m)) + 0.25f * (direction(i, m - 1) + direction(i, m + 1));
+                        d += strength * (0.5f * (direction(i - 1, m) + direction(i + 1, m)) +
+                                         0.25f * (direction(i, m - 1) + direction(i, m + 1)));
                     if (glm::length(d) < 1e-6f) continue;
                     d = glm::normalize(d);
                     Spoke& sp = model.rows[static_cast<size_t>(i)].spokes[static_cast<size_t>(m)];
