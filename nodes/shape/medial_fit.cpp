@@ -472,9 +472,8 @@ template <class Region> int centreOf(const ObjectGrid& o, Region region)
     return best;
 }
 
-Ends objectEnds(const ObjectGrid& o, float voxel)
+Ends objectEnds(const ObjectGrid& o)
 {
-    (void)voxel;
     const int centre = centreOf(o, [](size_t) { return true; });
     const int a = farthest(geodesic(o, {centre}));
     Ends e;
@@ -852,10 +851,6 @@ MedialModel fitBetween(const LabelField& field, const FitRequest& request, const
     const Harmonic harmonic(o, u);
     const Axis axis = objectAxis(field, o, u, ends.length, ends.a, ends.b);
     const Curve& curve = axis.curve;
-    if (std::getenv("MGR_DEBUG_FIT")) {
-        std::fprintf(stderr, "ends a %g %g %g b %g %g %g length %g\n", ends.a.x, ends.a.y, ends.a.z, ends.b.x, ends.b.y, ends.b.z, ends.length);
-        for (size_t i = 0; i < curve.points.size(); ++i) std::fprintf(stderr, "  c %zu %.2f %.2f %.2f  s %.2f n %.2f %.2f %.2f lvl %.3f\n", i, curve.points[i].x, curve.points[i].y, curve.points[i].z, curve.length[i], axis.normal[i].x, axis.normal[i].y, axis.normal[i].z, axis.level[i]);
-    }
     float reach = 0;
     for (const auto& p : points) reach = std::max(reach, glm::length(p - mean));
     const FitRequest r = sized(request, field, ends.length, points, mean, axes);
@@ -903,13 +898,13 @@ MedialModel fitMedial(const LabelField& field, const FitRequest& request)
     for (size_t i = 0; i < o.voxels.size(); ++i) points.push_back(o.world(static_cast<int>(i)));
     glm::vec3 mean;
     const auto axes = principalAxes(points, mean);
-    if (request.kind != MedialKind::Slab) return fitBetween(field, request, o, objectEnds(o, field.voxel()), points, mean, axes);
+    if (request.kind != MedialKind::Slab) return fitBetween(field, request, o, objectEnds(o), points, mean, axes);
     // A sheet may end in points (a lens) or in faces (a plate cut from a larger structure):
     // both are fitted, side by side, and the one whose map folds less is kept (points on a tie).
     auto faces = std::async(std::launch::async, [&] {
         return fitBetween(field, request, o, sheetEnds(o, points, mean, axes[0]), points, mean, axes);
     });
-    MedialModel best = fitBetween(field, request, o, objectEnds(o, field.voxel()), points, mean, axes);
+    MedialModel best = fitBetween(field, request, o, objectEnds(o), points, mean, axes);
     MedialModel other = faces.get();
     if (mapFoldShare(other, 2) < mapFoldShare(best, 2)) best = std::move(other);
     return best;
