@@ -4,8 +4,6 @@
 #include <array>
 #include <cmath>
 #include <future>
-#include <cstdio>
-#include <cstdlib>
 #include <map>
 #include <numeric>
 #include <limits>
