@@ -30,6 +30,26 @@ find_package(ITK 5 REQUIRED COMPONENTS
 find_package(OpenMesh REQUIRED)
 find_package(TinyGLTF REQUIRED)
 
+# Hardening (docs/hardening.md): MGR_SANITIZE builds everything with AddressSanitizer and
+# UndefinedBehaviorSanitizer; MGR_FUZZ (clang only) also instruments it for libFuzzer and builds
+# the fuzz targets of tests/fuzz/.
+option(MGR_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(MGR_FUZZ "Build the libFuzzer targets (clang)" OFF)
+if(MGR_SANITIZE OR MGR_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  # Debian's ITK headers accept GCC alone (tools/cmake/itk_clang.h).
+  add_compile_options("SHELL:-include ${CMAKE_CURRENT_SOURCE_DIR}/tools/cmake/itk_clang.h")
+endif()
+if(MGR_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "MGR_FUZZ needs clang (CXX=clang++)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 # Node registrations are static objects: an OBJECT library keeps every one of them linked.
 file(GLOB MGR_RUNTIME_SOURCES CONFIGURE_DEPENDS runtime/*.cpp runtime/*/*.cpp)
 file(GLOB MGR_NODE_SOURCES CONFIGURE_DEPENDS nodes/*/*.cpp)
@@ -55,4 +75,7 @@ add_subdirectory(bench)
 include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
+endif()
+if(MGR_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -75,3 +75,29 @@ TEST_CASE("nodes/shader.fragment: inline GLSL, and its mistakes at the scene lin
     CHECK(frame.rgba[4 * (16 * 32 + 16)] > 0.9f);      // red in the middle
     CHECK(frame.rgba[4 * (16 * 32 + 16) + 1] < 0.1f);  // and only red
 }
+
+TEST_CASE("nodes/shader.fragment: malformed headers are errors at their line, never a crash")
+{
+    // A header line each: what follows `name: red` in an inline fragment (scene line 7 on).
+    const std::vector<std::pair<std::string, std::string>> cases{
+        {"order: [1]", "malformed header"},                         // a value of the wrong kind
+        {"params: {k: {type: float, default: 1, min: [0]}}", "malformed header"},
+        {"outputs: &o {color: {type: vec4}, again: *o}", "an alias refers to a mapping or list that contains it"},
+        {"inputs: " + std::string(100, '[') + std::string(100, ']'), "nested deeper than 64 levels"},
+        {"stage: [classify", "malformed header"},
+    };
+    for (const auto& [line, message] : cases) {
+        CAPTURE(line);
+        const std::string scene = head() + "  red:\n    type: shader.fragment\n    source: |\n"
+                                  "      /*--- mgr-fragment\n      name: red\n      " + line + "\n"
+                                  "      stage: classify\n      outputs: {color: {type: vec4}}\n      ---*/\n"
+                                  "      void mgr_red(out vec4 color) { color = vec4(1.0); }\n";
+        const SceneError e = expectSceneError(scene);
+        CHECK(e.nodeId() == "red");
+        CHECK(e.message().find(message) != std::string::npos);
+    }
+    // The header is not a mapping at all.
+    const SceneError e = expectSceneError(head() + "  red:\n    type: shader.fragment\n    source: |\n"
+                                          "      /*--- mgr-fragment\n      just text\n      ---*/\n");
+    CHECK(e.message().find("the header is a mapping") != std::string::npos);
+}

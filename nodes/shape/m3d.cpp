@@ -1,11 +1,13 @@
 #include "nodes/shape/m3d.h"
 
+#include <algorithm>
+#include <cctype>
 #include <fstream>
 #include <map>
-#include <regex>
 #include <sstream>
 
 #include "runtime/base/paths.h"
+#include "runtime/base/text.h"
 #include "runtime/engine/scene_error.h"
 
 namespace mgr {
@@ -23,25 +25,30 @@ std::map<std::string, std::string> readRegistry(const fs::path& file)
     std::map<std::string, std::string> values;
     std::vector<std::string> scope;
     std::string line;
-    static const std::regex open(R"(^\s*([\w\[\]]+)\s*\{\s*$)"), close(R"(^\s*\}\s*$)"),
-        pair(R"(^\s*([\w\[\]]+)\s*=\s*([^;]*);)"), blank(R"(^\s*(//.*)?$)");
+    auto keyChar = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '[' || c == ']'; };
+    auto isKey = [&](std::string_view k) { return !k.empty() && std::all_of(k.begin(), k.end(), keyChar); };
+    auto blank = [](std::string_view rest) { rest = trim(rest); return rest.empty() || rest.rfind("//", 0) == 0; };
     for (int n = 1; std::getline(in, line); ++n) {
-        std::smatch m;
-        if (std::regex_match(line, m, open)) scope.push_back(m[1].str());
-        else if (std::regex_match(line, close)) {
+        const std::string_view text = trim(line);
+        if (!text.empty() && text.back() == '{' && isKey(trim(text.substr(0, text.size() - 1)))) {
+            scope.emplace_back(trim(text.substr(0, text.size() - 1)));
+        } else if (text == "}") {
             if (scope.empty()) throw IoError(file.filename().string() + ":" + std::to_string(n) + ": '}' without '{'");
             scope.pop_back();
-        } else if (!std::regex_match(line, blank)) {
+        } else if (!blank(text)) {
             // One or more `key = value;` pairs.
-            std::string rest = line, prefix;
+            std::string prefix;
             for (const auto& s : scope) prefix += s + ".";
-            while (std::regex_search(rest, m, pair) && m.position(0) == 0) {
-                values[prefix + m[1].str()] = m[2].str();
-                rest = m.suffix().str();
+            std::string_view rest = text;
+            while (!blank(rest)) {
+                const size_t eq = rest.find('='), end = rest.find(';');
+                if (eq == std::string_view::npos || end == std::string_view::npos || end < eq || !isKey(trim(rest.substr(0, eq))))
+                    throw IoError(file.filename().string() + ":" + std::to_string(n) + ": expected 'key = value;', 'name {' or '}'");
+                values[prefix + std::string(trim(rest.substr(0, eq)))] = std::string(trim(rest.substr(eq + 1, end - eq - 1)));
+                rest = rest.substr(end + 1);
             }
-            if (!std::regex_match(rest, blank))
-                throw IoError(file.filename().string() + ":" + std::to_string(n) + ": expected 'key = value;', 'name {' or '}'");
         }
+        if (scope.size() > 64) throw IoError(file.filename().string() + ":" + std::to_string(n) + ": blocks nested deeper than 64");
     }
     if (!scope.empty()) throw IoError(file.filename().string() + ": '" + scope.back() + " {' is never closed");
     return values;

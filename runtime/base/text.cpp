@@ -87,4 +87,86 @@ int lineOf(std::string_view text, std::size_t offset)
     return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(offset), '\n'));
 }
 
+namespace {
+bool digit(char c) { return c >= '0' && c <= '9'; }
+bool hexDigit(char c) { return digit(c) || (c >= 'a' && c <= 'f') || (c >= 'A' && c <= 'F'); }
+bool space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v'; }
+
+// The count of digits at s[at...].
+size_t digits(std::string_view s, size_t at)
+{
+    size_t n = 0;
+    while (at + n < s.size() && digit(s[at + n])) ++n;
+    return n;
+}
+}  // namespace
+
+bool isInteger(std::string_view s)
+{
+    const size_t sign = !s.empty() && (s[0] == '-' || s[0] == '+');
+    return s.size() > sign && digits(s, sign) == s.size() - sign;
+}
+
+bool isHexInteger(std::string_view s)
+{
+    return s.size() > 2 && s[0] == '0' && s[1] == 'x' && std::all_of(s.begin() + 2, s.end(), hexDigit);
+}
+
+bool isDecimal(std::string_view s)
+{
+    size_t at = !s.empty() && (s[0] == '-' || s[0] == '+');
+    const size_t whole = digits(s, at);
+    at += whole;
+    size_t fraction = 0;
+    if (at < s.size() && s[at] == '.') {
+        fraction = digits(s, at + 1);
+        at += 1 + fraction;
+    }
+    if (whole == 0 && fraction == 0) return false;
+    if (at < s.size() && (s[at] == 'e' || s[at] == 'E')) {
+        ++at;
+        if (at < s.size() && (s[at] == '-' || s[at] == '+')) ++at;
+        const size_t exponent = digits(s, at);
+        if (exponent == 0) return false;
+        at += exponent;
+    }
+    return at == s.size();
+}
+
+bool isIdentifier(std::string_view s)
+{
+    auto lower = [](char c) { return (c >= 'a' && c <= 'z') || c == '_'; };
+    return !s.empty() && lower(s[0]) && std::all_of(s.begin(), s.end(), [&](char c) { return lower(c) || digit(c); });
+}
+
+bool isWord(std::string_view s)
+{
+    return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) {
+        return digit(c) || (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_';
+    });
+}
+
+std::string_view trim(std::string_view s)
+{
+    while (!s.empty() && space(s.front())) s.remove_prefix(1);
+    while (!s.empty() && space(s.back())) s.remove_suffix(1);
+    return s;
+}
+
+std::string collapseSpace(std::string_view s)
+{
+    std::string out;
+    bool gap = false;
+    for (const char c : trim(s)) {
+        if (space(c)) {
+            gap = true;
+            continue;
+        }
+        if (gap) out += ' ';
+        gap = false;
+        out += c;
+    }
+    return out;
+}
+
 }  // namespace mgr

@@ -22,6 +22,18 @@ std::vector<std::string> split(std::string_view text, char separator);
 // The 1-based line of `text` that byte `offset` is on.
 int lineOf(std::string_view text, std::size_t offset);
 
+// Matchers for user text, written as loops: libstdc++'s std::regex recurses once per
+// character and overflows the stack on long input, so MGR does not use it.
+bool isInteger(std::string_view s);     // [-+]?[0-9]+
+bool isHexInteger(std::string_view s);  // 0x[0-9a-fA-F]+
+bool isDecimal(std::string_view s);     // [-+]?(.[0-9]+|[0-9]+(.[0-9]*)?)([eE][-+]?[0-9]+)?
+bool isIdentifier(std::string_view s);  // [a-z_][a-z0-9_]*
+bool isWord(std::string_view s);        // [A-Za-z0-9_]+
+
+// `s` without leading and trailing white space, and every run of white space inside as one ' '.
+std::string collapseSpace(std::string_view s);
+std::string_view trim(std::string_view s);
+
 // Human-readable byte count: "12.5 MiB".
 std::string formatBytes(double bytes);
 

@@ -97,16 +97,33 @@ public:
     }
 
 private:
-    void visit(const std::string& id)
+    // Iterative: a scene's chain of nodes may be longer than the stack is deep.
+    void visit(const std::string& root)
     {
-        state_[id] = 1;
-        stack_.push_back(id);
-        for (const Edge* e : consumers_[id]) {
+        struct Frame {
+            std::string id;
+            size_t next = 0;  // the next of its consumers to follow
+        };
+        std::vector<Frame> frames{{root}};
+        state_[root] = 1;
+        stack_.push_back(root);
+        while (!frames.empty()) {
+            Frame& f = frames.back();
+            const auto& edges = consumers_[f.id];
+            if (f.next == edges.size()) {
+                state_[f.id] = 2;
+                stack_.pop_back();
+                frames.pop_back();
+                continue;
+            }
+            const Edge* e = edges[f.next++];
             if (state_[e->to] == 1) fail(*e);
-            if (state_[e->to] == 0) visit(e->to);
+            if (state_[e->to] == 0) {
+                state_[e->to] = 1;
+                stack_.push_back(e->to);
+                frames.push_back({e->to});
+            }
         }
-        stack_.pop_back();
-        state_[id] = 2;
     }
 
     [[noreturn]] void fail(const Edge& closing) const
@@ -115,6 +132,11 @@ private:
         const auto start = std::find(stack_.begin(), stack_.end(), closing.to);
         std::vector<std::string> path(start, stack_.end());
         path.push_back(closing.to);
+        if (path.size() > 12) {  // a long loop: its ends, and how many between
+            const size_t between = path.size() - 10;
+            path.erase(path.begin() + 5, path.end() - 5);
+            path.insert(path.begin() + 5, "(" + std::to_string(between) + " more)");
+        }
         // Name the reference that closes the loop: the parameter of the node that consumes.
         const NodeSpec& consumer = *scene_.find(closing.to);
         throw scene_.error(consumer, closing.field, "cycle: " + join(path, " -> "));
@@ -135,7 +157,8 @@ std::vector<std::string> topologicalOrder(const Scene& scene, const std::vector<
         pending[scene.nodes[i].id] = 0;
         position[scene.nodes[i].id] = i;
     }
-    for (const auto& e : edges) ++pending[e.to];
+    std::map<std::string, std::vector<const Edge*>> consumers;
+    for (const auto& e : edges) ++pending[e.to], consumers[e.from].push_back(&e);
     std::set<std::pair<size_t, std::string>> ready;
     for (const auto& [id, count] : pending)
         if (count == 0) ready.insert({position[id], id});
@@ -144,8 +167,8 @@ std::vector<std::string> topologicalOrder(const Scene& scene, const std::vector<
         const std::string id = ready.begin()->second;
         ready.erase(ready.begin());
         order.push_back(id);
-        for (const auto& e : edges)
-            if (e.from == id && --pending[e.to] == 0) ready.insert({position[e.to], e.to});
+        for (const Edge* e : consumers[id])
+            if (--pending[e->to] == 0) ready.insert({position[e->to], e->to});
     }
     return order;
 }

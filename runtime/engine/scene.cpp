@@ -1,7 +1,6 @@
 #include "runtime/engine/scene.h"
 
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 #include "runtime/base/paths.h"
@@ -70,11 +69,12 @@ Override parseOverride(const std::string& text, const std::string& origin, YAML:
     o.nodeId = keys.front();
     o.path.assign(keys.begin() + 1, keys.end());
     if (o.path.empty()) throw SceneError(mark, o.nodeId, "", "expected node.param=value, with a parameter name");
+    if (o.path.size() > 16) throw SceneError(mark, o.nodeId, "", "a parameter path of at most 16 names");
     YAML::Node value;
     try {
-        value = YAML::Load(text.substr(eq + 1));
-    } catch (const YAML::Exception& e) {
-        throw SceneError(mark, o.nodeId, join(o.path, "."), "malformed value: " + e.msg);
+        value = readYaml(text.substr(eq + 1), mark.path);
+    } catch (const SceneError& e) {
+        throw SceneError(mark, o.nodeId, join(o.path, "."), "malformed value: " + e.message());
     }
     YAML::Node nodes = root["nodes"];
     // "output.camera.azimuth=30" sets the output block, unless a node is called "output".
@@ -99,14 +99,10 @@ Override parseOverride(const std::string& text, const std::string& origin, YAML:
 
 YAML::Node parseYaml(const std::string& text, const std::string& path)
 {
-    try {
-        YAML::Node root = YAML::Load(text);
-        if (!root.IsMap())
-            throw SceneError(toSourceMark(root.Mark(), path), "", "", "a scene is a mapping with 'mgr: 1' and 'nodes:'");
-        return root;
-    } catch (const YAML::Exception& e) {
-        throw SceneError(toSourceMark(e.mark, path), "", "", "malformed YAML: " + e.msg);
-    }
+    YAML::Node root = readYaml(text, path);
+    if (!root.IsMap())
+        throw SceneError(toSourceMark(root.Mark(), path), "", "", "a scene is a mapping with 'mgr: 1' and 'nodes:'");
+    return root;
 }
 
 SceneError schemaError(const Scene& scene, const NodeSpec* node, const SchemaProblem& p,
@@ -129,10 +125,12 @@ void checkNodeIds(const Scene& scene)
 {
     YAML::Node nodes;
     if (!findYaml(scene.root, {"nodes"}, nodes) || !nodes.IsMap()) return;  // the schema reports it
-    static const std::regex pattern("[a-z_][a-z0-9_]*");
+    if (nodes.size() > kMaxSceneNodes)
+        throw SceneError(toSourceMark(nodes.Mark(), scene.path), "", "",
+                         std::to_string(nodes.size()) + " nodes: a scene has at most " + std::to_string(kMaxSceneNodes));
     for (const auto& item : nodes) {
         const std::string id = item.first.Scalar();
-        if (!std::regex_match(id, pattern))
+        if (!isIdentifier(id))
             throw SceneError(toSourceMark(item.first.Mark(), scene.path), "", "",
                              "node id '" + id + "': use lowercase letters, digits and '_', starting with a letter or '_'");
     }
@@ -176,6 +174,7 @@ Scene parseScene(const std::string& text, const std::string& path, const fs::pat
     scene.root = parseYaml(text, path);
     for (const auto& o : options.overrides) scene.overrides.push_back(parseOverride(o, "command line", scene.root));
     for (const auto& o : options.edits) scene.overrides.push_back(parseOverride(o, "viewer", scene.root));
+    if (!scene.overrides.empty()) checkYamlBounds(scene.root, path);  // an override may alias into itself
     scene.document = yamlToJson(scene.root, path);
 
     checkNodeIds(scene);

@@ -56,6 +56,9 @@ Scene loadScene(const std::filesystem::path& file, const LoadOptions& options, S
 // keeps no comments). Throws SceneError for malformed YAML or an edit naming no node.
 std::string editedSceneText(const std::string& text, const std::string& path, const std::vector<std::string>& edits);
 // `path` names the text in messages; `dir` is where relative file paths resolve.
+// A scene holds at most this many nodes (docs/hardening.md).
+constexpr size_t kMaxSceneNodes = 10000;
+
 Scene parseScene(const std::string& text, const std::string& path, const std::filesystem::path& dir,
                  const LoadOptions& options, SchemaRegistry& schemas);
 

@@ -1,5 +1,6 @@
 #include "runtime/engine/schema_registry.h"
 
+#include <cctype>
 #include <valijson/adapters/nlohmann_json_adapter.hpp>
 #include <valijson/schema.hpp>
 #include <valijson/schema_parser.hpp>
@@ -200,6 +201,45 @@ void SchemaRegistry::checkKeys(const Json& value, const Cursor& at, std::vector<
 }
 
 namespace {
+// The longest run of letters, digits and '_' in s.
+size_t longestWord(const std::string& s)
+{
+    size_t longest = 0, run = 0;
+    for (const char c : s) {
+        run = std::isalnum(static_cast<unsigned char>(c)) || c == '_' ? run + 1 : 0;
+        longest = std::max(longest, run);
+    }
+    return longest;
+}
+}  // namespace
+
+// valijson matches "pattern" with std::regex, whose libstdc++ executor recurses once per
+// character a loop like [a-z0-9_]+ takes in: a word of tens of thousands of characters
+// overflows the stack. No name, id, type or path needs more than kMaxWord.
+void SchemaRegistry::checkWords(const Json& value, std::vector<std::string>& path, std::vector<SchemaProblem>& out)
+{
+    constexpr size_t kMaxWord = 1024;
+    auto check = [&](const std::string& s) {
+        if (const size_t n = longestWord(s); n > kMaxWord)
+            out.push_back({path, "a word of " + std::to_string(n) + " characters (at most " + std::to_string(kMaxWord) + ")"});
+    };
+    if (value.is_string()) check(value.get_ref<const std::string&>());
+    if (value.is_object())
+        for (auto it = value.begin(); it != value.end(); ++it) {
+            path.push_back(it.key());
+            check(it.key());
+            checkWords(it.value(), path, out);
+            path.pop_back();
+        }
+    if (value.is_array())
+        for (size_t i = 0; i < value.size(); ++i) {
+            path.push_back(std::to_string(i));
+            checkWords(value[i], path, out);
+            path.pop_back();
+        }
+}
+
+namespace {
 std::string jsonTypeName(const Json& v)
 {
     if (v.is_null()) return "null";
@@ -308,6 +348,7 @@ std::vector<SchemaProblem> SchemaRegistry::validate(const std::string& key, cons
     std::vector<SchemaProblem> problems;
     std::vector<std::string> path;
     checkKeys(value, {&document(it->second->file), it->second->file}, path, problems);
+    checkWords(value, path, problems);
     if (!problems.empty()) return problems;
 
     valijson::Validator validator;

@@ -55,6 +55,7 @@ private:
     const Json& document(const std::filesystem::path& file) const;
     void checkKeys(const Json& value, const Cursor& schema, std::vector<std::string>& path,
                    std::vector<SchemaProblem>& out) const;
+    static void checkWords(const Json& value, std::vector<std::string>& path, std::vector<SchemaProblem>& out);
     std::string explain(const std::string& key, const std::vector<std::string>& path, const std::string& description,
                         const Json& root) const;
 

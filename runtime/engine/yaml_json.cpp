@@ -4,7 +4,9 @@
 #include <cstdlib>
 #include <limits>
 #include <map>
-#include <regex>
+#include <yaml-cpp/depthguard.h>
+
+#include "runtime/base/text.h"
 
 namespace mgr {
 
@@ -27,24 +29,89 @@ Json scalarToJson(const YAML::Node& node)
     if (isNull(text)) return nullptr;
     bool b = false;
     if (parseBool(text, b)) return b;
-    static const std::regex integer(R"([-+]?[0-9]+)");
-    static const std::regex hex(R"(0x[0-9a-fA-F]+)");
-    static const std::regex real(R"([-+]?(\.[0-9]+|[0-9]+(\.[0-9]*)?)([eE][-+]?[0-9]+)?)");
-    if (std::regex_match(text, integer)) {
+    if (isInteger(text)) {
         errno = 0;
         const long long v = std::strtoll(text.c_str(), nullptr, 10);
         if (errno == 0) return v;
         return std::strtod(text.c_str(), nullptr);
     }
-    if (std::regex_match(text, hex)) return std::strtoll(text.c_str(), nullptr, 16);
-    if (std::regex_match(text, real)) return std::strtod(text.c_str(), nullptr);
+    if (isHexInteger(text)) {
+        errno = 0;
+        const long long v = std::strtoll(text.c_str(), nullptr, 16);
+        if (errno == 0) return v;
+        return std::strtod(text.c_str(), nullptr);
+    }
+    if (isDecimal(text)) return std::strtod(text.c_str(), nullptr);
     if (text == ".inf" || text == "+.inf" || text == ".Inf") return std::numeric_limits<double>::infinity();
     if (text == "-.inf" || text == "-.Inf") return -std::numeric_limits<double>::infinity();
     if (text == ".nan" || text == ".NaN") return std::numeric_limits<double>::quiet_NaN();
     return text;
 }
 
+SourceMark shifted(const YAML::Mark& mark, const std::string& path, int firstLine)
+{
+    SourceMark m = toSourceMark(mark, path);
+    if (m.line > 0) m.line += firstLine - 1;
+    return m;
+}
+
+struct BoundsWalk {
+    const std::string& path;
+    int firstLine;
+    size_t values = 0;
+    std::vector<YAML::Node> open;  // the mappings and lists from the root down to here
+
+    [[noreturn]] void fail(const YAML::Node& node, const std::string& message) const
+    {
+        throw SceneError(shifted(node.Mark(), path, firstLine), "", "", message);
+    }
+
+    void visit(const YAML::Node& node)
+    {
+        if (++values > kMaxYamlValues)
+            fail(node, "more than " + std::to_string(kMaxYamlValues) + " values once aliases are expanded");
+        if (!node.IsMap() && !node.IsSequence()) return;
+        for (const auto& o : open)
+            if (o.is(node)) fail(node, "an alias refers to a mapping or list that contains it");
+        if (static_cast<int>(open.size()) >= kMaxYamlDepth)
+            fail(node, "nested deeper than " + std::to_string(kMaxYamlDepth) + " levels");
+        open.push_back(node);
+        for (const auto& item : node) {
+            if (node.IsMap()) {
+                visit(item.first);
+                visit(item.second);
+            } else {
+                visit(item);
+            }
+        }
+        open.pop_back();
+    }
+};
+
 }  // namespace
+
+void checkYamlBounds(const YAML::Node& root, const std::string& path, int firstLine)
+{
+    BoundsWalk walk{path, firstLine, 0, {}};
+    walk.visit(root);
+}
+
+YAML::Node readYaml(const std::string& text, const std::string& path, int firstLine)
+{
+    if (text.size() > kMaxYamlBytes)
+        throw SceneError({path, 0, 0}, "", "", "YAML of " + formatBytes(static_cast<double>(text.size())) + ": at most " +
+                                                   formatBytes(static_cast<double>(kMaxYamlBytes)));
+    YAML::Node root;
+    try {
+        root = YAML::Load(text);
+    } catch (const YAML::DeepRecursion& e) {
+        throw SceneError(shifted(e.mark, path, firstLine), "", "", "malformed YAML: nested too deeply");
+    } catch (const YAML::Exception& e) {
+        throw SceneError(shifted(e.mark, path, firstLine), "", "", "malformed YAML: " + e.msg);
+    }
+    checkYamlBounds(root, path, firstLine);
+    return root;
+}
 
 SourceMark toSourceMark(const YAML::Mark& mark, const std::string& path)
 {

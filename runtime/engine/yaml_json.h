@@ -13,6 +13,20 @@ namespace mgr {
 
 using Json = nlohmann::json;
 
+// Bounds on one YAML document, after alias expansion (docs/hardening.md): deeper nesting,
+// more values or an alias to a node that contains it is an error, never a stack overflow or
+// an exponential walk ("billion laughs").
+constexpr int kMaxYamlDepth = 64;
+constexpr size_t kMaxYamlValues = 200000;
+constexpr size_t kMaxYamlBytes = 16u << 20;
+
+// yaml-cpp's parse of `text`, checked against the bounds. Errors are SceneErrors at
+// path:line:col, lines counted from `firstLine` (a header inside a larger file).
+YAML::Node readYaml(const std::string& text, const std::string& path, int firstLine = 1);
+
+// The bounds alone, for a tree built or edited after parsing.
+void checkYamlBounds(const YAML::Node& root, const std::string& path, int firstLine = 1);
+
 // Plain scalars are typed by YAML 1.2's core schema (null, bool, int, float, else string);
 // quoted scalars are always strings. A repeated mapping key is a SceneError at its second
 // occurrence. `path` is the file name used in errors.

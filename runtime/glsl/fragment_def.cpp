@@ -1,10 +1,12 @@
 #include "runtime/glsl/fragment_def.h"
 
+#include <cctype>
 #include <fstream>
-#include <regex>
+#include <optional>
 #include <sstream>
 
 #include "runtime/engine/scene_error.h"
+#include "runtime/engine/yaml_json.h"
 #include "runtime/engine/value_type.h"
 #include "runtime/base/paths.h"
 #include "runtime/base/text.h"
@@ -77,13 +79,46 @@ FragmentParam readParam(const std::string& name, const YAML::Node& n, const fs::
     return p;
 }
 
-std::string normalizeSpace(std::string s)
+// The parameter list of the first `void NAME (...)` in `body`, or nullopt.
+std::optional<std::string> parameterList(const std::string& body, const std::string& name)
 {
-    s = std::regex_replace(s, std::regex(R"(\s+)"), " ");
-    s.erase(0, s.find_first_not_of(' '));
-    s.erase(s.find_last_not_of(' ') + 1);
-    return s;
+    auto blank = [&](size_t i) { return std::isspace(static_cast<unsigned char>(body[i])) != 0; };
+    for (size_t at = body.find(name); at != std::string::npos; at = body.find(name, at + 1)) {
+        size_t type = at;
+        while (type > 0 && blank(type - 1)) --type;
+        const bool afterVoid = type < at && type >= 4 && body.compare(type - 4, 4, "void") == 0 &&
+                               (type == 4 || !isWord(body.substr(type - 5, 1)));
+        size_t open = at + name.size();
+        while (open < body.size() && blank(open)) ++open;
+        if (!afterVoid || open >= body.size() || body[open] != '(') continue;
+        const size_t close = body.find(')', open);
+        if (close == std::string::npos) return std::nullopt;
+        return body.substr(open + 1, close - open - 1);
+    }
+    return std::nullopt;
 }
+
+void readHeader(FragmentDef& d, const YAML::Node& header, const fs::path& file, int yamlLine)
+{
+    if (!header.IsMap()) fail(file, yamlLine, "the header is a mapping of name, stage, inputs, outputs and params");
+    d.name = scalar(header, "name");
+    if (d.name.empty()) fail(file, d.headerLine, "the header needs a 'name'");
+    d.doc = scalar(header, "doc");
+    const auto stage = stageFromName(scalar(header, "stage"));
+    if (!stage) fail(file, d.headerLine, "stage '" + scalar(header, "stage") + "' is not one of warp, fetch, classify, shade, composite");
+    d.stage = *stage;
+    if (header["order"]) d.order = header["order"].as<int>();
+    if (header["requires"])
+        for (const auto& r : header["requires"]) d.libraries.push_back(r.Scalar());
+    auto port = [&](const std::string& n, const YAML::Node& node, int line) { return readPort(n, node, file, line); };
+    d.inputs = readOrdered<FragmentPort>(header, "inputs", file, yamlLine, port);
+    d.outputs = readOrdered<FragmentPort>(header, "outputs", file, yamlLine, port);
+    d.params = readOrdered<FragmentParam>(header, "params", file, yamlLine,
+                                          [&](const std::string& n, const YAML::Node& node, int line) {
+                                              return readParam(n, node, file, line);
+                                          });
+}
+
 }  // namespace
 
 const char* stageName(Stage stage)
@@ -164,13 +199,16 @@ std::vector<std::string> FragmentDef::expectedSignature() const
 
 std::vector<std::string> FragmentDef::writtenSignature() const
 {
-    const std::regex declaration("void\\s+" + functionName() + "\\s*\\(([^)]*)\\)");
-    std::smatch m;
-    if (!std::regex_search(body, m, declaration)) return {};
+    const auto parameters = parameterList(body, functionName());
+    if (!parameters) return {};
     std::vector<std::string> out;
-    const std::string list = normalizeSpace(m[1].str());
+    const std::string list = collapseSpace(*parameters);
     if (list.empty() || list == "void") return out;
-    for (const auto& part : split(list, ',')) out.push_back(normalizeSpace(std::regex_replace(part, std::regex(R"(^\s*in\s+)"), "")));
+    for (const auto& part : split(list, ',')) {
+        std::string p = collapseSpace(part);
+        if (p.rfind("in ", 0) == 0) p.erase(0, 3);
+        out.push_back(p);
+    }
     return out;
 }
 
@@ -185,28 +223,13 @@ FragmentDef FragmentDef::parseText(const std::string& text, const fs::path& file
     d.headerLine = lineOf(text, open);
     const size_t headerStart = text.find('\n', open) + 1;
     const int yamlLine = lineOf(text, headerStart);
-    YAML::Node header;
     try {
-        header = YAML::Load(text.substr(headerStart, close - headerStart));
-    } catch (const YAML::Exception& e) {
+        readHeader(d, readYaml(text.substr(headerStart, close - headerStart), file.string(), yamlLine), file, yamlLine);
+    } catch (const SceneError& e) {
+        fail(file, e.line() > 0 ? e.line() : d.headerLine, "malformed header: " + e.message());
+    } catch (const YAML::Exception& e) {  // a value of the wrong kind: `order: [1]`
         fail(file, yamlLine + std::max(0, e.mark.line), "malformed header: " + e.msg);
     }
-    d.name = scalar(header, "name");
-    if (d.name.empty()) fail(file, d.headerLine, "the header needs a 'name'");
-    d.doc = scalar(header, "doc");
-    const auto stage = stageFromName(scalar(header, "stage"));
-    if (!stage) fail(file, d.headerLine, "stage '" + scalar(header, "stage") + "' is not one of warp, fetch, classify, shade, composite");
-    d.stage = *stage;
-    if (header["order"]) d.order = header["order"].as<int>();
-    if (header["requires"])
-        for (const auto& r : header["requires"]) d.libraries.push_back(r.Scalar());
-    auto port = [&](const std::string& n, const YAML::Node& node, int line) { return readPort(n, node, file, line); };
-    d.inputs = readOrdered<FragmentPort>(header, "inputs", file, yamlLine, port);
-    d.outputs = readOrdered<FragmentPort>(header, "outputs", file, yamlLine, port);
-    d.params = readOrdered<FragmentParam>(header, "params", file, yamlLine,
-                                          [&](const std::string& n, const YAML::Node& node, int line) {
-                                              return readParam(n, node, file, line);
-                                          });
     const size_t bodyStart = close + std::strlen(kClose);
     d.body = text.substr(bodyStart);
     d.bodyLine = lineOf(text, bodyStart);

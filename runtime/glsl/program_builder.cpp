@@ -1,13 +1,15 @@
 #include "runtime/glsl/program_builder.h"
 
 #include <algorithm>
+#include <cctype>
 #include <fstream>
-#include <regex>
+#include <optional>
 #include <sstream>
 
 #include "runtime/base/paths.h"
 #include "runtime/engine/value_type.h"
 #include "runtime/base/text.h"
+#include "runtime/engine/yaml_json.h"
 
 namespace mgr {
 
@@ -27,6 +29,18 @@ std::vector<fs::path> valueTypeDeclarations()
 }
 
 namespace {
+
+// "#pragma mgr_stage(NAME)", alone on its line: NAME; else nullopt.
+std::optional<std::string> stagePragma(const std::string& line)
+{
+    std::string_view rest = trim(line);
+    if (rest.rfind("#pragma", 0) != 0) return std::nullopt;
+    rest = trim(rest.substr(7));
+    if (rest.rfind("mgr_stage(", 0) != 0 || rest.back() != ')') return std::nullopt;
+    const std::string_view name = rest.substr(10, rest.size() - 11);
+    if (!isWord(name)) return std::nullopt;
+    return std::string(name);
+}
 
 // Mesa ignores the source-string number of `#line n k` in its messages ("0:12(5): error"), so
 // the source is also encoded in the line number itself: k * kLineStride + n. Every driver
@@ -245,9 +259,7 @@ struct Builder {
         const int source = w.source({tmpl.file.string(), request.compositorId, request.compositorMark, false});
         std::istringstream lines(tmpl.text);
         std::string line;
-        static const std::regex stagePragma(R"(^\s*#pragma\s+mgr_stage\((\w+)\)\s*$)");
         for (int n = tmpl.textLine; std::getline(lines, line); ++n) {
-            std::smatch m;
             if (n == tmpl.textLine) {  // a template's first line is its GLSL version
                 w.line(line);
                 for (const auto& d : request.defines) w.line("#define " + d);
@@ -258,8 +270,8 @@ struct Builder {
                 declareUniforms();
                 defineFunctions();
                 w.lineDirective(n + 1, source);
-            } else if (std::regex_match(line, m, stagePragma)) {
-                const auto stage = stageFromName(m[1].str());
+            } else if (const auto name = stagePragma(line)) {
+                const auto stage = stageFromName(*name);
                 if (!stage) throw RuntimeError(tmpl.file.string() + ":" + std::to_string(n) + ": unknown stage");
                 emitStage(*stage, n + 1, source);
             } else {
@@ -286,10 +298,14 @@ TemplateDef TemplateDef::load(const fs::path& file)
     const size_t open = text.find("/*--- mgr-compositor");
     const size_t close = open == std::string::npos ? open : text.find("---*/", open);
     if (close == std::string::npos) throw RuntimeError(file.string() + ": no '/*--- mgr-compositor ... ---*/' header");
-    const YAML::Node header = YAML::Load(text.substr(text.find('\n', open) + 1, close - text.find('\n', open) - 1));
+    const size_t headerStart = text.find('\n', open) + 1;
+    const YAML::Node header = readYaml(text.substr(headerStart, close - headerStart), file.string(), lineOf(text, headerStart));
     // Builtins listed here, or the name of a shared list beside the compositor templates.
     YAML::Node builtins = header["builtins"];
-    if (builtins.IsScalar()) builtins = YAML::LoadFile((shaderDir() / "compositors" / (builtins.Scalar() + ".yaml")).string());
+    if (builtins.IsScalar()) {
+        const fs::path shared = shaderDir() / "compositors" / (builtins.Scalar() + ".yaml");
+        builtins = readYaml(readFile(shared), shared.string());
+    }
     for (const auto& b : builtins) t.builtins[b.first.Scalar()] = b.second.Scalar();
     for (const auto& s : header["sinks"]) {
         const auto after = stageFromName(s.second["after"].Scalar());
@@ -325,18 +341,44 @@ struct DriverMessage {
     std::string text;
 };
 
-// Mesa: "3:12(5): error: ..."; NVIDIA: "3(12) : error C1008: ...".
+// Mesa: "3:12(5): error: ..."; NVIDIA: "3(12) : error C1008: ...". The source and line, and the
+// message from "error" on; nullopt for any other line.
+std::optional<DriverMessage> driverError(const std::string& line)
+{
+    size_t at = 0;
+    auto number = [&](int& out) {
+        const size_t start = at;
+        while (at < line.size() && std::isdigit(static_cast<unsigned char>(line[at])) && at - start < 9) ++at;
+        if (at == start) return false;
+        out = std::stoi(line.substr(start, at - start));
+        return true;
+    };
+    auto literal = [&](std::string_view s) {
+        if (line.compare(at, s.size(), s) != 0) return false;
+        at += s.size();
+        return true;
+    };
+    DriverMessage m{-1, 0, ""};
+    int column = 0;
+    if (!number(m.source)) return std::nullopt;
+    const size_t afterSource = at;
+    const bool mesa = literal(":") && number(m.line) && literal("(") && number(column) && literal("): ");
+    if (!mesa) {
+        at = afterSource;
+        if (!(literal("(") && number(m.line) && literal(") : "))) return std::nullopt;
+    }
+    if (line.compare(at, 5, "error") != 0) return std::nullopt;
+    m.text = line.substr(at);
+    return m;
+}
+
 DriverMessage firstError(const std::string& log)
 {
-    static const std::regex mesa(R"(^(\d+):(\d+)\(\d+\): (error.*)$)");
-    static const std::regex nvidia(R"(^(\d+)\((\d+)\) : (error.*)$)");
     std::istringstream lines(log);
     std::string line;
     DriverMessage fallback{-1, 0, ""};
     while (std::getline(lines, line)) {
-        std::smatch m;
-        if (std::regex_match(line, m, mesa) || std::regex_match(line, m, nvidia))
-            return {std::stoi(m[1].str()), std::stoi(m[2].str()), m[3].str()};
+        if (const auto m = driverError(line)) return *m;
         if (fallback.text.empty() && line.find("error") != std::string::npos) fallback.text = line;
     }
     if (fallback.text.empty()) fallback.text = log;

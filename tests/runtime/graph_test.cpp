@@ -86,3 +86,23 @@ TEST_CASE("runtime/graph: toDot lists every node and edge")
     CHECK(dot.find("\"a\" -> \"b\" [label=\"source (volume)\"]") != std::string::npos);
     CHECK(dot.find("image.segment") != std::string::npos);
 }
+
+TEST_CASE("runtime/graph: chains and cycles as long as a scene may hold are walked without recursion")
+{
+    std::string chain = segment("n0", "n9999");
+    for (int i = 1; i < 10000; ++i) chain += segment("n" + std::to_string(i), "n" + std::to_string(i - 1));
+    const SceneError e = graphError(chain);
+    CHECK(e.nodeId() == "n0");
+    // The loop's ends and a count, not ten thousand names.
+    CHECK(e.message().find("n0 -> n1 -> n2 -> n3 -> n4 -> (9991 more) -> n9996") != std::string::npos);
+    CHECK(e.message().size() < 200);
+}
+
+TEST_CASE("runtime/graph: a chain of ten thousand nodes orders")
+{
+    std::string chain = "  n0: {type: image.phantom}\n";
+    for (int i = 1; i < 10000; ++i) chain += segment("n" + std::to_string(i), "n" + std::to_string(i - 1));
+    const Graph g = graphOf(chain);
+    CHECK(g.order().front() == "n0");
+    CHECK(g.order().back() == "n9999");
+}

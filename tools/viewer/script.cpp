@@ -1,3 +1,4 @@
+#include "runtime/base/paths.h"
 #include "tools/viewer/script.h"
 
 #include <set>
@@ -34,14 +35,13 @@ void checkArgs(const Action& a, const SourceMark& mark)
 
 std::vector<Action> loadScript(const fs::path& file)
 {
-    YAML::Node root;
+    std::string text;
     try {
-        root = YAML::LoadFile(file.string());
-    } catch (const YAML::BadFile&) {
-        throw SceneError({file.string(), 0, 0}, "", "", "cannot open script");
-    } catch (const YAML::Exception& e) {
-        throw SceneError(toSourceMark(e.mark, file.string()), "", "", "malformed YAML: " + e.msg);
+        text = readFile(file);
+    } catch (const IoError& e) {
+        throw SceneError({file.string(), 0, 0}, "", "", std::string("cannot open script: ") + e.what());
     }
+    const YAML::Node root = readYaml(text, file.string());
     require(root.IsSequence(), toSourceMark(root.Mark(), file.string()), "a script is a list of actions");
     std::vector<Action> actions;
     for (const auto& item : root) {
