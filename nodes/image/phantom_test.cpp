@@ -325,7 +325,7 @@ nodes:
     CHECK(e.nodeId() == "p");
     CHECK(e.field() == "size");
     CHECK(e.line() == 5);
-    CHECK(e.message().find("limit") != std::string::npos);
+    CHECK(e.message().find("memory budget") != std::string::npos);
 }
 
 TEST_CASE("nodes/image.phantom: an absurdly fine dose grid is refused at dose.spacing")

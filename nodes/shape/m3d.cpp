@@ -6,6 +6,7 @@
 #include <map>
 #include <sstream>
 
+#include "runtime/base/limits.h"
 #include "runtime/base/paths.h"
 #include "runtime/base/text.h"
 #include "runtime/engine/scene_error.h"
@@ -20,6 +21,7 @@ namespace {
 // dotted keys ("model.figure[0].primitive[1][2].x").
 std::map<std::string, std::string> readRegistry(const fs::path& file)
 {
+    checkRegularFile(file, kMaxTextFileBytes);
     std::ifstream in(file);
     if (!in) throw IoError("'" + file.string() + "': cannot open the model");
     std::map<std::string, std::string> values;

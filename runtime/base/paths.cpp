@@ -7,6 +7,7 @@
 #include <sstream>
 #include <string>
 
+#include "runtime/base/limits.h"
 #include "runtime/engine/scene_error.h"
 
 namespace mgr {
@@ -24,6 +25,7 @@ fs::path nodesDir() { return resourceDir() / "nodes"; }
 
 std::string readFile(const fs::path& file)
 {
+    checkRegularFile(file, kMaxTextFileBytes);
     std::ifstream in(file, std::ios::binary);
     if (!in) throw IoError("cannot read '" + file.string() + "'");
     std::ostringstream s;

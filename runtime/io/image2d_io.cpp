@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <limits>
 
+#include "runtime/base/limits.h"
 #include "runtime/base/paths.h"
 #include "runtime/engine/scene_error.h"
 
@@ -12,6 +13,7 @@ namespace mgr {
 
 Image2D readImage2D(const std::filesystem::path& path)
 {
+    checkRegularFile(path, UINT64_MAX);
     auto input = OIIO::ImageInput::open(path.string());
     if (!input) throw IoError("'" + path.string() + "': cannot read the image: " + OIIO::geterror());
     const OIIO::ImageSpec& spec = input->spec();

@@ -3,6 +3,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "runtime/base/limits.h"
 #include "runtime/engine/scene_error.h"
 
 namespace mgr {
@@ -79,6 +80,7 @@ bool isColorLutFile(const fs::path& path) { return path.extension() == ".lut"; }
 
 LabelTable readLabelTable(const fs::path& path)
 {
+    checkRegularFile(path, kMaxTextFileBytes);
     std::ifstream in(path);
     if (!in) throw IoError("'" + path.string() + "': cannot open the label table");
     LabelTable table;
@@ -100,6 +102,7 @@ LabelTable readLabelTable(const fs::path& path)
 ColorLut readColorLut(const fs::path& path)
 {
     // mricron's .lut: 768 bytes, planar: 256 reds, then 256 greens, then 256 blues (docs/data.md).
+    checkRegularFile(path, kMaxTextFileBytes);
     std::ifstream in(path, std::ios::binary);
     if (!in) throw IoError("'" + path.string() + "': cannot open the color table");
     unsigned char bytes[768];

@@ -212,6 +212,16 @@ void GltfReader::addNode(int index, const glm::dmat4& parent, int depth)
 Mesh GltfReader::read()
 {
     // The default scene's nodes with their transforms; a file without scenes: every mesh as is.
+    // Nodes form trees: one parent at most. A node shared by two parents, again and again,
+    // would make the walk below exponential in the depth.
+    std::vector<int> parents(model_.nodes.size(), 0);
+    for (const auto& n : model_.nodes)
+        for (int child : n.children) {
+            if (child < 0 || static_cast<std::size_t>(child) >= model_.nodes.size())
+                throw error("a node has child " + std::to_string(child) + ", which does not exist");
+            if (++parents[static_cast<std::size_t>(child)] > 1)
+                throw error("node " + std::to_string(child) + " has two parents (glTF nodes form trees)");
+        }
     if (!model_.scenes.empty()) {
         const std::size_t scene = model_.defaultScene >= 0 ? static_cast<std::size_t>(model_.defaultScene) : 0;
         if (scene >= model_.scenes.size()) throw error("the default scene does not exist");

@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cmath>
 
+#include "runtime/base/limits.h"
 #include "runtime/engine/scene_error.h"
 #include "runtime/base/text.h"
 #include "runtime/io/mesh_formats.h"
@@ -98,8 +99,7 @@ Mesh readMesh(const fs::path& path)
     const auto& known = meshReadExtensions();
     if (std::find(known.begin(), known.end(), ext) == known.end())
         throw IoError(quoted(path) + ": unsupported mesh format '" + ext + "' (supported: " + join(known, ", ") + ")");
-    std::error_code ec;
-    if (!fs::is_regular_file(path, ec)) throw IoError(quoted(path) + ": no such file");
+    checkRegularFile(path, memoryBudget());
     Mesh m = ext == ".byu" ? readByu(path) : ext == ".gltf" || ext == ".glb" ? readGltf(path, ext) : readWithOpenMesh(path, ext);
     // Whatever the reader let through, consumers get finite positions and valid indices.
     for (std::size_t i = 0; i < m.positions.size(); ++i)

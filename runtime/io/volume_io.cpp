@@ -25,10 +25,12 @@
 #include <algorithm>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <mutex>
 #include <sstream>
 
 #include "runtime/io/itk_image.h"
+#include "runtime/base/limits.h"
 #include "runtime/base/paths.h"
 #include "runtime/engine/scene_error.h"
 #include "runtime/base/text.h"
@@ -175,6 +177,9 @@ VolumeInfo infoFromIo(itk::ImageIOBase& io, const fs::path& path)
         throw IoError(quoted(path) + ": " + std::to_string(info.components) + " components per voxel (at most 4)");
     for (unsigned axis = 0; axis < 3; ++axis) {
         const bool present = axis < dims;
+        if (present && io.GetDimensions(axis) > static_cast<itk::SizeValueType>(std::numeric_limits<int>::max()))
+            throw IoError(quoted(path) + ": " + std::to_string(io.GetDimensions(axis)) + " voxels along axis " +
+                          std::to_string(axis) + ": too many");
         info.geometry.size[axis] = present ? static_cast<int>(io.GetDimensions(axis)) : 1;
         info.geometry.spacing[axis] = present ? io.GetSpacing(axis) : 1.0;
         info.geometry.origin[axis] = present ? io.GetOrigin(axis) : 0.0;
@@ -450,6 +455,7 @@ VolumeInfo readVolumeInfo(const fs::path& path)
 {
     std::error_code ec;
     if (!fs::exists(path, ec)) throw IoError(quoted(path) + ": no such file or folder");
+    if (!fs::is_directory(path, ec)) checkRegularFile(path, UINT64_MAX);
     if (mayBeDicom(path)) rehearseDicom(path, [&] { readInfoDirect(path); });
     return readInfoDirect(path);
 }
@@ -458,6 +464,7 @@ Volume readVolume(const fs::path& path)
 {
     std::error_code ec;
     if (!fs::exists(path, ec)) throw IoError(quoted(path) + ": no such file or folder");
+    if (!fs::is_directory(path, ec)) checkRegularFile(path, UINT64_MAX);
     if (mayBeDicom(path)) rehearseDicom(path, [&] { readVolumeDirect(path); });
     return readVolumeDirect(path);
 }

@@ -13,8 +13,9 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "runtime/engine/scene_error.h"
+#include "runtime/base/limits.h"
 #include "runtime/base/text.h"
+#include "runtime/engine/scene_error.h"
 
 namespace mgr {
 
@@ -155,19 +156,6 @@ bool Geometry::sameGrid(const Geometry& other, double tolerance) const
     return true;
 }
 
-std::uint64_t maxVolumeBytes()
-{
-    if (const char* env = std::getenv("MGR_MAX_VOLUME_BYTES")) {
-        const unsigned long long v = std::strtoull(env, nullptr, 10);
-        if (v > 0) return v;
-    }
-    const std::uint64_t cap = 16ull << 30;
-    const long pages = sysconf(_SC_PHYS_PAGES);
-    const long pageSize = sysconf(_SC_PAGE_SIZE);
-    if (pages <= 0 || pageSize <= 0) return cap;
-    return std::min(cap, static_cast<std::uint64_t>(pages) * static_cast<std::uint64_t>(pageSize) / 2);
-}
-
 void checkVolumeSize(const glm::ivec3& size, int components, ScalarType scalar, const std::string& what)
 {
     if (size.x <= 0 || size.y <= 0 || size.z <= 0 || components <= 0)
@@ -175,12 +163,9 @@ void checkVolumeSize(const glm::ivec3& size, int components, ScalarType scalar, 
                       std::to_string(size.z) + " must be positive");
     // Long double: the product of three int dimensions and a size can overflow 64 bits.
     const long double bytes = static_cast<long double>(size.x) * size.y * size.z * components * scalarSize(scalar);
-    const std::uint64_t limit = maxVolumeBytes();
-    if (bytes > static_cast<long double>(limit))
-        throw IoError(what + ": " + std::to_string(size.x) + " x " + std::to_string(size.y) + " x " +
-                      std::to_string(size.z) + " x " + std::to_string(components) + " " + scalarName(scalar) +
-                      " would need " + formatBytes(static_cast<double>(bytes)) + ", more than the limit of " +
-                      formatBytes(static_cast<double>(limit)) + " (MGR_MAX_VOLUME_BYTES)");
+    checkBudget(what, std::to_string(size.x) + " x " + std::to_string(size.y) + " x " + std::to_string(size.z) + " x " +
+                          std::to_string(components) + " " + scalarName(scalar),
+                bytes);
 }
 
 Volume Volume::allocate(const Geometry& geometry, ScalarType scalar, int components)

@@ -83,10 +83,8 @@ struct ValueRange {
     double max = 0.0;
 };
 
-// The largest voxel buffer MGR will allocate: MGR_MAX_VOLUME_BYTES, else half the physical
-// memory, at most 16 GiB. Checked before allocating, so an absurd header cannot exhaust memory.
-std::uint64_t maxVolumeBytes();
-// Throws IoError naming `what` when a grid of this shape would exceed maxVolumeBytes().
+// Throws IoError naming `what` when a grid of this shape would exceed the memory budget
+// (runtime/base/limits.h). Checked before allocating, so an absurd header cannot exhaust memory.
 void checkVolumeSize(const glm::ivec3& size, int components, ScalarType scalar, const std::string& what);
 
 // Zeroed memory from calloc, and no second zeroing by the vector: calloc gives a large block as

@@ -3,6 +3,7 @@
 
 #include <iostream>
 
+#include "runtime/base/limits.h"
 #include "tools/cli/commands.h"
 #include "tools/cli/render_commands.h"
 #include "tools/viewer/viewer.h"
@@ -27,6 +28,9 @@ int main(int argc, char** argv)
     CLI::App app{"MGR: model-guided rendering of medical images, from YAML scene graphs."};
     app.set_version_flag("--version", std::string("mgr ") + MGR_VERSION);
     app.require_subcommand(1);
+    std::string maxMemory;
+    app.add_option("--max-memory", maxMemory,
+                   "Largest buffer a file may make MGR allocate, e.g. 512M, 4G (default: $MGR_MAX_MEMORY, else half the memory)");
 
     SceneOptions options;
     std::vector<std::string> scenes;
@@ -107,6 +111,14 @@ int main(int argc, char** argv)
     } catch (const CLI::ParseError& e) {
         const int code = app.exit(e);
         return code == 0 ? 0 : 2;
+    }
+    if (!maxMemory.empty()) {
+        const auto bytes = mgr::parseByteSize(maxMemory);
+        if (!bytes || *bytes == 0) {
+            std::cerr << "--max-memory: expected a size such as 512M or 4G, got '" << maxMemory << "'\n";
+            return 2;
+        }
+        mgr::setMemoryBudget(*bytes);
     }
     if (*validate) return validateCommand(scenes, options);
     return guarded([&] {

@@ -1,4 +1,4 @@
-# expect: 7: raw.size: raw layout: 65536 x 65536 x 65536 x 1 float32 would need 1024.0 TiB, more than the limit
+# expect: 7: raw.size: raw layout: 65536 x 65536 x 65536 x 1 float32 would need 1024.0 TiB, more than the memory budget
 mgr: 1
 nodes:
   ct:

@@ -1,0 +1,4 @@
+# expect: 4: more than the limit
+mgr: 1
+nodes:
+  ct: {type: image.volume, file: fixtures/absurd.nrrd}

@@ -1,0 +1,3 @@
+# expect: 2: a scene is a mapping
+- image.volume
+- image.labels

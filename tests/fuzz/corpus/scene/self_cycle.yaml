@@ -1,0 +1,7 @@
+# expect: 6: cycle: a -> a
+mgr: 1
+nodes:
+  a:
+    type: image.segment
+    source: a
+    threshold: [1, 1]

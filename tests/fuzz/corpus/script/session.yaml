@@ -1,0 +1,6 @@
+- idle: true
+- {after: 0.5, set: {shade.params.ambient: 0.8}}
+- replace: {file: tf.yaml, from: tf_red.yaml}
+- drag: {frames: 30, azimuth: 90}
+- screenshot: out.png
+- quit: true

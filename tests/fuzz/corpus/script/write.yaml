@@ -1,0 +1,4 @@
+- write: {file: a.yaml, text: "mgr: 1"}
+- camera: {azimuth: 30}
+- expect: {reloads: 1}
+- quit: true
