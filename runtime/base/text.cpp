@@ -1,6 +1,7 @@
 #include "runtime/base/text.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdio>
 
 namespace mgr {
@@ -144,6 +145,25 @@ bool isWord(std::string_view s)
     return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) {
         return digit(c) || (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_';
     });
+}
+
+bool isUtf8(std::string_view s)
+{
+    for (size_t i = 0; i < s.size();) {
+        const auto c = static_cast<unsigned char>(s[i]);
+        const size_t n = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xe ? 3 : (c >> 3) == 0x1e ? 4 : 0;
+        if (n == 0 || i + n > s.size()) return false;
+        std::uint32_t code = n == 1 ? c : c & (0x7fu >> n);
+        for (size_t k = 1; k < n; ++k) {
+            const auto next = static_cast<unsigned char>(s[i + k]);
+            if ((next >> 6) != 0x2) return false;
+            code = (code << 6) | (next & 0x3fu);
+        }
+        static const std::uint32_t least[] = {0, 0, 0x80, 0x800, 0x10000};
+        if (code < least[n] || code > 0x10ffff || (code >= 0xd800 && code <= 0xdfff)) return false;
+        i += n;
+    }
+    return true;
 }
 
 std::string_view trim(std::string_view s)

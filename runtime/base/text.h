@@ -29,6 +29,7 @@ bool isHexInteger(std::string_view s);  // 0x[0-9a-fA-F]+
 bool isDecimal(std::string_view s);     // [-+]?(.[0-9]+|[0-9]+(.[0-9]*)?)([eE][-+]?[0-9]+)?
 bool isIdentifier(std::string_view s);  // [a-z_][a-z0-9_]*
 bool isWord(std::string_view s);        // [A-Za-z0-9_]+
+bool isUtf8(std::string_view s);        // well-formed UTF-8: no stray, overlong or surrogate sequences
 
 // `s` without leading and trailing white space, and every run of white space inside as one ' '.
 std::string collapseSpace(std::string_view s);

@@ -220,7 +220,10 @@ void SchemaRegistry::checkWords(const Json& value, std::vector<std::string>& pat
 {
     constexpr size_t kMaxWord = 1024;
     auto check = [&](const std::string& s) {
-        if (const size_t n = longestWord(s); n > kMaxWord)
+        // valijson counts characters by reading UTF-8 lead bytes off a table: bytes that are
+        // not UTF-8 (a file name from another system, a mangled file) would read past it.
+        if (!isUtf8(s)) out.push_back({path, "the text is not valid UTF-8"});
+        else if (const size_t n = longestWord(s); n > kMaxWord)
             out.push_back({path, "a word of " + std::to_string(n) + " characters (at most " + std::to_string(kMaxWord) + ")"});
     };
     if (value.is_string()) check(value.get_ref<const std::string&>());

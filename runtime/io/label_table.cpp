@@ -1,5 +1,6 @@
 #include "runtime/io/label_table.h"
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -17,6 +18,14 @@ bool isNumber(const std::string& s, double& out)
     char* end = nullptr;
     out = std::strtod(s.c_str(), &end);
     return !s.empty() && *end == '\0';
+}
+
+// A whole number an int holds (a cast of anything else is undefined).
+bool wholeInt(double v, int& out)
+{
+    if (!(v >= -2147483648.0 && v <= 2147483647.0) || v != std::floor(v)) return false;
+    out = static_cast<int>(v);
+    return true;
 }
 
 glm::vec4 colorFrom(const std::vector<double>& rgba)
@@ -39,8 +48,7 @@ bool parseItkSnap(const std::string& line, LabelEntry& e)
     if (open == std::string::npos || close <= open) return false;
     std::istringstream in(line.substr(0, open));
     double value, r, g, b, a;
-    if (!(in >> value >> r >> g >> b >> a)) return false;
-    e.value = static_cast<int>(value);
+    if (!(in >> value >> r >> g >> b >> a) || !wholeInt(value, e.value)) return false;
     e.name = line.substr(open + 1, close - open - 1);
     e.color = glm::vec4(r / 255.0, g / 255.0, b / 255.0, a);
     return true;
@@ -54,10 +62,9 @@ LabelEntry parseLine(const std::string& line, const fs::path& path, int lineNumb
     std::vector<std::string> words;
     for (std::string w; in >> w;) words.push_back(w);
     double value = 0;
-    if (words.size() < 2 || !isNumber(words[0], value) || value != static_cast<int>(value))
+    if (words.size() < 2 || !isNumber(words[0], value) || !wholeInt(value, e.value))
         throw IoError("'" + path.string() + "':" + std::to_string(lineNumber) +
                       ": expected 'value name [code | r g b [a]]'");
-    e.value = static_cast<int>(value);
     e.name = words[1];
     e.color = paletteColor(e.value);
     std::vector<double> numbers;
@@ -67,8 +74,12 @@ LabelEntry parseLine(const std::string& line, const fs::path& path, int lineNumb
             throw IoError("'" + path.string() + "':" + std::to_string(lineNumber) + ": '" + words[i] + "' is not a number");
         numbers.push_back(x);
     }
-    if (numbers.size() == 1) e.code = static_cast<int>(numbers[0]);
-    else if (numbers.size() >= 3) e.color = colorFrom(numbers);
+    if (numbers.size() == 1) {
+        int code = 0;
+        if (!wholeInt(numbers[0], code))
+            throw IoError("'" + path.string() + "':" + std::to_string(lineNumber) + ": the code must be a whole number");
+        e.code = code;
+    } else if (numbers.size() >= 3) e.color = colorFrom(numbers);
     else if (!numbers.empty())
         throw IoError("'" + path.string() + "':" + std::to_string(lineNumber) + ": expected one code or 3-4 color values");
     return e;

@@ -7,6 +7,6 @@ using namespace mgr;
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
     const auto file = fuzz::writeScratch("session.yaml", {reinterpret_cast<const char*>(data), size});
-    fuzz::expectClean([&] { loadScript(file); });
+    fuzz::expectClean([&] { viewer::loadScript(file); });
     return 0;
 }

@@ -27,7 +27,9 @@ RawLayout layoutFrom(const std::string& line)
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
     fuzz::limitMemory();
-    for (const auto& [name, text] : fuzz::parts({reinterpret_cast<const char*>(data), size})) {
+    for (const auto& part : fuzz::parts({reinterpret_cast<const char*>(data), size})) {
+        const std::string& name = part.first;
+        const std::string& text = part.second;
         if (name == "raw") {
             const size_t eol = text.find('\n');
             const auto file = fuzz::writeScratch("volume.raw", eol == std::string::npos ? "" : text.substr(eol + 1));

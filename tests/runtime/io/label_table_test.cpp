@@ -73,3 +73,20 @@ TEST_CASE("runtime/io/label_table: the AAL atlas' own table and lut")
     // Left and right halves of a structure share their color in AAL's lut.
     CHECK(t.find(71)->color == t.find(72)->color);
 }
+
+TEST_CASE("runtime/io/label_table: values and codes beyond an int are errors at their line (found by fuzzing)")
+{
+    TempDir dir;
+    for (const std::string line : {"2222222222222222222 far", "1 a 1e300", "1.5 half", "nan x", "   3e40 0 0 0 1 1 1 \"big\""}) {
+        CAPTURE(line);
+        writeText(dir / "t.txt", "1 ok\n" + line + "\n");
+        try {
+            const LabelTable t = readLabelTable(dir / "t.txt");
+            FAIL("no error for: " << line);
+        } catch (const IoError& e) {
+            CHECK(std::string(e.what()).find("t.txt':2:") != std::string::npos);
+        }
+    }
+    writeText(dir / "t.txt", "1e3 thousand 7\n");
+    CHECK(readLabelTable(dir / "t.txt").find(1000)->code == 7);
+}

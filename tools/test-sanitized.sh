@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# The whole suite again, built by clang with AddressSanitizer and UndefinedBehaviorSanitizer and
+# instrumented for libFuzzer, in build-asan/; then each fuzz target for a short, fixed time on
+# its seed corpus (docs/hardening.md). CI runs it after tools/test.sh. Safe to run again.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+cd "$root"
+bash tools/install-deps.sh
+CC=clang CXX=clang++ cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMGR_FUZZ=ON \
+  -DMGR_FUZZ_SECONDS="${MGR_FUZZ_SECONDS:-20}" >/dev/null
+cmake --build build-asan --parallel "$(nproc)"
+[ -d data/mricron ] || bash tools/fetch-data.sh
+# Leaks inside Mesa's llvmpipe, X and fontconfig are theirs (tools/sanitizers/lsan.supp).
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1"
+export LSAN_OPTIONS="suppressions=$root/tools/sanitizers/lsan.supp:print_suppressions=0"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+ctest --test-dir build-asan --output-on-failure --parallel "$(nproc)"
