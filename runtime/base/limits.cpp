@@ -6,6 +6,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
 
 #include "runtime/base/text.h"
 #include "runtime/engine/scene_error.h"
@@ -79,6 +80,15 @@ void checkRegularFile(const fs::path& file, std::uint64_t maxBytes)
     if (size > maxBytes)
         throw IoError("'" + file.string() + "': " + formatBytes(static_cast<double>(size)) + ", more than the " +
                       formatBytes(static_cast<double>(maxBytes)) + " MGR reads from a file of this kind");
+}
+
+long residentKib()
+{
+    std::ifstream in("/proc/self/status");
+    std::string line;
+    while (std::getline(in, line))
+        if (line.rfind("VmRSS:", 0) == 0) return std::stol(line.substr(6));
+    return 0;
 }
 
 }  // namespace mgr

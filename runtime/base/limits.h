@@ -29,4 +29,7 @@ void checkRegularFile(const std::filesystem::path& file, std::uint64_t maxBytes)
 // Text files MGR reads whole (scenes, fragments, tables, scripts, BYU): at most this much.
 constexpr std::uint64_t kMaxTextFileBytes = 256ull << 20;
 
+// This process's resident memory now (VmRSS), in KiB; 0 where /proc is absent.
+long residentKib();
+
 }  // namespace mgr

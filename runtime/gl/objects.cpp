@@ -1,10 +1,23 @@
 #include "runtime/gl/objects.h"
 
+#include <atomic>
+
 #include <glm/gtc/type_ptr.hpp>
 
 #include "runtime/engine/scene_error.h"
 
 namespace mgr::gl {
+
+namespace {
+std::atomic<long> liveHandles{0};
+}  // namespace
+
+Handle::Handle(GLuint id, Deleter deleter) : id_(id), deleter_(deleter)
+{
+    if (id_ && deleter_) ++liveHandles;
+}
+
+long Handle::live() { return liveHandles.load(); }
 
 Handle& Handle::operator=(Handle&& other) noexcept
 {
@@ -19,7 +32,10 @@ Handle& Handle::operator=(Handle&& other) noexcept
 
 void Handle::reset()
 {
-    if (id_ && deleter_) deleter_(id_);
+    if (id_ && deleter_) {
+        deleter_(id_);
+        --liveHandles;
+    }
     id_ = 0;
 }
 

@@ -16,8 +16,11 @@ class Handle {
 public:
     using Deleter = void (*)(GLuint);
     Handle() = default;
-    Handle(GLuint id, Deleter deleter) : id_(id), deleter_(deleter) {}
+    Handle(GLuint id, Deleter deleter);
     ~Handle() { reset(); }
+    // GL objects MGR holds now, over every context: every texture, framebuffer, program and
+    // vertex array is a Handle (the viewer's soak benchmark watches this stay flat).
+    static long live();
     Handle(Handle&& other) noexcept : id_(other.id_), deleter_(other.deleter_) { other.id_ = 0; }
     Handle& operator=(Handle&& other) noexcept;
     Handle(const Handle&) = delete;

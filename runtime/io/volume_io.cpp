@@ -224,6 +224,10 @@ std::string headerField(const std::string& header, const std::string& key, const
     return {};
 }
 
+// NIfTI's vox_offset is a float: as a byte offset, no further than any file reaches (a cast
+// of a larger float is undefined).
+std::uint64_t voxelOffset(float voxOffset) { return static_cast<std::uint64_t>(std::min(voxOffset, 1e15f)); }
+
 DataLocation locateData(const fs::path& path, const std::string& format)
 {
     if (isGzip(path)) return {};
@@ -232,8 +236,8 @@ DataLocation locateData(const fs::path& path, const std::string& format)
         if (header.size() < 112) return {path, 352, true};
         float voxOffset = 0;
         std::memcpy(&voxOffset, header.data() + 108, sizeof voxOffset);
-        if (voxOffset < 348) return {};  // a .hdr/.img pair or a byte-swapped header: let ITK judge
-        return {path, static_cast<std::uint64_t>(voxOffset), true};
+        if (!(voxOffset >= 348)) return {};  // a .hdr/.img pair, a byte-swapped header, NaN: let ITK judge
+        return {path, voxelOffset(voxOffset), true};
     }
     if (format == "NRRD") {
         if (const std::string encoding = headerField(header, "encoding", ":"); encoding != "raw") return {};
@@ -282,7 +286,7 @@ void checkGzipNifti(const fs::path& path, const VolumeInfo& info)
     int status = Z_OK;
     const std::string zerror = got < 0 ? gzerror(in, &status) : "";
     gzclose(in);
-    const std::uint64_t expected = static_cast<std::uint64_t>(std::max(352.0f, voxOffset)) + info.dataBytes();
+    const std::uint64_t expected = voxelOffset(voxOffset >= 352.0f ? voxOffset : 352.0f) + info.dataBytes();
     if (total < expected)
         throw IoError(quoted(path) + ": truncated: expected " + std::to_string(expected) + " bytes once decompressed (" +
                       layoutText(info.geometry.size, info.components, info.scalar) + "), the gzip data holds " +

@@ -44,6 +44,8 @@ public:
     std::shared_ptr<const gl::Program> program(const std::vector<gl::ShaderSource>& sources);
     int programsCompiled() const { return compiled_; }
     double compileMs() const { return compileMs_; }  // spent compiling and linking, all programs
+    std::size_t uploadsHeld() const { return uploads_.size(); }
+    std::size_t programsHeld() const { return programs_.size(); }
 
     // Shows a frame in the window; a no-op when headless.
     void present(const Frame& frame) const;

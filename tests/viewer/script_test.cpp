@@ -47,4 +47,10 @@ TEST_CASE("tools/viewer/script: malformed scripts name the line")
     CHECK(errorOf("- {idle: true, quit: true}\n").find("one action per list item") != std::string::npos);
     CHECK(errorOf("screenshot: a.png\n").find("a script is a list") != std::string::npos);
     CHECK(errorOf("- [unclosed\n").find("malformed YAML") != std::string::npos);
+    // Found by fuzzing: arguments of the wrong kind were read as numbers when the action ran.
+    CHECK(errorOf("- drag: {frames: \"3mzui 0\", ath: 90}\n").find("bad.yaml:1:") != std::string::npos);
+    CHECK(errorOf("- drag: {frames: 5, azimuth: left}\n").find("drag: expected") != std::string::npos);
+    CHECK(errorOf("- camera: {azimuth: [1]}\n").find("camera: azimuth, elevation and distance are numbers") != std::string::npos);
+    CHECK(errorOf("- expect: {error: maybe}\n").find("expect: {error") != std::string::npos);
+    CHECK(errorOf("- frames: 10000000000\n").find("frames: expected a count") != std::string::npos);
 }

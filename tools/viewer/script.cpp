@@ -11,24 +11,39 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::set<std::string> kKinds{"frames", "idle", "set", "write", "replace", "camera", "drag", "screenshot", "capture", "save", "expect", "quit"};
+const std::set<std::string> kKinds{"frames", "idle", "set", "write", "replace", "camera", "drag", "screenshot", "capture", "save", "expect", "stats", "quit"};
 
 void require(bool ok, const SourceMark& mark, const std::string& message)
 {
     if (!ok) throw SceneError(mark, "", "", message);
 }
 
+// Whether `v` has no `key`, or has it as a value `ok` accepts.
+template <class Ok> bool optional(const Json& v, const char* key, Ok ok) { return !v.contains(key) || ok(v[key]); }
+bool isNumber(const Json& x) { return x.is_number(); }
+bool isCount(const Json& x) { return x.is_number_integer() && x.get<long long>() >= 0 && x.get<long long>() <= 1000000; }
+
 void checkArgs(const Action& a, const SourceMark& mark)
 {
     const Json& v = a.args;
-    if (a.kind == "frames") require(v.is_number_integer() && v.get<int>() >= 0, mark, "frames: expected a count");
+    if (a.kind == "frames") require(isCount(v), mark, "frames: expected a count up to 1000000");
     if (a.kind == "screenshot" || a.kind == "save" || a.kind == "capture") require(v.is_string(), mark, a.kind + ": expected a file name");
     if (a.kind == "set" || a.kind == "camera" || a.kind == "expect") require(v.is_object(), mark, a.kind + ": expected a mapping");
+    if (a.kind == "camera")
+        require(optional(v, "azimuth", isNumber) && optional(v, "elevation", isNumber) && optional(v, "distance", isNumber), mark,
+                "camera: azimuth, elevation and distance are numbers");
+    if (a.kind == "expect")
+        require(optional(v, "error", [](const Json& x) { return x.is_boolean(); }) &&
+                    optional(v, "contains", [](const Json& x) { return x.is_string(); }),
+                mark, "expect: {error: true|false, contains: TEXT}");
     if (a.kind == "write" || a.kind == "replace")
         require(v.is_object() && v.contains("file") && v["file"].is_string() &&
                     ((v.contains("text") && v["text"].is_string()) || (v.contains("from") && v["from"].is_string())),
                 mark, a.kind + ": expected {file: NAME, text: TEXT} or {file: NAME, from: OTHER}");
-    if (a.kind == "drag") require(v.is_object() && v.value("frames", 0) > 0, mark, "drag: expected {frames: N, azimuth: DEGREES}");
+    if (a.kind == "drag")
+        require(v.is_object() && v.contains("frames") && isCount(v["frames"]) && v["frames"].get<int>() > 0 &&
+                    optional(v, "azimuth", isNumber),
+                mark, "drag: expected {frames: N, azimuth: DEGREES}");
 }
 
 }  // namespace

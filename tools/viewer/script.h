@@ -15,6 +15,7 @@
 //   - capture: OUT.png          the window as shown, panels included
 //   - save: OUT.yaml            write the scene with the edits to a new file
 //   - expect: {error: true|false, contains: TEXT}   exit 1 unless the error overlay agrees
+//   - stats: LABEL              print "stats LABEL rss_kib=.. gl_objects=.. uploads=.. programs=.."
 //   - quit: true
 #include <filesystem>
 #include <string>

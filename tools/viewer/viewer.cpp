@@ -13,6 +13,7 @@
 #include <fstream>
 #include <iostream>
 
+#include "runtime/base/limits.h"
 #include "runtime/engine/disk_cache.h"
 #include "runtime/gl/context.h"
 #include "runtime/render/gpu_context.h"
@@ -497,6 +498,12 @@ bool Viewer::stepAction(const Action& a)
     if (a.kind == "screenshot") screenshot(at(a.args.get<std::string>()));
     if (a.kind == "capture") capture_ = at(a.args.get<std::string>());
     if (a.kind == "save") saveTo(at(a.args.get<std::string>()), false);
+    if (a.kind == "stats") {
+        const GpuContext& gpu = *gpu_;
+        std::cout << "stats " << (a.args.is_string() ? a.args.get<std::string>() : a.args.dump()) << " rss_kib=" << residentKib()
+                  << " gl_objects=" << gl::Handle::live() << " uploads=" << gpu.uploadsHeld() << " programs=" << gpu.programsHeld()
+                  << std::endl;
+    }
     if (a.kind == "expect") {
         const bool wantError = a.args.value("error", false);
         const std::string contains = a.args.value("contains", "");

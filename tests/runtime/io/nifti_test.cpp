@@ -3,6 +3,8 @@
 // their header edited byte by byte.
 #include <doctest/doctest.h>
 
+#include <limits>
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -149,4 +151,17 @@ TEST_CASE("runtime/io/nifti: a big-endian header is read in its own byte order; 
     const float flat[3][4] = {{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 0, 0}};  // k maps nowhere
     f.sformRows(flat);
     CHECK_THROWS_AS(f.read(), IoError);
+}
+
+TEST_CASE("runtime/io/nifti: a vox_offset past any file, NaN or infinite is an error, not a cast out of range (found by fuzzing)")
+{
+    for (const float offset : {4.5e27f, std::numeric_limits<float>::infinity(), 1e12f}) {
+        CAPTURE(offset);
+        NiftiFile f;
+        poke(f.bytes, 108, offset);
+        CHECK_THROWS_WITH_AS(f.read(), doctest::Contains("truncated"), IoError);
+    }
+    NiftiFile f;  // NaN: MGR leaves it to ITK, which reads the voxels after the header
+    poke(f.bytes, 108, std::numeric_limits<float>::quiet_NaN());
+    CHECK(f.read().voxelCount() == 60u);
 }
