@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <vector>
 
 #include "runtime/engine/scene_error.h"
 
@@ -116,20 +117,69 @@ std::string codeName(short code)
     }
 }
 
-}  // namespace
-
-std::optional<NiftiOrientation> niftiOrientation(const unsigned char* bytes, std::size_t count)
+// The header's fields in its own byte order, told by sizeof_hdr; nothing for NIfTI-2 or another format.
+std::optional<Fields> fieldsOf(const unsigned char* bytes, std::size_t count)
 {
     if (count < kHeaderBytes) return std::nullopt;
     int sizeofHdr = 0;
     std::memcpy(&sizeofHdr, bytes, sizeof sizeofHdr);
-    bool swap = false;
-    if (sizeofHdr != static_cast<int>(kHeaderBytes)) {
-        std::reverse(reinterpret_cast<unsigned char*>(&sizeofHdr), reinterpret_cast<unsigned char*>(&sizeofHdr) + 4);
-        if (sizeofHdr != static_cast<int>(kHeaderBytes)) return std::nullopt;  // NIfTI-2, or not NIfTI
-        swap = true;
-    }
-    const Fields h(bytes, swap);
+    if (sizeofHdr == static_cast<int>(kHeaderBytes)) return Fields(bytes, false);
+    std::reverse(reinterpret_cast<unsigned char*>(&sizeofHdr), reinterpret_cast<unsigned char*>(&sizeofHdr) + 4);
+    if (sizeofHdr == static_cast<int>(kHeaderBytes)) return Fields(bytes, true);
+    return std::nullopt;
+}
+
+// The first non-finite float among `count` at `offset`, by name, or "".
+std::string nonFinite(const Fields& h, std::size_t offset, int count, const char* name)
+{
+    for (int k = 0; k < count; ++k)
+        if (!std::isfinite(h.f(offset + static_cast<std::size_t>(4 * k)))) return std::string(name) + "[" + std::to_string(k) + "]";
+    return "";
+}
+
+// 348 bytes of header from a .nii, .nii.gz or .hdr; nothing when the file is shorter.
+std::optional<std::vector<unsigned char>> headerBytes(const std::filesystem::path& path)
+{
+    gzFile in = gzopen(path.c_str(), "rb");  // reads plain files as they are
+    if (!in) throw IoError("'" + path.string() + "': cannot open");
+    std::vector<unsigned char> header(kHeaderBytes);
+    const int got = gzread(in, header.data(), static_cast<unsigned>(header.size()));
+    gzclose(in);
+    if (got < static_cast<int>(kHeaderBytes)) return std::nullopt;  // ITK reports the short file
+    return header;
+}
+
+}  // namespace
+
+std::string niftiHeaderProblem(const unsigned char* bytes, std::size_t count)
+{
+    const auto h = fieldsOf(bytes, count);
+    if (!h) return "";
+    const short dims = h->s(40);
+    if (dims < 1 || dims > 7) return "dim[0] is " + std::to_string(dims) + ", not 1 to 7";
+    for (int a = 1; a <= dims; ++a)
+        if (h->s(40 + static_cast<std::size_t>(2 * a)) < 1)
+            return "dim[" + std::to_string(a) + "] is " + std::to_string(h->s(40 + static_cast<std::size_t>(2 * a)));
+    std::string bad = nonFinite(*h, 76, 8, "pixdim");
+    if (bad.empty() && h->s(252) > 0) bad = nonFinite(*h, 256, 6, "quatern/qoffset");
+    if (bad.empty() && h->s(254) > 0) bad = nonFinite(*h, 280, 12, "srow");
+    if (bad.empty()) bad = nonFinite(*h, 112, 2, "scl_slope/scl_inter");
+    return bad.empty() ? "" : bad + " is not a finite number";
+}
+
+void checkNiftiHeader(const std::filesystem::path& path)
+{
+    const auto header = headerBytes(path);
+    if (!header) return;
+    if (const std::string problem = niftiHeaderProblem(header->data(), header->size()); !problem.empty())
+        throw IoError("'" + path.string() + "': a broken NIfTI header: " + problem);
+}
+
+std::optional<NiftiOrientation> niftiOrientation(const unsigned char* bytes, std::size_t count)
+{
+    const auto fields = fieldsOf(bytes, count);
+    if (!fields) return std::nullopt;  // NIfTI-2, or not NIfTI
+    const Fields& h = *fields;
     glm::ivec3 size;
     glm::dvec3 pixdim;
     for (int a = 0; a < 3; ++a) {
@@ -160,14 +210,10 @@ std::optional<NiftiOrientation> niftiOrientation(const unsigned char* bytes, std
 
 std::optional<NiftiOrientation> readNiftiOrientation(const std::filesystem::path& path)
 {
-    gzFile in = gzopen(path.c_str(), "rb");  // reads plain files as they are
-    if (!in) throw IoError("'" + path.string() + "': cannot open");
-    unsigned char header[kHeaderBytes];
-    const int got = gzread(in, header, sizeof header);
-    gzclose(in);
-    if (got < static_cast<int>(kHeaderBytes)) return std::nullopt;  // ITK reports the short file
+    const auto header = headerBytes(path);
+    if (!header) return std::nullopt;
     try {
-        return niftiOrientation(header, kHeaderBytes);
+        return niftiOrientation(header->data(), header->size());
     } catch (const IoError& e) {
         throw IoError("'" + path.string() + "': " + e.what());
     }

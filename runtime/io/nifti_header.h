@@ -21,6 +21,14 @@ struct NiftiOrientation {
 // and anything else are left to ITK. Throws IoError for a header that cannot be read.
 std::optional<NiftiOrientation> readNiftiOrientation(const std::filesystem::path& path);
 
+// What ITK 5.2's NIfTI reader would abort on (vnl asserts its matrices finite) or misread,
+// checked before ITK opens the file: dim[0] outside 1..7, a dimension below 1, a non-finite
+// pixdim, qform (when qform_code > 0), sform (when sform_code > 0) or scaling. "" when none,
+// or when the bytes are not a NIfTI-1 header.
+std::string niftiHeaderProblem(const unsigned char* header, std::size_t bytes);
+// The same for a file; throws IoError naming it.
+void checkNiftiHeader(const std::filesystem::path& path);
+
 // The 348 header bytes as NIfTI-1 defines them, in the file's byte order.
 std::optional<NiftiOrientation> niftiOrientation(const unsigned char* header, std::size_t bytes);
 

@@ -321,6 +321,7 @@ itk::ImageIOBase::Pointer openImageIo(const fs::path& path)
         throw IoError(quoted(path) + ": not a volume format MGR reads (NIfTI, NRRD, MetaImage, DICOM)");
     }
     io->SetFileName(path.string());
+    checkNiftiHeader(path);  // what ITK would abort on rather than report
     try {
         io->ReadImageInformation();
     } catch (const itk::ExceptionObject& e) {

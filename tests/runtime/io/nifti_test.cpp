@@ -165,3 +165,33 @@ TEST_CASE("runtime/io/nifti: a vox_offset past any file, NaN or infinite is an e
     poke(f.bytes, 108, std::numeric_limits<float>::quiet_NaN());
     CHECK(f.read().voxelCount() == 60u);
 }
+
+TEST_CASE("runtime/io/nifti: non-finite transforms and bad dimensions are refused before ITK, which would abort (found by fuzzing)")
+{
+    struct Case {
+        std::size_t offset;
+        float value;
+        short qform, sform;
+        const char* says;
+    };
+    const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+    for (const Case c : {Case{80, nan, 1, 0, "pixdim[1]"}, Case{264, inf, 1, 0, "quatern/qoffset[2]"},
+                         Case{300, nan, 0, 2, "srow[5]"}, Case{112, inf, 0, 0, "scl_slope/scl_inter[0]"}}) {
+        CAPTURE(c.says);
+        NiftiFile f;
+        f.codes(c.qform, c.sform);
+        poke(f.bytes, c.offset, c.value);
+        const std::string expected = std::string("a broken NIfTI header: ") + c.says + " is not a finite number";
+        CHECK_THROWS_WITH_AS(f.read(), doctest::Contains(expected.c_str()), IoError);
+    }
+    NiftiFile f;
+    poke(f.bytes, 40, short(9));
+    CHECK_THROWS_WITH_AS(f.read(), doctest::Contains("dim[0] is 9"), IoError);
+    NiftiFile g;
+    poke(g.bytes, 44, short(0));
+    CHECK_THROWS_WITH_AS(g.read(), doctest::Contains("dim[2] is 0"), IoError);
+    NiftiFile sformUnused;  // a garbage sform with sform_code 0 is not read, so not refused
+    sformUnused.codes(1, 0);
+    poke(sformUnused.bytes, 300, nan);
+    CHECK(sformUnused.read().voxelCount() == 60u);
+}
