@@ -10,7 +10,11 @@ CC=clang CXX=clang++ cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWit
   -DMGR_FUZZ_SECONDS="${MGR_FUZZ_SECONDS:-20}" >/dev/null
 cmake --build build-asan --parallel "$(nproc)"
 [ -d data/mricron ] || bash tools/fetch-data.sh
-# Leaks inside Mesa's llvmpipe, X and fontconfig are theirs (tools/sanitizers/lsan.supp).
+# Leaks inside Mesa's llvmpipe, X, fontconfig, ITK and OpenMesh are theirs
+# (tools/sanitizers/lsan.supp). Mesa unloads its driver before LeakSanitizer looks, which
+# leaves the driver's allocations without a name to suppress: keep it loaded.
+dri=/usr/lib/x86_64-linux-gnu/dri/swrast_dri.so
+[ -f "$dri" ] && export LD_PRELOAD="$dri"
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1"
 export LSAN_OPTIONS="suppressions=$root/tools/sanitizers/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"

@@ -86,7 +86,9 @@ TEST_CASE("nodes/shader.fragment: malformed headers are errors at their line, ne
         {"inputs: " + std::string(100, '[') + std::string(100, ']'), "nested deeper than 64 levels"},
         {"stage: [classify", "malformed header"},
     };
-    for (const auto& [line, message] : cases) {
+    for (const auto& c : cases) {
+        const std::string& line = c.first;
+        const std::string& message = c.second;
         CAPTURE(line);
         const std::string scene = head() + "  red:\n    type: shader.fragment\n    source: |\n"
                                   "      /*--- mgr-fragment\n      name: red\n      " + line + "\n"

@@ -422,7 +422,8 @@ TEST_CASE("nodes/shape.mesh: garbage and truncated files are errors, not crashes
         {"empty.obj", ""},
     };
     for (const auto& [name, text] : files) {
-        CAPTURE(name);
+        const std::string file = name;  // CAPTURE is a lambda: clang 14 cannot capture a structured binding
+        CAPTURE(file);
         writeText(dir / name, text);
         CHECK_THROWS_AS(readMesh(dir / name), IoError);
     }

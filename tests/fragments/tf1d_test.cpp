@@ -14,7 +14,8 @@ TEST_CASE("fragments/tf1d: control points in HU come back at their values")
     c.inputs["lut"] = table;
     for (const auto& [value, r, g, a] : std::vector<std::tuple<float, float, float, float>>{
              {-1000, 0, 0, 0}, {-500, 0.5f, 0, 0.25f}, {0, 1, 0, 0.5f}, {500, 1, 0.5f, 0.75f}, {2000, 1, 1, 1}}) {
-        CAPTURE(value);
+        const float at = value;  // CAPTURE is a lambda: clang 14 cannot capture a structured binding
+        CAPTURE(at);
         c.inputs["value"] = value;
         const glm::vec4 color = runFragment("tf1d", {}, c);
         CHECK(color.r == doctest::Approx(r).epsilon(0.01));

@@ -11,5 +11,5 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 findings="$(dirname "$target")/../fuzz-findings"
 mkdir -p "$findings"
-"$target" -max_total_time="$seconds" -timeout=1 -rss_limit_mb=2048 -max_len=65536 \
+"$target" -seed=1 -max_total_time="$seconds" -timeout=1 -rss_limit_mb=2048 -max_len=65536 \
     -artifact_prefix="$findings/$(basename "$target")-" -print_final_stats=1 "$work" "$corpus" 2>&1 | tail -25

@@ -46,7 +46,9 @@ std::string errorOf(const std::function<void(const std::filesystem::path&)>& rea
 TEST_CASE("runtime/base/limits: a FIFO, a folder or a device is refused by every reader, without blocking")
 {
     TempDir dir;
-    for (const auto& [ext, read] : readers()) {
+    for (const auto& reader : readers()) {
+        const std::string& ext = reader.first;
+        const auto& read = reader.second;
         CAPTURE(ext);
         const auto fifo = dir / ("pipe" + ext);
         REQUIRE(mkfifo(fifo.c_str(), 0600) == 0);  // nobody writes to it: a read would block forever
@@ -56,7 +58,9 @@ TEST_CASE("runtime/base/limits: a FIFO, a folder or a device is refused by every
         if (ext != ".nrrd" && ext != ".nii")  // a volume may be a DICOM folder
             CHECK(errorOf(read, folder).find("is a folder") != std::string::npos);
     }
-    for (const auto& [ext, read] : readers()) {
+    for (const auto& reader : readers()) {
+        const std::string& ext = reader.first;
+        const auto& read = reader.second;
         CAPTURE(ext);
         const auto zero = dir / ("zero" + ext);
         std::filesystem::create_symlink("/dev/zero", zero);  // endless: a read would never end
