@@ -420,6 +420,11 @@ TEST_CASE("nodes/shape.mesh: garbage and truncated files are errors, not crashes
         {"word.off", "OFF\n3 1 0\n0 0 0\n1 0 x\n"},
         {"badindex.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 99\n"},
         {"empty.obj", ""},
+        // Found by fuzzing: OpenMesh's PLY reader crashes on these headers; MGR checks them first.
+        {"misspelt.ply", "ply\nformat ascii 1.0\nelemt vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                         "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"},
+        {"orphan.ply", "ply\nformat ascii 1.0\nproperty float x\nelement vertex 1\nend_header\n0\n"},
+        {"noformat.ply", "ply\nelement vertex 1\nproperty float x\nend_header\n0\n"},
     };
     for (const auto& [name, text] : files) {
         const std::string file = name;  // CAPTURE is a lambda: clang 14 cannot capture a structured binding
@@ -431,6 +436,9 @@ TEST_CASE("nodes/shape.mesh: garbage and truncated files are errors, not crashes
     CHECK_THROWS_WITH_AS(readMesh(dir / "huge.ply"), doctest::Contains("more than a"), IoError);
     CHECK_THROWS_WITH_AS(readMesh(dir / "badindex.off"), doctest::Contains("refers to a vertex that does not exist"), IoError);
     CHECK_THROWS_WITH_AS(readMesh(dir / "truncated.ply"), doctest::Contains("not a readable ply file"), IoError);
+    CHECK_THROWS_WITH_AS(readMesh(dir / "misspelt.ply"), doctest::Contains("misspelt.ply':3: unknown header line 'elemt vertex 3'"), IoError);
+    CHECK_THROWS_WITH_AS(readMesh(dir / "orphan.ply"), doctest::Contains(":3: a property before any element"), IoError);
+    CHECK_THROWS_WITH_AS(readMesh(dir / "noformat.ply"), doctest::Contains("needs a 'format' line"), IoError);
 }
 
 TEST_CASE("nodes/shape.mesh: writeMesh refuses unknown formats and leaves nothing behind on failure")

@@ -82,19 +82,48 @@ struct DeclaredCounts {
     long long faces = -1;
 };
 
-DeclaredCounts plyCounts(std::istream& in)
+// A PLY header, checked line by line before OpenMesh reads it (its reader crashes on some
+// malformed headers, e.g. a property before any element): "ply", one "format", then
+// comment, obj_info, element NAME COUNT and property lines, then end_header. Returns the
+// counts; throws IoError naming the line.
+DeclaredCounts plyCounts(std::istream& in, const fs::path& path)
 {
     DeclaredCounts counts;
+    auto fail = [&](int n, const std::string& what) { return IoError(quoted(path) + ":" + std::to_string(n) + ": " + what); };
     std::string line;
-    for (int n = 0; n < 1000 && std::getline(in, line) && line.rfind("end_header", 0) != 0; ++n) {
+    bool format = false, element = false, ended = false;
+    int n = 0;
+    for (; !ended && n < 1000 && std::getline(in, line); ++n) {
+        if (!line.empty() && line.back() == '\r') line.pop_back();
         std::istringstream words(line);
-        std::string keyword, element;
-        long long count = -1;
-        if (words >> keyword >> element >> count && keyword == "element") {
-            if (element == "vertex") counts.vertices = count;
-            if (element == "face") counts.faces = count;
+        std::string keyword;
+        words >> keyword;
+        if (n == 0) {
+            if (keyword != "ply") throw fail(1, "a PLY file starts with 'ply'");
+        } else if (keyword == "format") {
+            std::string kind, version;
+            words >> kind >> version;
+            if (format || (kind != "ascii" && kind != "binary_little_endian" && kind != "binary_big_endian"))
+                throw fail(n + 1, "expected one 'format ascii|binary_little_endian|binary_big_endian 1.0'");
+            format = true;
+        } else if (keyword == "element") {
+            std::string name;
+            long long count = -1;
+            if (!(words >> name >> count) || count < 0) throw fail(n + 1, "expected 'element NAME COUNT'");
+            if (name == "vertex") counts.vertices = count;
+            if (name == "face") counts.faces = count;
+            element = true;
+        } else if (keyword == "property") {
+            std::string type, a, b;
+            if (!element) throw fail(n + 1, "a property before any element");
+            if (!(words >> type >> a) || (type == "list" && !(words >> b))) throw fail(n + 1, "expected 'property TYPE NAME'");
+        } else if (keyword == "end_header") {
+            ended = true;
+        } else if (keyword != "comment" && keyword != "obj_info" && !keyword.empty()) {
+            throw fail(n + 1, "unknown header line '" + line.substr(0, 40) + "'");
         }
     }
+    if (!format || !ended) throw fail(n, "the header needs a 'format' line and ends with 'end_header'");
     return counts;
 }
 
@@ -119,7 +148,7 @@ DeclaredCounts declaredCounts(const fs::path& path, const std::string& ext)
 {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw IoError(quoted(path) + ": cannot open");
-    DeclaredCounts counts = ext == ".ply" ? plyCounts(in) : ext == ".off" ? offCounts(in) : DeclaredCounts{};
+    DeclaredCounts counts = ext == ".ply" ? plyCounts(in, path) : ext == ".off" ? offCounts(in) : DeclaredCounts{};
     std::error_code ec;
     const auto bytes = static_cast<long long>(fs::file_size(path, ec));
     // Every vertex and face takes at least a byte.

@@ -1,15 +1,28 @@
-# libFuzzer targets, one per parser MGR owns (docs/hardening.md). Each is tests/fuzz/<name>_fuzz.cpp
-# with its seed corpus in tests/fuzz/corpus/<name>/; ctest runs each for a short, fixed time.
-file(GLOB MGR_FUZZ_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_fuzz.cpp)
+# libFuzzer targets, one per parser MGR owns (docs/hardening.md). Each is tests/fuzz/<name>_fuzz.cpp;
+# its seeds are tests/fuzz/corpus/<name>/ (inputs made for it) and the repository's own files
+# of its kind. ctest runs each for a short, fixed time.
 set(MGR_FUZZ_SECONDS 20 CACHE STRING "Seconds each fuzz target runs under ctest")
+set(src ${CMAKE_SOURCE_DIR})
+set(MGR_FUZZ_SEEDS_scene ${src}/scenes ${src}/tests/scenes/bad)
+set(MGR_FUZZ_SEEDS_fragment ${src}/shaders/fragments ${src}/nodes/shader/fixtures)
+set(MGR_FUZZ_SEEDS_byu ${src}/nodes/shape/fixtures)
+set(MGR_FUZZ_SEEDS_m3d ${src}/nodes/shape/fixtures)
+set(MGR_FUZZ_SEEDS_mesh ${src}/nodes/shape/fixtures)
+set(MGR_FUZZ_SEEDS_label_table ${src}/tests/scenes/bad/fixtures)
+set(MGR_FUZZ_SEEDS_volume_header ${src}/tests/scenes/bad/fixtures)
+file(GLOB MGR_FUZZ_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_fuzz.cpp)
 foreach(source ${MGR_FUZZ_SOURCES})
   get_filename_component(name ${source} NAME_WE)
   string(REGEX REPLACE "_fuzz$" "" target ${name})
   add_executable(fuzz_${target} ${source} fuzz_support.cpp)
   target_link_libraries(fuzz_${target} PRIVATE mgr_core)
   target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+  set(seeds)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target})
+    list(APPEND seeds ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target})
+  endif()
+  list(APPEND seeds ${MGR_FUZZ_SEEDS_${target}})
   add_test(NAME fuzz.${target}
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.sh $<TARGET_FILE:fuzz_${target}>
-            ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target} ${MGR_FUZZ_SECONDS}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.sh $<TARGET_FILE:fuzz_${target}> ${MGR_FUZZ_SECONDS} ${seeds}
     WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 endforeach()

@@ -1,4 +1,0 @@
-# expect: 4: more than the limit
-mgr: 1
-nodes:
-  ct: {type: image.volume, file: fixtures/absurd.nrrd}

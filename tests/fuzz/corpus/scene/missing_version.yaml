@@ -1,3 +1,0 @@
-# expect: 2: missing required key 'mgr'
-nodes:
-  ct: {type: image.volume, file: fixtures/small.nrrd}
