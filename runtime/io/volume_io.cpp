@@ -9,8 +9,11 @@
 #include <itkImageIOFactory.h>
 #include <itkImageSeriesReader.h>
 #include <itkMetaDataObject.h>
+#include <itkMetaImageIO.h>
 #include <itkMetaImageIOFactory.h>
+#include <itkNiftiImageIO.h>
 #include <itkNiftiImageIOFactory.h>
+#include <itkNrrdImageIO.h>
 #include <itkNrrdImageIOFactory.h>
 
 #include <gdcmTrace.h>
@@ -80,7 +83,7 @@ std::string claimedFormat(const fs::path& path)
         const std::string s(suffix);
         return name.size() >= s.size() && name.compare(name.size() - s.size(), s.size(), s) == 0;
     };
-    if (endsWith(".nii") || endsWith(".nii.gz")) return "NIfTI";
+    if (endsWith(".nii") || endsWith(".nii.gz") || endsWith(".hdr") || endsWith(".img")) return "NIfTI";
     if (endsWith(".nrrd") || endsWith(".nhdr")) return "NRRD";
     if (endsWith(".mha") || endsWith(".mhd")) return "MetaImage";
     if (endsWith(".dcm")) return "DICOM";
@@ -309,12 +312,26 @@ void checkDataSize(const fs::path& path, const VolumeInfo& info)
                       std::to_string(actual));
 }
 
+// The reader of a format MGR names, or none (DICOM and unnamed files go through the factory).
+itk::ImageIOBase::Pointer readerFor(const std::string& format)
+{
+    if (format == "NIfTI") return itk::NiftiImageIO::New();
+    if (format == "NRRD") return itk::NrrdImageIO::New();
+    if (format == "MetaImage") return itk::MetaImageIO::New();
+    return nullptr;
+}
+
 itk::ImageIOBase::Pointer openImageIo(const fs::path& path)
 {
     registerFactories();
-    auto io = itk::ImageIOFactory::CreateImageIO(path.c_str(), itk::IOFileModeEnum::ReadMode);
+    // A file named as one format is read by that format's reader alone: the factory would ask
+    // every reader, GDCM too, and GDCM asserts (aborts) on some malformed non-DICOM files.
+    const std::string claimed = claimedFormat(path);
+    itk::ImageIOBase::Pointer io = readerFor(claimed);
+    if (io && !io->CanReadFile(path.c_str())) io = nullptr;
+    if (!io && (claimed.empty() || claimed == "DICOM"))
+        io = itk::ImageIOFactory::CreateImageIO(path.c_str(), itk::IOFileModeEnum::ReadMode);
     if (!io) {
-        const std::string claimed = claimedFormat(path);
         if (!claimed.empty())
             throw IoError(quoted(path) + ": not a readable " + claimed + " file (corrupt, truncated" +
                           (isGzip(path) ? " gzip data" : "") + ", or another format)");
