@@ -91,9 +91,11 @@ MedialModel readM3d(const fs::path& file)
 {
     const auto values = readRegistry(file);
     const std::string figure = "model.figure[0].";
-    const int rows = static_cast<int>(number(values, figure + "numRows", file));
-    const int columns = static_cast<int>(number(values, figure + "numColumns", file));
-    if (rows < 1 || columns < 2) throw IoError(file.filename().string() + ": MGR reads quad figures of at least 1 x 2 atoms");
+    const double rowCount = number(values, figure + "numRows", file), columnCount = number(values, figure + "numColumns", file);
+    // Checked as doubles: a cast of a count beyond an int is undefined.
+    if (!(rowCount >= 1 && rowCount <= 10000 && columnCount >= 2 && columnCount <= 10000))
+        throw IoError(file.filename().string() + ": MGR reads quad figures of 1 x 2 to 10000 x 10000 atoms");
+    const int rows = static_cast<int>(rowCount), columns = static_cast<int>(columnCount);
     MedialModel model;
     model.kind = MedialKind::Slab;
     model.grid = {rows + 2, columns};

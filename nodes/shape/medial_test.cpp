@@ -128,6 +128,10 @@ TEST_CASE("nodes/shape.medial: errors name the field and the line")
     writeText(dir / "s.yaml", "mgr: 1\nnodes:\n  m: {type: shape.medial, file: bad.m3d}\n");
     e = expectSceneErrorInFile(dir / "s.yaml");
     CHECK(e.message().find("is never closed") != std::string::npos);
+    // Found by fuzzing: a count beyond an int was cast (undefined) before it was checked.
+    writeText(dir / "bad.m3d", "model {\n  figure[0] {\n    numRows = 2.5e112;\n    numColumns = 3;\n  }\n}\n");
+    e = expectSceneErrorInFile(dir / "s.yaml");
+    CHECK(e.message().find("quad figures of 1 x 2 to 10000 x 10000 atoms") != std::string::npos);
 }
 
 TEST_CASE("nodes/shape.medial: validate finds a bad grid; a tube needs no grid; fits are cached on disk")

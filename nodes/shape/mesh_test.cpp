@@ -425,6 +425,8 @@ TEST_CASE("nodes/shape.mesh: garbage and truncated files are errors, not crashes
                          "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"},
         {"orphan.ply", "ply\nformat ascii 1.0\nproperty float x\nelement vertex 1\nend_header\n0\n"},
         {"noformat.ply", "ply\nelement vertex 1\nproperty float x\nend_header\n0\n"},
+        {"keyword.off", "OFFp\n"},  // found by fuzzing: OpenMesh allocated without bound
+        {"nocounts.off", "OFF\n# only a comment\n"},
     };
     for (const auto& [name, text] : files) {
         const std::string file = name;  // CAPTURE is a lambda: clang 14 cannot capture a structured binding
@@ -439,6 +441,8 @@ TEST_CASE("nodes/shape.mesh: garbage and truncated files are errors, not crashes
     CHECK_THROWS_WITH_AS(readMesh(dir / "misspelt.ply"), doctest::Contains("misspelt.ply':3: unknown header line 'elemt vertex 3'"), IoError);
     CHECK_THROWS_WITH_AS(readMesh(dir / "orphan.ply"), doctest::Contains(":3: a property before any element"), IoError);
     CHECK_THROWS_WITH_AS(readMesh(dir / "noformat.ply"), doctest::Contains("needs a 'format' line"), IoError);
+    CHECK_THROWS_WITH_AS(readMesh(dir / "keyword.off"), doctest::Contains(":1: expected the OFF keyword"), IoError);
+    CHECK_THROWS_WITH_AS(readMesh(dir / "nocounts.off"), doctest::Contains("no 'VERTICES FACES EDGES' line"), IoError);
 }
 
 TEST_CASE("nodes/shape.mesh: writeMesh refuses unknown formats and leaves nothing behind on failure")

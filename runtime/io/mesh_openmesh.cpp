@@ -127,20 +127,31 @@ DeclaredCounts plyCounts(std::istream& in, const fs::path& path)
     return counts;
 }
 
-DeclaredCounts offCounts(std::istream& in)
+// An OFF header: the keyword ([ST][C][N][4][n]OFF, optionally followed by BINARY), then the
+// counts "VERTICES FACES EDGES" on the next line that is not a comment. OpenMesh allocates
+// without bound on a keyword it half understands ("OFFp"), so anything else is an error here.
+// Binary files and nOFF (a dimension line first) keep their counts unread (-1).
+DeclaredCounts offCounts(std::istream& in, const fs::path& path)
 {
     DeclaredCounts counts;
-    std::string word;
-    if (!(in >> word) || word.find("OFF") == std::string::npos) return counts;
-    // Comments may follow the keyword line.
-    std::string line;
-    while (std::getline(in, line)) {
-        const auto first = line.find_first_not_of(" \t\r");
-        if (first == std::string::npos || line[first] == '#') continue;
-        std::istringstream numbers(line);
-        if (!(numbers >> counts.vertices >> counts.faces)) counts = {};
-        break;
-    }
+    std::string first;
+    std::getline(in, first);
+    std::istringstream words(first);
+    std::string keyword, binary;
+    words >> keyword >> binary;
+    std::string_view rest = keyword;
+    for (const char* prefix : {"ST", "C", "N", "4", "n"})
+        if (rest.rfind(prefix, 0) == 0) rest.remove_prefix(std::string_view(prefix).size());
+    if (rest != "OFF")
+        throw IoError(quoted(path) + ":1: expected the OFF keyword (OFF, COFF, NOFF, STOFF, 4OFF, ...), got '" +
+                      keyword.substr(0, 20) + "'");
+    if (binary == "BINARY" || keyword.find('n') != std::string::npos) return counts;
+    std::string line = first.substr(first.find(keyword) + keyword.size());  // counts may follow the keyword
+    for (int n = 1; trim(line).empty() || trim(line)[0] == '#'; ++n)
+        if (!std::getline(in, line) || n > 1000) throw IoError(quoted(path) + ": no 'VERTICES FACES EDGES' line");
+    std::istringstream numbers(line);
+    if (!(numbers >> counts.vertices >> counts.faces) || counts.vertices < 0 || counts.faces < 0)
+        throw IoError(quoted(path) + ": expected 'VERTICES FACES EDGES', got '" + std::string(trim(line)).substr(0, 40) + "'");
     return counts;
 }
 
@@ -148,7 +159,7 @@ DeclaredCounts declaredCounts(const fs::path& path, const std::string& ext)
 {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw IoError(quoted(path) + ": cannot open");
-    DeclaredCounts counts = ext == ".ply" ? plyCounts(in, path) : ext == ".off" ? offCounts(in) : DeclaredCounts{};
+    DeclaredCounts counts = ext == ".ply" ? plyCounts(in, path) : ext == ".off" ? offCounts(in, path) : DeclaredCounts{};
     std::error_code ec;
     const auto bytes = static_cast<long long>(fs::file_size(path, ec));
     // Every vertex and face takes at least a byte.
