@@ -312,6 +312,23 @@ void checkDataSize(const fs::path& path, const VolumeInfo& info)
                       std::to_string(actual));
 }
 
+// ITK's MetaIO copies each header key into a 255-byte field with strcpy: a longer key
+// overflows it (glibc's fortified strcpy aborts the process). Checked here first.
+void checkMetaHeader(const fs::path& path)
+{
+    const std::string header = headerText(path);
+    std::istringstream lines(header);
+    std::string line;
+    for (int n = 1; std::getline(lines, line); ++n) {
+        const size_t eq = line.find('=');
+        const std::string_view key = trim(std::string_view(line).substr(0, eq));
+        if (key.size() > 200)
+            throw IoError(quoted(path) + ":" + std::to_string(n) + ": a MetaImage header key of " + std::to_string(key.size()) +
+                          " characters (at most 200)");
+        if (key == "ElementDataFile") break;  // the last field: the voxels follow
+    }
+}
+
 // The reader of a format MGR names, or none (DICOM and unnamed files go through the factory).
 itk::ImageIOBase::Pointer readerFor(const std::string& format)
 {
@@ -328,6 +345,7 @@ itk::ImageIOBase::Pointer openImageIo(const fs::path& path)
     // every reader, GDCM too, and GDCM asserts (aborts) on some malformed non-DICOM files.
     const std::string claimed = claimedFormat(path);
     itk::ImageIOBase::Pointer io = readerFor(claimed);
+    if (claimed == "MetaImage") checkMetaHeader(path);
     if (io && !io->CanReadFile(path.c_str())) io = nullptr;
     if (!io && (claimed.empty() || claimed == "DICOM"))
         io = itk::ImageIOFactory::CreateImageIO(path.c_str(), itk::IOFileModeEnum::ReadMode);
