@@ -194,8 +194,8 @@ Scene loadScene(const fs::path& file, const LoadOptions& options, SchemaRegistry
     std::string text;
     try {
         text = readFile(file);
-    } catch (const IoError&) {
-        throw SceneError({file.string(), 0, 0}, "", "", "cannot open scene file");
+    } catch (const IoError& e) {
+        throw SceneError({file.string(), 0, 0}, "", "", std::string("cannot open scene file: ") + e.what());
     }
     return parseScene(text, file.string(), file.parent_path().empty() ? fs::path(".") : file.parent_path(), options, schemas);
 }
