@@ -53,7 +53,7 @@ std::vector<std::filesystem::path> shaderFiles(const std::vector<std::string>& n
 std::string templateFile(const std::string& name) { return (shaderDir() / "compositors" / (name + ".glsl")).string(); }
 std::string vertexFile(const std::string& name) { return (shaderDir() / "compositors" / (name + ".vert.glsl")).string(); }
 
-std::unique_ptr<Program> makeProgram(NodeContext& c, const std::string& templateName)
+std::unique_ptr<Program> makeProgram(NodeContext& c, const std::string& templateName, const std::vector<std::string>& defines)
 {
     auto p = std::make_unique<Program>();
     p->tmpl = compositorTemplate(templateName);
@@ -61,6 +61,7 @@ std::unique_ptr<Program> makeProgram(NodeContext& c, const std::string& template
     p->request.compositorTemplate = p->tmpl.get();
     p->request.compositorId = c.id();
     p->request.compositorMark = c.node().mark;
+    p->request.defines = defines;
     for (const auto& sink : p->tmpl->sinks) {
         if (!c.has(sink.name)) continue;
         auto f = std::dynamic_pointer_cast<const FragmentValue>(c.input(sink.name));
@@ -71,13 +72,13 @@ std::unique_ptr<Program> makeProgram(NodeContext& c, const std::string& template
     return p;
 }
 
-Drawn draw(NodeContext& c, const std::string& templateName, const std::string& vertexName)
+Drawn draw(NodeContext& c, const std::string& templateName, const std::string& vertexName, const std::vector<std::string>& defines)
 {
     Drawn d;
     d.gpu = c.gpu();
     gl::ScopedNode scope(c.id());
     d.nodeId = c.id();
-    d.made = makeProgram(c, templateName);
+    d.made = makeProgram(c, templateName, defines);
     d.program = compileProgram(*d.gpu, d.made->generated, d.made->request, vertexFile(vertexName));
     d.data = uploadData(*d.gpu, d.made->generated);
     d.box = d.gpu->uploadAs<GpuVolume>(c.input("volume"));
@@ -86,12 +87,15 @@ Drawn draw(NodeContext& c, const std::string& templateName, const std::string& v
     return d;
 }
 
-void compileDry(NodeContext& c, const std::string& templateName, const std::string& vertexName)
+void compileDry(NodeContext& c, const std::string& templateName, const std::string& vertexName, const std::vector<std::string>& defines)
 {
-    const auto p = makeProgram(c, templateName);
+    const auto p = makeProgram(c, templateName, defines);
     compileProgram(*c.gpu(), p->generated, p->request, vertexFile(vertexName));
 }
 
-std::string glsl(NodeContext& c, const std::string& templateName) { return makeProgram(c, templateName)->generated.source; }
+std::string glsl(NodeContext& c, const std::string& templateName, const std::vector<std::string>& defines)
+{
+    return makeProgram(c, templateName, defines)->generated.source;
+}
 
 }  // namespace mgr::compositor

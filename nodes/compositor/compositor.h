@@ -32,7 +32,8 @@ struct Program {
 };
 
 // From the sink inputs of the node: the evaluated fragments, or the dry pass's.
-std::unique_ptr<Program> makeProgram(NodeContext& c, const std::string& templateName);
+// `defines` are "NAME VALUE" lines for the template's own switches.
+std::unique_ptr<Program> makeProgram(NodeContext& c, const std::string& templateName, const std::vector<std::string>& defines = {});
 
 // What a compositor's frame source holds for its main program: made once at evaluation.
 struct Drawn {
@@ -49,12 +50,12 @@ struct Drawn {
 };
 
 // Generates, compiles and uploads for the node's `volume` and sinks.
-Drawn draw(NodeContext& c, const std::string& templateName, const std::string& vertexName);
+Drawn draw(NodeContext& c, const std::string& templateName, const std::string& vertexName, const std::vector<std::string>& defines = {});
 
 // `mgr validate`: generates and compiles what will run, from the dry pass's fragments.
-void compileDry(NodeContext& c, const std::string& templateName, const std::string& vertexName);
+void compileDry(NodeContext& c, const std::string& templateName, const std::string& vertexName, const std::vector<std::string>& defines = {});
 // `mgr glsl`: the program's source.
-std::string glsl(NodeContext& c, const std::string& templateName);
+std::string glsl(NodeContext& c, const std::string& templateName, const std::vector<std::string>& defines = {});
 
 // The shader files a compositor's programs are made from: its templates and the ray builtins.
 std::vector<std::filesystem::path> shaderFiles(const std::vector<std::string>& names);

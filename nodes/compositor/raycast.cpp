@@ -3,6 +3,7 @@
 #include <map>
 
 #include "nodes/compositor/compositor.h"
+#include "nodes/compositor/surfaces.h"
 #include "runtime/gl/context.h"
 #include "runtime/gl/debug.h"
 #include "runtime/engine/node_context.h"
@@ -25,6 +26,8 @@ struct Settings {
 class RaycastRenderer : public FrameSource {
 public:
     compositor::Drawn drawn;
+    SurfacePass surfaces;
+    int maxPeels = 0;                                // the program's MGR_SURFACES (0: no surfaces)
     bool skipEmpty = false;                          // empty-space skipping was asked for and is safe
     mutable std::shared_ptr<gl::Texture> occupancy;  // per brick, built at the first full frame
     mutable std::shared_ptr<gl::Texture> coarse;     // per block of kCoarse^3 bricks: any brick occupied
@@ -35,7 +38,7 @@ public:
     std::string describe() const override
     {
         return "ray caster, " + std::to_string(drawn.made->generated.fragments.size()) + " fragments" +
-               (skipEmpty ? ", empty-space skipping" : "");
+               (skipEmpty ? ", empty-space skipping" : "") + (surfaces.empty() ? "" : ", " + surfaces.describe());
     }
     Bounds bounds() const override { return boundsOf(drawn.geometry); }
     bool deferred() const override { return skipEmpty && !occupancy; }
@@ -43,6 +46,7 @@ public:
 
 private:
     void setFrameUniforms(const FrameRequest& request) const;
+    unsigned bindSurfaces(const View& v, glm::ivec2 size) const;
     void buildSkipping() const;
 };
 
@@ -72,6 +76,29 @@ void RaycastRenderer::setFrameUniforms(const FrameRequest& request) const
     program.set("u_coarse_factor", static_cast<float>(kCoarse));
 }
 
+// Draws the surfaces and binds what they left from texture unit 2 on; the next free unit.
+unsigned RaycastRenderer::bindSurfaces(const View& v, glm::ivec2 size) const
+{
+    if (!maxPeels) return 2;
+    const SurfaceTargets& t = surfaces.render(drawn.gpu->gl(), v, size);
+    const gl::Program& p = *drawn.program;
+    t.opaque->color().bind(2);
+    t.opaque->depth().bind(3);
+    p.set("u_opaque_color", 2);
+    p.set("u_opaque_depth", 3);
+    unsigned unit = 4;
+    for (int k = 0; k < maxPeels; ++k, unit += 2) {
+        // Peels the pass does not draw (all surfaces opaque) still need a 2D texture bound.
+        const gl::Framebuffer& peel = k < surfaces.peels() ? *t.peels[static_cast<size_t>(k)] : *t.opaque;
+        peel.color().bind(unit);
+        peel.depth().bind(unit + 1);
+        p.set("u_peel_color[" + std::to_string(k) + "]", static_cast<int>(unit));
+        p.set("u_peel_depth[" + std::to_string(k) + "]", static_cast<int>(unit + 1));
+    }
+    p.set("u_peels", surfaces.peels());
+    return unit;
+}
+
 Frame RaycastRenderer::render(const FrameRequest& request) const
 {
     gl::ScopedNode scope(drawn.nodeId);
@@ -79,9 +106,10 @@ Frame RaycastRenderer::render(const FrameRequest& request) const
     if (!target || target->size() != request.size)
         target = std::make_unique<gl::Framebuffer>(gl::FramebufferDesc{request.size, GL_RGBA32F, true});
     setFrameUniforms(request);
+    const unsigned firstFragmentUnit = bindSurfaces(makeView(request.camera, bounds(), request.size), request.size);
     if (occupancy) occupancy->bind(0);
     if (coarse) coarse->bind(1);
-    drawn.bindFragments(2);
+    drawn.bindFragments(firstFragmentUnit);
     gl::draw(drawn.gpu->gl(), {.target = target.get(), .program = drawn.program.get(), .pipeline = {.depth = gl::Depth::Always}});
     gl::checkErrors("rendering");
     return frameFrom(*target);
@@ -185,14 +213,25 @@ Settings readSettings(const NodeContext& c)
     return s;
 }
 
-std::string glsl(NodeContext& c) { return compositor::glsl(c, "raycast"); }
+// The program's switch for surfaces: as many peel slots as the node asks for.
+std::vector<std::string> surfaceDefines(const NodeContext& c)
+{
+    if (!c.has("surfaces")) return {};
+    return {"MGR_SURFACES " + std::to_string(c.integer("peels"))};
+}
 
-void check(NodeContext& c) { compositor::compileDry(c, "raycast", "fullscreen"); }
+std::string glsl(NodeContext& c) { return compositor::glsl(c, "raycast", surfaceDefines(c)); }
+
+void check(NodeContext& c) { compositor::compileDry(c, "raycast", "fullscreen", surfaceDefines(c)); }
 
 Outputs evaluate(NodeContext& c)
 {
     auto r = std::make_shared<RaycastRenderer>();
-    r->drawn = compositor::draw(c, "raycast", "fullscreen");
+    r->drawn = compositor::draw(c, "raycast", "fullscreen", surfaceDefines(c));
+    if (c.has("surfaces")) {
+        r->surfaces = surfacePass(c);
+        r->maxPeels = c.integer("peels");
+    }
     r->settings = readSettings(c);
     r->bricks = (glm::ivec3(r->drawn.box->size) + kBrick - 1) / kBrick;
     // The occupancy grid is built at the first full frame, so that an edit shows at once in the
@@ -204,7 +243,8 @@ Outputs evaluate(NodeContext& c)
 const NodeRegistration registration{NodeTypeDef{
     .name = "compositor.raycast",
     .doc = "Front-to-back ray casting with fragments' GLSL.",
-    .inputs = {{"volume", {Volume::kType, Labels::kType}, Arity::One}},  // and the template's sinks
+    .inputs = {{"volume", {Volume::kType, Labels::kType}, Arity::One},
+               {"surfaces", {SurfaceLayer::kType}, Arity::Many}},  // and the template's sinks
     .outputs = {{"frame", FrameSource::kType, "renders a frame for a camera"}},
     .fileParams = {},
     .cache = CachePolicy::Memory,

@@ -1,5 +1,6 @@
 #include "runtime/gl/objects.h"
 
+#include <algorithm>
 #include <atomic>
 
 #include <glm/gtc/type_ptr.hpp>
@@ -44,6 +45,7 @@ void deleteTexture(GLuint id) { glDeleteTextures(1, &id); }
 void deleteFramebuffer(GLuint id) { glDeleteFramebuffers(1, &id); }
 void deleteProgram(GLuint id) { glDeleteProgram(id); }
 void deleteVertexArray(GLuint id) { glDeleteVertexArrays(1, &id); }
+void deleteBuffer(GLuint id) { glDeleteBuffers(1, &id); }
 
 GLuint createTexture(GLenum target)
 {
@@ -179,11 +181,43 @@ void Program::set(const std::string& name, const glm::mat3& m) const
     glProgramUniformMatrix3fv(handle_.id(), location(name), 1, GL_FALSE, glm::value_ptr(m));
 }
 
+Buffer::Buffer(const void* data, std::size_t bytes) : bytes_(bytes)
+{
+    GLuint id = 0;
+    glCreateBuffers(1, &id);
+    handle_ = Handle(id, deleteBuffer);
+    glNamedBufferStorage(id, static_cast<GLsizeiptr>(std::max<std::size_t>(bytes, 1)), data, 0);
+}
+
 VertexArray::VertexArray()
 {
     GLuint id = 0;
     glCreateVertexArrays(1, &id);
     handle_ = Handle(id, deleteVertexArray);
+}
+
+void VertexArray::attribute(GLuint location, const Buffer& buffer, int components)
+{
+    const GLuint id = handle_.id();
+    glEnableVertexArrayAttrib(id, location);
+    glVertexArrayVertexBuffer(id, location, buffer.id(), 0, static_cast<GLsizei>(components * sizeof(float)));
+    glVertexArrayAttribFormat(id, location, components, GL_FLOAT, GL_FALSE, 0);
+    glVertexArrayAttribBinding(id, location, location);
+    constants_.erase(location);
+}
+
+void VertexArray::constant(GLuint location, const glm::vec4& value)
+{
+    glDisableVertexArrayAttrib(handle_.id(), location);
+    constants_[location] = value;
+}
+
+void VertexArray::indices(const Buffer& buffer) { glVertexArrayElementBuffer(handle_.id(), buffer.id()); }
+
+void bindWithConstants(const VertexArray& vertices)
+{
+    vertices.bind();
+    for (const auto& [location, v] : vertices.constants_) glVertexAttrib4f(location, v.x, v.y, v.z, v.w);
 }
 
 }  // namespace mgr::gl

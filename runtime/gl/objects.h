@@ -129,14 +129,38 @@ private:
     mutable std::map<std::string, GLint> locations_;
 };
 
-// An empty vertex array: the ray caster and slice planes generate vertices from gl_VertexID.
+// Immutable GPU memory (glNamedBufferStorage) filled once: vertex attributes, indices.
+class Buffer {
+public:
+    Buffer() = default;  // no buffer: for members assigned later
+    Buffer(const void* data, std::size_t bytes);
+    GLuint id() const { return handle_.id(); }
+    std::size_t bytes() const { return bytes_; }
+
+private:
+    Handle handle_;
+    std::size_t bytes_ = 0;
+};
+
+// A vertex array. Empty, the ray caster and slice planes generate vertices from gl_VertexID;
+// with attributes (one tightly packed float buffer each) and indices, it draws a mesh.
 class VertexArray {
 public:
     VertexArray();
     void bind() const { glBindVertexArray(handle_.id()); }
+    // Attribute `location` reads `components` floats per vertex from `buffer`.
+    void attribute(GLuint location, const Buffer& buffer, int components);
+    // Attribute `location` has this value at every vertex (no buffer).
+    void constant(GLuint location, const glm::vec4& value);
+    void indices(const Buffer& buffer);
 
 private:
     Handle handle_;
+    std::map<GLuint, glm::vec4> constants_;  // set as the vertex array is bound: not VAO state
+    friend void bindWithConstants(const VertexArray& vertices);
 };
+
+// Binds the vertex array and sets its constant attributes (GL keeps those outside the array).
+void bindWithConstants(const VertexArray& vertices);
 
 }  // namespace mgr::gl

@@ -14,16 +14,16 @@ void apply(const Pipeline& p)
     } else {
         glDisable(GL_BLEND);
     }
-    if (p.depth == Depth::Always) {
+    if (p.depth == Depth::Always || p.depth == Depth::Less) {
         glEnable(GL_DEPTH_TEST);
-        glDepthFunc(GL_ALWAYS);
+        glDepthFunc(p.depth == Depth::Always ? GL_ALWAYS : GL_LESS);
         glDepthMask(GL_TRUE);
     } else {
         glDisable(GL_DEPTH_TEST);
     }
 }
 
-void clear(const Clear& c)
+void clearBound(const Clear& c)
 {
     GLbitfield bits = 0;
     if (c.color) {
@@ -40,16 +40,26 @@ void clear(const Clear& c)
 
 }  // namespace
 
+void clear(const Framebuffer& target, const Clear& c)
+{
+    target.bind();
+    clearBound(c);
+}
+
 void draw(const Context& context, const DrawCall& call)
 {
     call.target->bind();
-    clear(call.clear);
+    clearBound(call.clear);
     apply(call.pipeline);
     glUseProgram(call.program->id());
-    context.emptyVertices().bind();
     const GLenum mode = call.primitive == Primitive::TriangleStrip ? GL_TRIANGLE_STRIP : GL_TRIANGLES;
-    if (call.instances == 1) glDrawArrays(mode, 0, call.vertices);
-    else glDrawArraysInstanced(mode, 0, call.vertices, call.instances);
+    if (call.mesh) {
+        bindWithConstants(*call.mesh);
+        glDrawElementsInstanced(mode, call.vertices, GL_UNSIGNED_INT, nullptr, call.instances);
+    } else {
+        context.emptyVertices().bind();
+        glDrawArraysInstanced(mode, 0, call.vertices, call.instances);
+    }
     glBlendFunc(GL_ONE, GL_ZERO);
     glDisable(GL_BLEND);
 }

@@ -16,6 +16,7 @@ enum class Blend {
 enum class Depth {
     Off,     // no depth test, no depth writes
     Always,  // writes the fragment's depth without testing (a ray caster's gl_FragDepth)
+    Less,    // tests and writes: the nearest fragment wins (surfaces)
 };
 
 enum class Primitive { Triangles, TriangleStrip };
@@ -39,13 +40,19 @@ struct DrawCall {
     Primitive primitive = Primitive::Triangles;
     int vertices = 3;  // the full-screen triangle
     int instances = 1;
+    // A mesh: its vertex array (attributes and 32-bit indices) and `vertices` indices of it.
+    // Unset: the context's empty vertex array and gl_VertexID.
+    const VertexArray* mesh = nullptr;
 };
 
 class Context;
 
+// Binds the target and clears what `c` says.
+void clear(const Framebuffer& target, const Clear& c);
+
 // Binds the target and the program, clears, sets the pipeline, draws, and leaves blending
-// off. The vertices come from gl_VertexID (and gl_InstanceID): the context's empty vertex
-// array is bound.
+// off. The vertices come from the call's mesh, or else from gl_VertexID (and gl_InstanceID)
+// with the context's empty vertex array bound.
 void draw(const Context& context, const DrawCall& call);
 
 }  // namespace mgr::gl

@@ -22,7 +22,7 @@ constexpr const char* kClose = "---*/";
 const std::vector<std::pair<Stage, const char*>>& stageNames()
 {
     static const std::vector<std::pair<Stage, const char*>> names{
-        {Stage::Warp, "warp"}, {Stage::Fetch, "fetch"}, {Stage::Classify, "classify"},
+        {Stage::Warp, "warp"}, {Stage::Fetch, "fetch"}, {Stage::Attributes, "attributes"}, {Stage::Classify, "classify"},
         {Stage::Shade, "shade"}, {Stage::Composite, "composite"}};
     return names;
 }
@@ -105,7 +105,7 @@ void readHeader(FragmentDef& d, const YAML::Node& header, const fs::path& file, 
     if (d.name.empty()) fail(file, d.headerLine, "the header needs a 'name'");
     d.doc = scalar(header, "doc");
     const auto stage = stageFromName(scalar(header, "stage"));
-    if (!stage) fail(file, d.headerLine, "stage '" + scalar(header, "stage") + "' is not one of warp, fetch, classify, shade, composite");
+    if (!stage) fail(file, d.headerLine, "stage '" + scalar(header, "stage") + "' is not one of warp, fetch, classify, shade, composite (ray samples) or attributes, shade, composite (surfaces)");
     d.stage = *stage;
     if (header["order"]) d.order = header["order"].as<int>();
     if (header["requires"])

@@ -10,8 +10,10 @@
 
 namespace mgr {
 
-// Ray-sample stages in the order they run (DESIGN.md "Shader fragments").
-enum class Stage { Warp, Fetch, Classify, Shade, Composite };
+// Stages in the order they run (DESIGN.md "Shader fragments"). Ray samples: warp, fetch,
+// classify, shade, composite. Surface pixels: attributes, shade, composite. A template has a
+// slot for each stage it runs; a fragment of a stage it lacks is an error.
+enum class Stage { Warp, Fetch, Attributes, Classify, Shade, Composite };
 const char* stageName(Stage stage);
 std::optional<Stage> stageFromName(const std::string& name);
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <fstream>
+#include <functional>
 #include <optional>
 #include <sstream>
 
@@ -141,8 +142,20 @@ struct Builder {
 
     std::string valueName(const FragmentValue& f, const std::string& port) { return names.get("v", f.nodeId, port); }
 
+    std::string stageList() const
+    {
+        std::vector<std::string> names;
+        for (Stage s : tmpl.stages) names.push_back(stageName(s));
+        return join(names, ", ");
+    }
+
     void checkStages()
     {
+        for (const Instance& f : fragments)
+            if (std::find(tmpl.stages.begin(), tmpl.stages.end(), f->def->stage) == tmpl.stages.end())
+                throw fragmentError(*f, "", std::string("is a ") + stageName(f->def->stage) + " fragment (" +
+                                                f->def->file.filename().string() + "); " + tmpl.file.filename().string() +
+                                                " runs " + stageList() + kindHint(f->def->stage));
         for (const Instance& f : fragments)
             for (const auto& [input, b] : f->inputs) {
                 if (b.fragment && b.fragment->def->stage > f->def->stage)
@@ -151,7 +164,8 @@ struct Builder {
                                             " stage), which runs after this " + stageName(f->def->stage) + " fragment");
                 if (!b.builtin.empty() && !tmpl.builtins.count(b.builtin))
                     throw fragmentError(*f, "inputs." + input,
-                                        "builtin '" + b.builtin + "' is not offered by " + tmpl.file.filename().string());
+                                        "builtin '" + b.builtin + "' is not offered by " + tmpl.file.filename().string() +
+                                            builtinHint(b.builtin));
             }
         for (const auto& [name, sink] : request.sinks) {
             const TemplateDef::Sink* s = tmpl.sink(name);
@@ -160,6 +174,41 @@ struct Builder {
                                  "'" + sink.fragment->nodeId + "' is a " + stageName(sink.fragment->def->stage) +
                                      " fragment; " + name + " is read after the " + stageName(s->after) + " stage");
         }
+    }
+
+    // "; other.glsl runs it: give ... to a <node> node" for what another template offers.
+    static std::string elsewhere(const std::function<bool(const TemplateDef&)>& offers, const std::string& what)
+    {
+        std::vector<fs::path> files;
+        std::error_code ec;
+        for (const auto& entry : fs::directory_iterator(shaderDir() / "compositors", ec))
+            if (entry.path().extension() == ".glsl" && entry.path().string().find(".vert.") == std::string::npos) files.push_back(entry.path());
+        std::sort(files.begin(), files.end());
+        for (const fs::path& file : files) {
+            TemplateDef other;
+            try {
+                other = TemplateDef::load(file);
+            } catch (const std::exception&) {
+                continue;  // not a template (a plain shader)
+            }
+            if (!offers(other) || other.nodes.empty()) continue;
+            return "; " + other.file.filename().string() + " " + what + ": give the fragment to a " + join(other.nodes, " or a ") + " node";
+        }
+        return "";
+    }
+
+    std::string kindHint(Stage stage) const
+    {
+        return elsewhere([&](const TemplateDef& t) { return std::find(t.stages.begin(), t.stages.end(), stage) != t.stages.end(); },
+                         std::string("runs ") + stageName(stage) + " fragments");
+    }
+
+    std::string builtinHint(const std::string& builtin) const
+    {
+        std::string offered;
+        for (const auto& [name, type] : tmpl.builtins) offered += (offered.empty() ? "" : ", ") + name;
+        return " (it offers " + offered + ")" +
+               elsewhere([&](const TemplateDef& t) { return t.builtins.count(builtin) > 0; }, "offers '" + builtin + "'");
     }
 
     void declareFile(const fs::path& file)
@@ -300,19 +349,27 @@ TemplateDef TemplateDef::load(const fs::path& file)
     if (close == std::string::npos) throw RuntimeError(file.string() + ": no '/*--- mgr-compositor ... ---*/' header");
     const size_t headerStart = text.find('\n', open) + 1;
     const YAML::Node header = readYaml(text.substr(headerStart, close - headerStart), file.string(), lineOf(text, headerStart));
-    // Builtins listed here, or the name of a shared list beside the compositor templates.
-    YAML::Node builtins = header["builtins"];
-    if (builtins.IsScalar()) {
-        const fs::path shared = shaderDir() / "compositors" / (builtins.Scalar() + ".yaml");
-        builtins = readYaml(readFile(shared), shared.string());
-    }
-    for (const auto& b : builtins) t.builtins[b.first.Scalar()] = b.second.Scalar();
+    // Builtins listed here, or the names of shared lists beside the compositor templates.
+    const YAML::Node builtins = header["builtins"];
+    auto addList = [&](const YAML::Node& list) {
+        for (const auto& b : list) t.builtins[b.first.Scalar()] = b.second.Scalar();
+    };
+    auto addShared = [&](const std::string& name) {
+        if (t.builtinSet.empty()) t.builtinSet = name;
+        const fs::path shared = shaderDir() / "compositors" / (name + ".yaml");
+        addList(readYaml(readFile(shared), shared.string()));
+    };
+    if (builtins.IsScalar()) addShared(builtins.Scalar());
+    else if (builtins.IsSequence())
+        for (const auto& name : builtins) addShared(name.Scalar());
+    else addList(builtins);
     for (const auto& s : header["sinks"]) {
         const auto after = stageFromName(s.second["after"].Scalar());
         if (!after) throw RuntimeError(file.string() + ": sink '" + s.first.Scalar() + "' has an unknown stage");
         const std::string doc = s.second["doc"] ? s.second["doc"].Scalar() : std::string();
         t.sinks.push_back({s.first.Scalar(), s.second["type"].Scalar(), *after, doc});
     }
+    for (const auto& n : header["nodes"]) t.nodes.push_back(n.Scalar());
     for (const auto& n : header["needs"]) {
         if (!t.sink(n.Scalar())) throw RuntimeError(file.string() + ": 'needs' names '" + n.Scalar() + "', which is no sink");
         t.needs.push_back(n.Scalar());
@@ -321,6 +378,13 @@ TemplateDef TemplateDef::load(const fs::path& file)
     const size_t start = text.find('\n', close) + 1;
     t.text = text.substr(start);
     t.textLine = lineOf(text, start);
+    std::istringstream lines(t.text);
+    for (std::string line; std::getline(lines, line);)
+        if (const auto name = stagePragma(line)) {
+            const auto stage = stageFromName(*name);
+            if (!stage) throw RuntimeError(file.string() + ": unknown stage '" + *name + "'");
+            t.stages.push_back(*stage);
+        }
     return t;
 }
 

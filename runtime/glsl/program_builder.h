@@ -29,6 +29,9 @@ struct TemplateDef {
     std::string text;  // the template without its header
     int textLine = 1;  // 1-based line of `text` in the file
     std::map<std::string, std::string> builtins;  // name -> GLSL type; the variable is ray_<name>
+    std::string builtinSet;                       // the shared list's name ("ray_builtins"), if any
+    std::vector<Stage> stages;                    // its `#pragma mgr_stage` slots, in order
+    std::vector<std::string> nodes;               // header `nodes`: the node types it makes programs for (messages)
     std::vector<Sink> sinks;
     std::vector<std::string> needs;  // at least one of these sinks must be set (header `needs`)
 

@@ -41,16 +41,22 @@ std::shared_ptr<GpuContext> GpuContext::openWindow(int width, int height, const 
     return context;
 }
 
-std::shared_ptr<const GpuData> GpuContext::upload(const PortValuePtr& value)
+std::shared_ptr<const void> GpuContext::cachedCopy(const PortValuePtr& value, std::type_index kind,
+                                                   const std::function<std::shared_ptr<const void>(const PortValue&)>& make)
 {
     for (auto it = uploads_.begin(); it != uploads_.end();) it = it->second.value.expired() ? uploads_.erase(it) : std::next(it);
-    Upload& entry = uploads_[value.get()];
-    if (!entry.gpu || entry.value.lock() != value) {
-        const ValueTypeDef& def = valueType(value->type());
-        if (!def.gpu) throw RuntimeError(std::string("a ") + def.type.name() + " has no GPU binding");
-        entry = {value, def.gpu->upload(*value)};
-    }
+    Upload& entry = uploads_[{value.get(), kind}];
+    if (!entry.gpu || entry.value.lock() != value) entry = {value, make(*value)};
     return entry.gpu;
+}
+
+std::shared_ptr<const GpuData> GpuContext::upload(const PortValuePtr& value)
+{
+    return cached<GpuData>(value, [](const PortValue& v) {
+        const ValueTypeDef& def = valueType(v.type());
+        if (!def.gpu) throw RuntimeError(std::string("a ") + def.type.name() + " has no GPU binding");
+        return def.gpu->upload(v);
+    });
 }
 
 std::shared_ptr<const gl::Program> GpuContext::program(const std::vector<gl::ShaderSource>& sources)

@@ -4,10 +4,12 @@
 // evaluator that ran GL nodes, the frame sources those made, a window; it lives until the last
 // of them lets go, and the GL objects it holds go before the context does.
 #include <cstdint>
+#include <functional>
 #include <list>
 #include <map>
 #include <memory>
 #include <string>
+#include <typeindex>
 #include <vector>
 
 #include "runtime/engine/value_type.h"
@@ -38,6 +40,12 @@ public:
     {
         return std::dynamic_pointer_cast<const T>(upload(value));
     }
+    // A GPU copy `make` builds from the value (a mesh's vertex arrays), cached like upload's:
+    // once per value and copy type while the value lives.
+    template <class T> std::shared_ptr<const T> cached(const PortValuePtr& value, const std::function<std::shared_ptr<const T>(const PortValue&)>& make)
+    {
+        return std::static_pointer_cast<const T>(cachedCopy(value, typeid(T), [&](const PortValue& v) { return make(v); }));
+    }
 
     // The linked program of these sources, compiled once per process while it is among the
     // last kProgramsKept used. Throws gl::ShaderError (not cached).
@@ -55,12 +63,15 @@ public:
 private:
     explicit GpuContext(std::unique_ptr<gl::Context> context);
 
+    std::shared_ptr<const void> cachedCopy(const PortValuePtr& value, std::type_index kind,
+                                           const std::function<std::shared_ptr<const void>(const PortValue&)>& make);
+
     std::unique_ptr<gl::Context> context_;  // first: destroyed last
     struct Upload {
         std::weak_ptr<const PortValue> value;  // tells a reused address apart
-        std::shared_ptr<const GpuData> gpu;
+        std::shared_ptr<const void> gpu;
     };
-    std::map<const PortValue*, Upload> uploads_;
+    std::map<std::pair<const PortValue*, std::type_index>, Upload> uploads_;
     std::list<std::pair<std::string, std::shared_ptr<const gl::Program>>> programs_;  // most recent first
     int compiled_ = 0;
     double compileMs_ = 0;

@@ -2,6 +2,7 @@
 name: raycast
 doc: Front-to-back ray casting through the primary volume's box, one sample every step mm.
 builtins: ray_builtins  # shaders/compositors/ray_builtins.yaml
+nodes: [compositor.raycast]
 sinks:
   position: {type: vec3, after: warp, doc: "A warp fragment output (vec3): where each sample is really taken."}
   color: {type: vec4, after: shade, doc: "The fragment output (vec4) that is each sample's colour and opacity."}
@@ -29,6 +30,17 @@ uniform int u_skip_empty;
 uniform sampler3D u_coarse;       // per block of bricks: 1 if any brick in it is occupied
 uniform vec3 u_coarse_blocks;     // blocks along i, j, k
 uniform float u_coarse_factor;    // bricks per block edge
+
+#ifdef MGR_SURFACES
+// Surfaces (nodes/compositor/surfaces.h): the opaque ones end the ray at their depth and lie
+// behind it; the translucent ones, depth-peeled nearest first, are composited where the ray
+// passes them, with the volume's samples between them.
+uniform sampler2D u_opaque_color;   // premultiplied
+uniform sampler2D u_opaque_depth;   // window depth, 1: none
+uniform sampler2D u_peel_color[MGR_SURFACES];
+uniform sampler2D u_peel_depth[MGR_SURFACES];
+uniform int u_peels;                // peels drawn (0 when every surface is opaque)
+#endif
 
 in vec2 v_ndc;
 layout(location = 0) out vec4 o_color;
@@ -63,6 +75,15 @@ float exitDistance(vec3 b, vec3 d)
     return max(min(min(tt.x, tt.y), tt.z), 0.0);
 }
 
+#ifdef MGR_SURFACES
+// The distance along the ray of the surface point at this pixel's window depth z.
+float surfaceDistance(float z, vec3 origin, vec3 dir)
+{
+    vec4 p = u_inverse_view_projection * vec4(v_ndc, 2.0 * z - 1.0, 1.0);
+    return dot(p.xyz / p.w - origin, dir);
+}
+#endif
+
 void main()
 {
     vec4 nearPoint = u_inverse_view_projection * vec4(v_ndc, -1.0, 1.0);
@@ -74,12 +95,37 @@ void main()
     float tEnd = interval.y;
     vec4 ray_accumulated = vec4(0.0);
     float hitDistance = -1.0;
+#ifdef MGR_SURFACES
+    ivec2 pixel = ivec2(gl_FragCoord.xy);
+    float opaqueZ = texelFetch(u_opaque_depth, pixel, 0).r;
+    float opaqueT = opaqueZ < 1.0 ? surfaceDistance(opaqueZ, origin, dir) : 1e30;
+    tEnd = min(tEnd, opaqueT);
+    float layerT[MGR_SURFACES];
+    vec4 layerColor[MGR_SURFACES];
+    int layers = 0;
+    for (int k = 0; k < MGR_SURFACES; ++k) {
+        if (k >= u_peels) break;
+        float z = texelFetch(u_peel_depth[k], pixel, 0).r;
+        if (z >= 1.0) break;  // no nearer layer left: none farther either
+        layerT[layers] = surfaceDistance(z, origin, dir);
+        layerColor[layers] = texelFetch(u_peel_color[k], pixel, 0);
+        ++layers;
+    }
+    int nextLayer = 0;
+#endif
     float t = tStart + jitter(uvec2(gl_FragCoord.xy)) * u_jitter * u_step;
     vec3 brickOrigin = (u_box_world_to_tex * vec4(origin, 1.0)).xyz * u_brick_scale;
     vec3 brickDir = (u_box_world_to_tex * vec4(dir, 0.0)).xyz * u_brick_scale;
     ivec3 lastBrick = ivec3(-1);
     bool occupied = true;
     for (int i = 0; i < u_max_steps && t < tEnd; ++i, t += u_step) {
+#ifdef MGR_SURFACES
+        // Layers the ray has passed since the last sample, in depth order.
+        for (; nextLayer < layers && layerT[nextLayer] <= t; ++nextLayer) {
+            ray_accumulated += (1.0 - ray_accumulated.a) * layerColor[nextLayer];
+            if (hitDistance < 0.0 && ray_accumulated.a >= 0.5) hitDistance = layerT[nextLayer];
+        }
+#endif
         if (u_skip_empty != 0) {
             vec3 b = brickOrigin + t * brickDir;
             ivec3 brick = clamp(ivec3(floor(b)), ivec3(0), ivec3(u_bricks) - 1);
@@ -117,6 +163,17 @@ void main()
         if (hitDistance < 0.0 && ray_accumulated.a >= 0.5) hitDistance = t;
         if (ray_accumulated.a >= u_termination) break;  // early ray termination
     }
+#ifdef MGR_SURFACES
+    // Layers past the volume's last sample, then the opaque surface.
+    for (; nextLayer < layers; ++nextLayer) {
+        ray_accumulated += (1.0 - ray_accumulated.a) * layerColor[nextLayer];
+        if (hitDistance < 0.0 && ray_accumulated.a >= 0.5) hitDistance = layerT[nextLayer];
+    }
+    if (opaqueZ < 1.0) {
+        ray_accumulated += (1.0 - ray_accumulated.a) * texelFetch(u_opaque_color, pixel, 0);
+        if (hitDistance < 0.0) hitDistance = opaqueT;
+    }
+#endif
     o_color = ray_accumulated + (1.0 - ray_accumulated.a) * vec4(u_background.rgb * u_background.a, u_background.a);
     // Depth where the ray became half opaque, so surfaces can be mixed in later.
     if (hitDistance < 0.0) {

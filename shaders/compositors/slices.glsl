@@ -6,6 +6,7 @@ doc: >
   fragments as the ray caster; opacity is corrected for the distance between planes along the
   ray. No composite stage (the blending is the composite) and no depth.
 builtins: ray_builtins  # shaders/compositors/ray_builtins.yaml
+nodes: [compositor.slices]
 sinks:
   position: {type: vec3, after: warp, doc: "A warp fragment output (vec3): where each sample is really taken."}
   color: {type: vec4, after: shade, doc: "The fragment output (vec4) that is each sample's colour and opacity."}

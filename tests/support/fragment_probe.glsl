@@ -1,7 +1,7 @@
 /*--- mgr-compositor
 name: fragment_probe
 doc: Runs fragments once per draw on values from uniforms, for tests/fragments/*_test.cpp.
-builtins: ray_builtins  # shaders/compositors/ray_builtins.yaml
+builtins: [ray_builtins, surface_builtins]  # both kinds of fragment run here
 sinks:
   result_float: {type: float, after: composite}
   result_vec3: {type: vec3, after: composite}
@@ -14,6 +14,10 @@ uniform vec3 u_position;
 uniform vec3 u_direction;
 uniform vec4 u_accumulated;
 uniform float u_step;
+uniform vec3 u_normal;
+uniform float u_facing;
+uniform vec3 u_uvt;
+uniform vec3 u_medial;
 
 layout(location = 0) out vec4 o_result;
 
@@ -25,11 +29,17 @@ void main()
     vec3 ray_eye = u_position - 100.0 * u_direction;
     float ray_distance = 100.0;
     vec4 ray_accumulated = u_accumulated;
+    vec3 ray_normal = u_normal;
+    float ray_facing = u_facing;
+    vec3 ray_uvt = u_uvt;
+    vec3 ray_medial = u_medial;
+    vec2 ray_pixel = gl_FragCoord.xy;
     float ray_result_float = 0.0;
     vec3 ray_result_vec3 = vec3(0.0);
     vec4 ray_result_vec4 = vec4(0.0);
 #pragma mgr_stage(warp)
 #pragma mgr_stage(fetch)
+#pragma mgr_stage(attributes)
 #pragma mgr_stage(classify)
 #pragma mgr_stage(shade)
 #pragma mgr_stage(composite)

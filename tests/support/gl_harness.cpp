@@ -91,6 +91,10 @@ glm::vec4 runFragment(const std::string& name, const Json& params, const ProbeCa
     program->set("u_direction", probe.direction);
     program->set("u_accumulated", probe.accumulated);
     program->set("u_step", probe.step);
+    program->set("u_normal", probe.normal);
+    program->set("u_facing", probe.facing);
+    program->set("u_uvt", probe.uvt);
+    program->set("u_medial", probe.medial);
     gl::draw(gpu->gl(), {.target = &target, .program = program.get()});
     const auto pixel = target.readColor();
     return {pixel[0], pixel[1], pixel[2], pixel[3]};

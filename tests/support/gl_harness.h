@@ -17,6 +17,11 @@ struct ProbeCase {
     glm::vec3 direction{0.0f, 0.0f, 1.0f};
     glm::vec4 accumulated{0.0f};
     float step = 1.0f;
+    // Surface builtins.
+    glm::vec3 normal{0.0f, 0.0f, -1.0f};
+    float facing = 1.0f;
+    glm::vec3 uvt{0.0f};
+    glm::vec3 medial{0.0f};
 };
 
 // The fragment `name` (shaders/fragments/<name>.glsl) with `params` (header defaults for the

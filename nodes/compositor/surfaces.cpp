@@ -1,0 +1,112 @@
+#include "nodes/compositor/surfaces.h"
+
+#include <algorithm>
+
+#include "runtime/gl/debug.h"
+#include "runtime/gl/pipeline.h"
+
+namespace mgr {
+
+namespace {
+
+// Layers are made with their programs and GPU buffers: on the GL thread.
+const ValueTypeRegistration surfaceType{ValueTypeDef{
+    .type = SurfaceLayer::kType,
+    .doc = "a mesh on the GPU shaded by surface fragments, with its opacity",
+    .madeOn = MadeOn::GlThread,
+    .codec = std::nullopt,
+    .exporter = std::nullopt,
+    .gpu = std::nullopt,
+}};
+
+constexpr unsigned kPeelDepthUnit = 0;
+constexpr unsigned kOpaqueDepthUnit = 1;
+constexpr unsigned kFirstFragmentUnit = 2;
+
+}  // namespace
+
+std::string SurfaceLayer::describe() const
+{
+    return "surface of " + std::to_string(triangles) + " triangles, opacity " + std::to_string(opacity).substr(0, 4);
+}
+
+SurfacePass::SurfacePass(std::vector<std::shared_ptr<const SurfaceLayer>> layers, int peels)
+    : layers_(std::move(layers)), peels_(peels)
+{
+    for (const auto& l : layers_) (l->opaque() ? opaque_ : translucent_) = true;
+}
+
+Bounds SurfacePass::bounds() const
+{
+    glm::dvec3 lo(1e30), hi(-1e30);
+    for (const auto& l : layers_) {
+        lo = glm::min(lo, l->bounds.center - glm::dvec3(l->bounds.radius));
+        hi = glm::max(hi, l->bounds.center + glm::dvec3(l->bounds.radius));
+    }
+    if (layers_.empty()) return {};
+    return {(lo + hi) / 2.0, glm::length(hi - lo) / 2.0 / std::sqrt(3.0)};
+}
+
+std::string SurfacePass::describe() const
+{
+    if (layers_.empty()) return "";
+    return std::to_string(layers_.size()) + " surface" + (layers_.size() > 1 ? "s" : "") +
+           (translucent_ ? ", " + std::to_string(peels_) + " depth peels" : "");
+}
+
+void SurfacePass::drawLayers(const gl::Context& context, const View& view, const gl::Framebuffer& target, bool opaque,
+                             const gl::Framebuffer* previousPeel) const
+{
+    const glm::mat4 viewProjection = glm::mat4(view.projection * view.view);
+    for (const auto& layer : layers_) {
+        if (layer->opaque() != opaque) continue;
+        gl::ScopedNode scope(layer->nodeId);
+        const gl::Program& p = *layer->program;
+        p.set("u_view_projection", viewProjection);
+        p.set("u_eye", glm::vec3(view.eye));
+        p.set("u_opacity", opaque ? 1.0f : layer->opacity);
+        // A texture that is not the target in every unit, read or not: no feedback loop.
+        p.set("u_peel", previousPeel ? 1 : 0);
+        p.set("u_peel_depth", static_cast<int>(kPeelDepthUnit));
+        (previousPeel ? previousPeel->depth() : *targets_.blank).bind(kPeelDepthUnit);
+        p.set("u_behind_opaque", opaque ? 0 : 1);
+        p.set("u_opaque_depth", static_cast<int>(kOpaqueDepthUnit));
+        (opaque ? *targets_.blank : targets_.opaque->depth()).bind(kOpaqueDepthUnit);
+        bindFragments(p, layer->made->generated, layer->data, kFirstFragmentUnit);
+        gl::draw(context, {.target = &target, .program = &p, .pipeline = {.depth = gl::Depth::Less},
+                           .vertices = layer->mesh->indexCount, .mesh = &layer->mesh->vertices});
+    }
+}
+
+const SurfaceTargets& SurfacePass::render(const gl::Context& context, const View& view, glm::ivec2 size) const
+{
+    auto made = [&] { return std::make_unique<gl::Framebuffer>(gl::FramebufferDesc{size, GL_RGBA16F, true}); };
+    if (!targets_.blank) targets_.blank = std::make_unique<gl::Texture>(gl::TextureDesc{GL_TEXTURE_2D, GL_R32F, {1, 1, 1}, GL_NEAREST});
+    if (!targets_.opaque || targets_.opaque->size() != size) {
+        targets_.opaque = made();
+        targets_.peels.clear();
+        for (int k = 0; k < peels(); ++k) targets_.peels.push_back(made());
+    }
+    const gl::Clear clear{glm::vec4(0.0f), 1.0f};
+    gl::clear(*targets_.opaque, clear);
+    if (opaque_) drawLayers(context, view, *targets_.opaque, true, nullptr);
+    for (int k = 0; k < peels(); ++k) {
+        gl::clear(*targets_.peels[k], clear);
+        drawLayers(context, view, *targets_.peels[k], false, k > 0 ? targets_.peels[k - 1].get() : nullptr);
+    }
+    gl::checkErrors("drawing surfaces");
+    return targets_;
+}
+
+SurfacePass surfacePass(const NodeContext& c)
+{
+    std::vector<std::shared_ptr<const SurfaceLayer>> layers;
+    for (size_t i = 0; i < c.inputCount("surfaces"); ++i) {
+        auto layer = std::dynamic_pointer_cast<const SurfaceLayer>(c.input("surfaces", i));
+        if (!layer) throw RuntimeError("node '" + c.id() + "': surfaces." + std::to_string(i) + " is not a surface");
+        layers.push_back(layer);
+    }
+    return SurfacePass(std::move(layers), c.integer("peels"));
+}
+
+}  // namespace mgr

@@ -1,0 +1,72 @@
+#pragma once
+// Surfaces in a frame. A shader.surface node makes a SurfaceLayer: a mesh on the GPU with the
+// program its fragments compose on the surface template (shaders/compositors/surface.glsl) and
+// its opacity. A SurfacePass draws a list of layers for a view: the opaque ones (opacity 1)
+// into one colour + depth target with the depth test, the translucent ones by depth peeling
+// (Everitt 2001) into `peels` targets, nearest first, each behind the previous and in front of
+// the opaque depth. Compositors then merge those with what they draw (docs/surfaces.md).
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "nodes/compositor/compositor.h"
+#include "runtime/gl/objects.h"
+#include "runtime/render/camera.h"
+#include "runtime/values/gpu_mesh.h"
+
+namespace mgr {
+
+class SurfaceLayer : public PortValue {
+public:
+    static constexpr PortType kType{"surface"};
+    PortType type() const override { return kType; }
+    std::string describe() const override;
+
+    std::shared_ptr<GpuContext> gpu;
+    std::shared_ptr<const compositor::Program> made;
+    std::shared_ptr<const gl::Program> program;
+    BoundData data;
+    std::shared_ptr<const GpuMesh> mesh;
+    Bounds bounds;
+    float opacity = 1.0f;
+    std::string nodeId;
+    int triangles = 0;
+
+    bool opaque() const { return opacity >= 1.0f; }
+};
+
+// What one frame of surfaces leaves for the compositor to merge: premultiplied colour and
+// window depth (1 where nothing was drawn) of the opaque surfaces and of each peel.
+struct SurfaceTargets {
+    std::unique_ptr<gl::Framebuffer> opaque;
+    std::vector<std::unique_ptr<gl::Framebuffer>> peels;  // nearest first
+    std::unique_ptr<gl::Texture> blank;                   // bound where a pass reads no depth
+};
+
+class SurfacePass {
+public:
+    SurfacePass() = default;
+    SurfacePass(std::vector<std::shared_ptr<const SurfaceLayer>> layers, int peels);
+
+    bool empty() const { return layers_.empty(); }
+    int peels() const { return translucent_ ? peels_ : 0; }
+    bool hasOpaque() const { return opaque_; }
+    // Draws every layer for the view into targets of `size`, kept between frames of one size.
+    const SurfaceTargets& render(const gl::Context& context, const View& view, glm::ivec2 size) const;
+    Bounds bounds() const;  // of all layers' meshes
+    std::string describe() const;
+
+private:
+    void drawLayers(const gl::Context& context, const View& view, const gl::Framebuffer& target, bool opaque,
+                    const gl::Framebuffer* previousPeel) const;
+
+    std::vector<std::shared_ptr<const SurfaceLayer>> layers_;
+    int peels_ = 0;
+    bool opaque_ = false, translucent_ = false;
+    mutable SurfaceTargets targets_;
+};
+
+// The layers of a compositor's `surfaces` input and its `peels` parameter.
+SurfacePass surfacePass(const NodeContext& c);
+
+}  // namespace mgr

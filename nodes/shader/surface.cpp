@@ -1,0 +1,94 @@
+// shader.surface: a mesh and the surface fragments that colour it, as one layer on the GPU.
+#include <algorithm>
+
+#include "nodes/compositor/compositor.h"
+#include "nodes/compositor/surfaces.h"
+#include "runtime/engine/node_context.h"
+#include "runtime/gl/debug.h"
+#include "runtime/glsl/fragment_value.h"
+
+namespace mgr {
+namespace {
+
+constexpr const char* kTemplate = "surface";
+
+// The first fragment the sinks reach that reads the builtin, or nullptr.
+const FragmentValue* readerOf(const ProgramRequest& request, const std::string& builtin)
+{
+    std::vector<const FragmentValue*> stack, seen;
+    for (const auto& [name, sink] : request.sinks) stack.push_back(sink.fragment.get());
+    while (!stack.empty()) {
+        const FragmentValue* f = stack.back();
+        stack.pop_back();
+        if (std::find(seen.begin(), seen.end(), f) != seen.end()) continue;
+        seen.push_back(f);
+        for (const auto& [input, b] : f->inputs) {
+            if (b.builtin == builtin) return f;
+            if (b.fragment) stack.push_back(b.fragment.get());
+        }
+    }
+    return nullptr;
+}
+
+// A fragment that reads (u, v, t) or medial positions the mesh does not have.
+void checkAttributes(NodeContext& c, const ProgramRequest& request, const Mesh& mesh)
+{
+    const std::pair<const char*, bool> attributes[] = {{"uvt", !mesh.uvt.empty()}, {"medial", !mesh.medial.empty()}};
+    for (const auto& [builtin, present] : attributes) {
+        if (present) continue;
+        if (const FragmentValue* f = readerOf(request, builtin))
+            throw c.error("mesh", "'" + c.text("mesh") + "' has no " + (std::string(builtin) == "uvt" ? "(u, v, t)" : "medial positions") +
+                                      ", which fragment '" + f->nodeId + "' (" + f->def->file.filename().string() +
+                                      ") reads; give it a mesh that has them (shape.medial's surface, a BYU file with its -" +
+                                      builtin + " sidecar)");
+    }
+}
+
+Bounds boundsOfMesh(const Mesh& m)
+{
+    const glm::dvec3 lo(m.boundsMin()), hi(m.boundsMax());
+    return {(lo + hi) / 2.0, std::max(glm::length(hi - lo) / 2.0, 1e-3)};
+}
+
+void check(NodeContext& c) { compositor::compileDry(c, kTemplate, kTemplate); }
+
+std::string glsl(NodeContext& c) { return compositor::glsl(c, kTemplate); }
+
+Outputs evaluate(NodeContext& c)
+{
+    const auto& mesh = c.inputAs<Mesh>("mesh");
+    if (const auto problem = meshProblem(mesh)) throw c.error("mesh", "'" + c.text("mesh") + "': " + *problem);
+    auto layer = std::make_shared<SurfaceLayer>();
+    layer->gpu = c.gpu();
+    gl::ScopedNode scope(c.id());
+    layer->nodeId = c.id();
+    std::shared_ptr<const compositor::Program> made = compositor::makeProgram(c, kTemplate);
+    checkAttributes(c, made->request, mesh);
+    layer->made = made;
+    layer->program = compileProgram(*layer->gpu, made->generated, made->request, compositor::vertexFile(kTemplate));
+    layer->data = uploadData(*layer->gpu, made->generated);
+    layer->mesh = layer->gpu->cached<GpuMesh>(c.input("mesh"), [](const PortValue& v) { return uploadMesh(static_cast<const Mesh&>(v)); });
+    layer->bounds = boundsOfMesh(mesh);
+    layer->opacity = static_cast<float>(c.number("opacity"));
+    layer->triangles = static_cast<int>(mesh.triangles.size());
+    gl::checkErrors("node '" + c.id() + "'");
+    return {{"surface", layer}};
+}
+
+const NodeRegistration registration{NodeTypeDef{
+    .name = "shader.surface",
+    .doc = "A mesh shaded by surface fragments (attributes, shade, composite), with an opacity: a layer for compositors.",
+    .inputs = {{"mesh", {Mesh::kType}, Arity::One}},  // and the surface template's sinks
+    .outputs = {{"surface", SurfaceLayer::kType, "the mesh on the GPU with its program and opacity"}},
+    .fileParams = {},
+    .cache = CachePolicy::Memory,
+    .check = check,
+    .evaluate = evaluate,
+    .ports = [](const NodeSpec& node, const Scene&) { return compositor::ports(node, kTemplate); },
+    .schema = [](const NodeSpec& node, const Scene&) { return compositor::schema(node, kTemplate); },
+    .implicitFiles = [](const NodeSpec&, const Scene&) { return compositor::shaderFiles({"surface.glsl", "surface.vert.glsl", "surface_builtins.yaml"}); },
+    .glsl = glsl,
+}};
+
+}  // namespace
+}  // namespace mgr

@@ -1,0 +1,54 @@
+/*--- mgr-compositor
+name: surface
+doc: >
+  One surface layer's pixels: a mesh drawn with depth testing, each pixel coloured by the
+  fragments its `color` sink reaches (attributes, then shade, then composite) and made
+  translucent by the layer's opacity. Depth peeling: with u_peel set, a pixel at or in front of
+  the previous peel's depth is discarded, so the k-th pass keeps the k-th nearest surface; and a
+  pixel behind the opaque surfaces' depth is discarded.
+builtins: surface_builtins  # shaders/compositors/surface_builtins.yaml
+nodes: [shader.surface]
+sinks:
+  color: {type: vec4, after: composite, doc: "The surface fragment output (vec4) that is each pixel's colour and opacity, not premultiplied."}
+needs: [color]
+---*/
+#version 450 core
+#pragma mgr_declarations
+
+uniform vec3 u_eye;
+uniform float u_opacity;          // the layer's: multiplies the colour's alpha
+uniform int u_peel;               // 1: keep only what lies behind u_peel_depth
+uniform sampler2D u_peel_depth;   // the previous peel's window depth
+uniform int u_behind_opaque;      // 1: discard what lies behind u_opaque_depth
+uniform sampler2D u_opaque_depth; // the opaque surfaces' window depth
+
+in vec3 v_position;
+in vec3 v_normal;
+in vec3 v_uvt;
+in vec3 v_medial;
+layout(location = 0) out vec4 o_color;
+
+void main()
+{
+    ivec2 pixel = ivec2(gl_FragCoord.xy);
+    if (u_peel != 0 && gl_FragCoord.z <= texelFetch(u_peel_depth, pixel, 0).r) discard;
+    if (u_behind_opaque != 0 && gl_FragCoord.z >= texelFetch(u_opaque_depth, pixel, 0).r) discard;
+    vec3 ray_position = v_position;
+    vec3 ray_eye = u_eye;
+    vec3 ray_direction = normalize(v_position - u_eye);
+    float ray_distance = length(v_position - u_eye);
+    float n = length(v_normal);
+    vec3 outward = n > 0.0 ? v_normal / n : -ray_direction;
+    float ray_facing = dot(outward, ray_direction) <= 0.0 ? 1.0 : -1.0;
+    vec3 ray_normal = ray_facing * outward;
+    vec3 ray_uvt = v_uvt;
+    vec3 ray_medial = v_medial;
+    vec2 ray_pixel = gl_FragCoord.xy;
+    vec4 ray_color = vec4(1.0);
+#pragma mgr_stage(attributes)
+#pragma mgr_stage(shade)
+#pragma mgr_stage(composite)
+    float alpha = clamp(ray_color.a * u_opacity, 0.0, 1.0);
+    if (alpha <= 0.0) discard;
+    o_color = vec4(clamp(ray_color.rgb, 0.0, 1.0) * alpha, alpha);  // premultiplied
+}
