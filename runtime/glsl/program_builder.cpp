@@ -176,7 +176,7 @@ struct Builder {
         }
     }
 
-    // "; other.glsl runs it: give ... to a <node> node" for what another template offers.
+    // "; the templates of X or Y nodes run it: give the fragment to one" for what others offer.
     static std::string elsewhere(const std::function<bool(const TemplateDef&)>& offers, const std::string& what)
     {
         std::vector<fs::path> files;
@@ -184,6 +184,7 @@ struct Builder {
         for (const auto& entry : fs::directory_iterator(shaderDir() / "compositors", ec))
             if (entry.path().extension() == ".glsl" && entry.path().string().find(".vert.") == std::string::npos) files.push_back(entry.path());
         std::sort(files.begin(), files.end());
+        std::vector<std::string> nodes;
         for (const fs::path& file : files) {
             TemplateDef other;
             try {
@@ -191,16 +192,16 @@ struct Builder {
             } catch (const std::exception&) {
                 continue;  // not a template (a plain shader)
             }
-            if (!offers(other) || other.nodes.empty()) continue;
-            return "; " + other.file.filename().string() + " " + what + ": give the fragment to a " + join(other.nodes, " or a ") + " node";
+            if (offers(other)) nodes.insert(nodes.end(), other.nodes.begin(), other.nodes.end());
         }
-        return "";
+        if (nodes.empty()) return "";
+        return "; " + join(nodes, " and ") + " nodes " + what + ": give the fragment to one of those";
     }
 
     std::string kindHint(Stage stage) const
     {
         return elsewhere([&](const TemplateDef& t) { return std::find(t.stages.begin(), t.stages.end(), stage) != t.stages.end(); },
-                         std::string("runs ") + stageName(stage) + " fragments");
+                         std::string("run ") + stageName(stage) + " fragments");
     }
 
     std::string builtinHint(const std::string& builtin) const
@@ -208,7 +209,7 @@ struct Builder {
         std::string offered;
         for (const auto& [name, type] : tmpl.builtins) offered += (offered.empty() ? "" : ", ") + name;
         return " (it offers " + offered + ")" +
-               elsewhere([&](const TemplateDef& t) { return t.builtins.count(builtin) > 0; }, "offers '" + builtin + "'");
+               elsewhere([&](const TemplateDef& t) { return t.builtins.count(builtin) > 0; }, "offer '" + builtin + "'");
     }
 
     void declareFile(const fs::path& file)
