@@ -80,23 +80,8 @@ void RaycastRenderer::setFrameUniforms(const FrameRequest& request) const
 unsigned RaycastRenderer::bindSurfaces(const View& v, glm::ivec2 size) const
 {
     if (!maxPeels) return 2;
-    const SurfaceTargets& t = surfaces.render(drawn.gpu->gl(), v, size);
-    const gl::Program& p = *drawn.program;
-    t.opaque->color().bind(2);
-    t.opaque->depth().bind(3);
-    p.set("u_opaque_color", 2);
-    p.set("u_opaque_depth", 3);
-    unsigned unit = 4;
-    for (int k = 0; k < maxPeels; ++k, unit += 2) {
-        // Peels the pass does not draw (all surfaces opaque) still need a 2D texture bound.
-        const gl::Framebuffer& peel = k < surfaces.peels() ? *t.peels[static_cast<size_t>(k)] : *t.opaque;
-        peel.color().bind(unit);
-        peel.depth().bind(unit + 1);
-        p.set("u_peel_color[" + std::to_string(k) + "]", static_cast<int>(unit));
-        p.set("u_peel_depth[" + std::to_string(k) + "]", static_cast<int>(unit + 1));
-    }
-    p.set("u_peels", surfaces.peels());
-    return unit;
+    surfaces.render(drawn.gpu->gl(), v, size);
+    return surfaces.bindTargets(*drawn.program, maxPeels, 2);
 }
 
 Frame RaycastRenderer::render(const FrameRequest& request) const

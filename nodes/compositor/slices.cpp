@@ -3,8 +3,10 @@
 #include <cmath>
 
 #include "nodes/compositor/compositor.h"
+#include "nodes/compositor/surfaces.h"
 #include "runtime/gl/context.h"
 #include "runtime/gl/debug.h"
+#include "runtime/gl/pipeline.h"
 #include "runtime/render/frame.h"
 #include "runtime/render/program_state.h"
 
@@ -16,19 +18,24 @@ enum class Mode { Axis, View };
 class SlicesRenderer : public FrameSource {
 public:
     compositor::Drawn drawn;
+    SurfacePass surfaces;
+    int maxPeels = 0;  // the program's MGR_SURFACES (0: no surfaces)
+    std::shared_ptr<const gl::Program> merge;
     int planes = 200;
     Mode mode = Mode::Axis;
     float unit = 1.0f;
 
     std::string describe() const override
     {
-        return std::to_string(planes) + (mode == Mode::Axis ? " axis-aligned" : " view-aligned") + " planes";
+        return std::to_string(planes) + (mode == Mode::Axis ? " axis-aligned" : " view-aligned") + " planes" +
+               (surfaces.empty() ? "" : ", " + surfaces.describe());
     }
     Bounds bounds() const override { return boundsOf(drawn.geometry); }
     Frame render(const FrameRequest& request) const override;
 
 private:
     void setPlanes(const View& v, int count) const;
+    unsigned drawSurfaces(const View& v, const gl::Framebuffer& target) const;
 };
 
 // Axis-aligned: cut across the texture axis most along the view; back to front (seed L1991).
@@ -65,12 +72,33 @@ void SlicesRenderer::setPlanes(const View& v, int count) const
     program.set("u_plane_spacing", static_cast<float>(glm::length(axisWorld) / count));
 }
 
+// Draws the surfaces, merges them where the rays miss the box (the planes merge the rest),
+// and binds their targets to the planes' program from unit 1 on; the next free unit.
+unsigned SlicesRenderer::drawSurfaces(const View& v, const gl::Framebuffer& target) const
+{
+    if (!maxPeels) return 1;
+    surfaces.render(drawn.gpu->gl(), v, target.size());
+    const glm::mat4 inverse = glm::mat4(glm::inverse(v.projection * v.view));
+    surfaces.bindTargets(*merge, kMergeSlots, 0);
+    merge->set("u_background", glm::vec4(0.0f));
+    merge->set("u_only_outside_box", 1);
+    merge->set("u_inverse_view_projection", inverse);
+    merge->set("u_box_world_to_tex", drawn.box->worldToTex);
+    gl::draw(drawn.gpu->gl(), {.target = &target, .program = merge.get(), .pipeline = {.blend = gl::Blend::PremultipliedOver}});
+    drawn.program->set("u_inverse_view_projection", inverse);
+    drawn.program->set("u_viewport", glm::vec2(target.size()));
+    return surfaces.bindTargets(*drawn.program, maxPeels, 1);
+}
+
 Frame SlicesRenderer::render(const FrameRequest& request) const
 {
     gl::ScopedNode scope(drawn.nodeId);
     const gl::Program& program = *drawn.program;
     gl::Framebuffer target(gl::FramebufferDesc{request.size, GL_RGBA32F, true});
     const View v = makeView(request.camera, bounds(), request.size);
+    const glm::vec4 bg = request.background;
+    gl::clear(target, {glm::vec4(glm::vec3(bg) * bg.a, bg.a), 1.0f});
+    const unsigned firstFragmentUnit = drawSurfaces(v, target);
     program.set("u_view_projection", glm::mat4(v.projection * v.view));
     program.set("u_eye", glm::vec3(v.eye));
     program.set("u_box_world_to_tex", drawn.box->worldToTex);
@@ -78,12 +106,10 @@ Frame SlicesRenderer::render(const FrameRequest& request) const
     const int count = std::max(2, static_cast<int>(planes / std::max(request.stepScale, 0.01f)));
     program.set("u_unit", unit);
     setPlanes(v, count);
-    drawn.bindFragments(1);
-    const glm::vec4 bg = request.background;
+    drawn.bindFragments(firstFragmentUnit);
     gl::draw(drawn.gpu->gl(), {.target = &target,
                                .program = &program,
                                .pipeline = {.blend = gl::Blend::PremultipliedOver},  // back to front
-                               .clear = {glm::vec4(glm::vec3(bg) * bg.a, bg.a), 1.0f},
                                .primitive = gl::Primitive::TriangleStrip,
                                .vertices = 4,
                                .instances = count});
@@ -91,14 +117,25 @@ Frame SlicesRenderer::render(const FrameRequest& request) const
     return frameFrom(target);  // cleared to 1 and not written: no depth
 }
 
-std::string glsl(NodeContext& c) { return compositor::glsl(c, "slices"); }
+std::vector<std::string> surfaceDefines(const NodeContext& c)
+{
+    if (!c.has("surfaces")) return {};
+    return {"MGR_SURFACES " + std::to_string(c.integer("peels"))};
+}
 
-void check(NodeContext& c) { compositor::compileDry(c, "slices", "slices"); }
+std::string glsl(NodeContext& c) { return compositor::glsl(c, "slices", surfaceDefines(c)); }
+
+void check(NodeContext& c) { compositor::compileDry(c, "slices", "slices", surfaceDefines(c)); }
 
 Outputs evaluate(NodeContext& c)
 {
     auto r = std::make_shared<SlicesRenderer>();
-    r->drawn = compositor::draw(c, "slices", "slices");
+    r->drawn = compositor::draw(c, "slices", "slices", surfaceDefines(c));
+    if (c.has("surfaces")) {
+        r->surfaces = surfacePass(c);
+        r->maxPeels = c.integer("peels");
+        r->merge = mergeProgram(*r->drawn.gpu);
+    }
     r->planes = c.integer("planes");
     r->mode = c.text("mode") == "view" ? Mode::View : Mode::Axis;
     r->unit = static_cast<float>(c.number("unit"));
@@ -108,7 +145,8 @@ Outputs evaluate(NodeContext& c)
 const NodeRegistration registration{NodeTypeDef{
     .name = "compositor.slices",
     .doc = "Back-to-front blended planes (the seed's DVR), with fragments' GLSL.",
-    .inputs = {{"volume", {Volume::kType, Labels::kType}, Arity::One}},  // and the template's sinks
+    .inputs = {{"volume", {Volume::kType, Labels::kType}, Arity::One},
+               {"surfaces", {SurfaceLayer::kType}, Arity::Many}},  // and the template's sinks
     .outputs = {{"frame", FrameSource::kType, "renders a frame for a camera"}},
     .fileParams = {},
     .cache = CachePolicy::Memory,
@@ -116,7 +154,7 @@ const NodeRegistration registration{NodeTypeDef{
     .evaluate = evaluate,
     .ports = [](const NodeSpec& node, const Scene&) { return compositor::ports(node, "slices"); },
     .schema = [](const NodeSpec& node, const Scene&) { return compositor::schema(node, "slices"); },
-    .implicitFiles = [](const NodeSpec&, const Scene&) { return compositor::shaderFiles({"slices.glsl", "slices.vert.glsl"}); },
+    .implicitFiles = [](const NodeSpec&, const Scene&) { return compositor::shaderFiles({"slices.glsl", "slices.vert.glsl", "layers.frag.glsl", "fullscreen.vert.glsl"}); },
     .glsl = glsl,
 }};
 

@@ -28,23 +28,13 @@ Frame SurfaceRenderer::render(const FrameRequest& request) const
 {
     gl::ScopedNode scope(nodeId);
     const View v = makeView(request.camera, bounds(), request.size);
-    const SurfaceTargets& t = pass.render(gpu->gl(), v, request.size);
+    pass.render(gpu->gl(), v, request.size);
     if (!target || target->size() != request.size)
         target = std::make_unique<gl::Framebuffer>(gl::FramebufferDesc{request.size, GL_RGBA32F, true});
     const gl::Program& p = *merge;
-    t.opaque->color().bind(0);
-    t.opaque->depth().bind(1);
-    p.set("u_opaque_color", 0);
-    p.set("u_opaque_depth", 1);
-    for (int k = 0; k < pass.peels(); ++k) {
-        const unsigned unit = 2 + 2 * static_cast<unsigned>(k);
-        t.peels[static_cast<size_t>(k)]->color().bind(unit);
-        t.peels[static_cast<size_t>(k)]->depth().bind(unit + 1);
-        p.set("u_peel_color[" + std::to_string(k) + "]", static_cast<int>(unit));
-        p.set("u_peel_depth[" + std::to_string(k) + "]", static_cast<int>(unit + 1));
-    }
-    p.set("u_peels", pass.peels());
+    pass.bindTargets(p, kMergeSlots, 0);
     p.set("u_background", request.background);
+    p.set("u_only_outside_box", 0);
     gl::draw(gpu->gl(), {.target = target.get(), .program = &p, .pipeline = {.depth = gl::Depth::Always}});
     gl::checkErrors("merging surfaces");
     return frameFrom(*target);
@@ -56,9 +46,7 @@ Outputs evaluate(NodeContext& c)
     r->gpu = c.gpu();
     r->nodeId = c.id();
     r->pass = surfacePass(c);
-    const auto dir = shaderDir() / "compositors";
-    r->merge = r->gpu->program({{GL_VERTEX_SHADER, readFile(dir / "fullscreen.vert.glsl")},
-                                {GL_FRAGMENT_SHADER, readFile(dir / "layers.frag.glsl")}});
+    r->merge = mergeProgram(*r->gpu);
     return {{"frame", r}};
 }
 

@@ -12,10 +12,11 @@ std::string fragmentFile(const std::string& name) { return (shaderDir() / "fragm
 
 // A ball of `radius` mm at `center` on a 48 mm grid, as a marching-cubes mesh, coloured `rgb`
 // without shading, as layer `id` with `opacity`.
-std::string ball(const std::string& id, const std::string& center, double radius, const std::string& rgb, double opacity)
+std::string ball(const std::string& id, const std::string& center, double radius, const std::string& rgb, double opacity,
+                 const std::string& grid = "[0, 0, 0]")
 {
     const std::string r = std::to_string(radius);
-    return "  " + id + "_p: {type: image.phantom, kind: ellipsoid, size: [48, 48, 48], spacing: [1, 1, 1],"
+    return "  " + id + "_p: {type: image.phantom, kind: ellipsoid, size: [48, 48, 48], spacing: [1, 1, 1], center: " + grid + ","
            " ellipsoid: {center: " + center + ", radii: [" + r + ", " + r + ", " + r + "]}}\n"
            "  " + id + "_mesh: {type: shape.mesh, labels: " + id + "_p.labels}\n"
            "  " + id + "_color: {type: shader.fragment, file: " + fragmentFile("surface_color") + ", params: {rgba: " + rgb + "}}\n"
@@ -85,14 +86,15 @@ TEST_CASE("nodes/compositor.surface: translucent layers composite front to back 
 namespace {
 
 // The shell and ball layers drawn with an ellipsoid volume (grey, translucent) by the ray caster.
-Frame withVolume(const std::string& layers, const std::string& surfaces)
+Frame withVolume(const std::string& layers, const std::string& surfaces, const std::string& compositor = "raycast")
 {
     auto f = loadYaml("mgr: 1\nnodes:\n" + layers +
                       "  p: {type: image.phantom, kind: ellipsoid, size: [48, 48, 48], spacing: [1, 1, 1], ellipsoid: {radii: [8, 8, 8], value: 1000}}\n"
                       "  v: {type: shader.fragment, file: " + fragmentFile("sample") + ", inputs: {volume: p.intensity}}\n"
                       "  w: {type: shader.fragment, file: " + fragmentFile("window") + ", inputs: {value: v.value}, params: {center: 0, width: 2000}}\n"
                       "  g: {type: shader.fragment, file: " + fragmentFile("grayscale") + ", inputs: {level: w.windowed}, params: {opacity: 0.05}}\n"
-                      "  view: {type: compositor.raycast, volume: p.intensity, color: g.color, jitter: 0" + surfaces + "}\n");
+                      "  view: {type: compositor." + compositor + ", volume: p.intensity, color: g.color" +
+                      (compositor == "raycast" ? ", jitter: 0" : ", planes: 400") + surfaces + "}\n");
     FrameRequest r;
     r.size = {64, 64};
     r.background = {0, 0, 0, 0};  // transparent: the frame's alpha is what was composited
@@ -128,4 +130,29 @@ TEST_CASE("nodes/compositor.raycast: a translucent layer in front lies over the 
     CHECK(around.r == doctest::Approx(expected.r).epsilon(0.02));
     CHECK(around.g == doctest::Approx(expected.g).epsilon(0.02));
     CHECK(around.b == doctest::Approx(expected.b).epsilon(0.02));
+}
+
+TEST_CASE("nodes/compositor.slices: surfaces merge plane by plane as the ray caster merges them")
+{
+    const glm::vec4 volume = centre(withVolume("", "", "slices"));
+    REQUIRE(volume.g > 0.2f);
+    const glm::vec4 around = centre(withVolume(ball("shell", "[0, 0, 0]", 20, kBlue, 0.5), ", surfaces: [shell]", "slices"));
+    const glm::vec3 expected = 0.5f * glm::vec3(0, 0, 1) + 0.5f * (glm::vec3(volume) + (1.0f - volume.a) * 0.5f * glm::vec3(0, 0, 1));
+    CHECK(around.r == doctest::Approx(expected.r).epsilon(0.02));
+    CHECK(around.b == doctest::Approx(expected.b).epsilon(0.02));
+    const glm::vec4 front = centre(withVolume(ball("ball", "[0, -16, 0]", 5, kRed, 1.0), ", surfaces: [ball]", "slices"));
+    CHECK(front.r == doctest::Approx(1.0).epsilon(0.01));
+    CHECK(front.g == doctest::Approx(0.0).epsilon(0.01));
+    const glm::vec4 inside = centre(withVolume(ball("ball", "[0, 0, 0]", 4, kRed, 1.0), ", surfaces: [ball]", "slices"));
+    CHECK(inside.g > 0.05f);
+    CHECK(inside.g < volume.g);
+    // Where the rays miss the volume's box the surfaces are merged too: a ball beside the box
+    // (x 25..35 mm; the box ends at 24) is drawn in full.
+    for (const char* compositor : {"slices", "raycast"}) {
+        const Frame beside = withVolume(ball("ball", "[30, 0, 0]", 5, kRed, 1.0, "[30, 0, 0]"), ", surfaces: [ball]", compositor);
+        int red = 0;
+        for (size_t i = 0; i < beside.rgba.size(); i += 4) red += beside.rgba[i] > 0.9f && beside.rgba[i + 1] < 0.1f;
+        CAPTURE(compositor);
+        CHECK(red > 20);
+    }
 }

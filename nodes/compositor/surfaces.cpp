@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "runtime/base/paths.h"
 #include "runtime/gl/debug.h"
 #include "runtime/gl/pipeline.h"
 
@@ -96,6 +97,30 @@ const SurfaceTargets& SurfacePass::render(const gl::Context& context, const View
     }
     gl::checkErrors("drawing surfaces");
     return targets_;
+}
+
+unsigned SurfacePass::bindTargets(const gl::Program& p, int slots, unsigned firstUnit) const
+{
+    targets_.opaque->color().bind(firstUnit);
+    targets_.opaque->depth().bind(firstUnit + 1);
+    p.set("u_opaque_color", static_cast<int>(firstUnit));
+    p.set("u_opaque_depth", static_cast<int>(firstUnit + 1));
+    unsigned unit = firstUnit + 2;
+    for (int k = 0; k < slots; ++k, unit += 2) {
+        const gl::Framebuffer& peel = k < peels() ? *targets_.peels[static_cast<size_t>(k)] : *targets_.opaque;
+        peel.color().bind(unit);
+        peel.depth().bind(unit + 1);
+        p.set("u_peel_color[" + std::to_string(k) + "]", static_cast<int>(unit));
+        p.set("u_peel_depth[" + std::to_string(k) + "]", static_cast<int>(unit + 1));
+    }
+    p.set("u_peels", peels());
+    return unit;
+}
+
+std::shared_ptr<const gl::Program> mergeProgram(GpuContext& gpu)
+{
+    const auto dir = shaderDir() / "compositors";
+    return gpu.program({{GL_VERTEX_SHADER, readFile(dir / "fullscreen.vert.glsl")}, {GL_FRAGMENT_SHADER, readFile(dir / "layers.frag.glsl")}});
 }
 
 SurfacePass surfacePass(const NodeContext& c)

@@ -53,6 +53,11 @@ public:
     bool hasOpaque() const { return opaque_; }
     // Draws every layer for the view into targets of `size`, kept between frames of one size.
     const SurfaceTargets& render(const gl::Context& context, const View& view, glm::ivec2 size) const;
+    // Binds the last render's targets to a program that merges them (u_opaque_color,
+    // u_opaque_depth, u_peel_color[k], u_peel_depth[k] for k < slots, u_peels) from texture
+    // unit `firstUnit` on; returns the next free unit. Slots the pass does not draw get the
+    // opaque target, unread, so that every sampler has a 2D texture.
+    unsigned bindTargets(const gl::Program& program, int slots, unsigned firstUnit) const;
     Bounds bounds() const;  // of all layers' meshes
     std::string describe() const;
 
@@ -68,5 +73,10 @@ private:
 
 // The layers of a compositor's `surfaces` input and its `peels` parameter.
 SurfacePass surfacePass(const NodeContext& c);
+
+// The full-screen program that merges a pass's targets front to back over a background
+// (shaders/compositors/layers.frag.glsl), with as many slots as it has.
+std::shared_ptr<const gl::Program> mergeProgram(GpuContext& gpu);
+constexpr int kMergeSlots = 8;  // layers.frag.glsl's MGR_MAX_PEELS, and the most `peels` a node takes
 
 }  // namespace mgr
