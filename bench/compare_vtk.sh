@@ -37,3 +37,25 @@ for planes in 100 200; do
   ./build/mgr bench scenes/ct_head.yaml --view slices --set slices.planes=$planes --frames "$frames" --size 512x512 --json |
     /usr/bin/python3 -c "import json,sys; d=json.load(sys.stdin); print(f'slices, $planes planes: {d[\"ms_per_frame\"]:.1f} ms/frame ({d[\"fps\"]:.2f} fps)')"
 done
+
+# Surfaces with the volume (docs/surfaces.md): the skull segmented from the CT (shape.mesh
+# labels:, 334 k vertices) drawn by MGR's shader.surface and by vtkPolyDataMapper with the same
+# ray-cast volume, opaque and at opacity 0.4 (depth-peeled four deep by both). The mesh goes to
+# VTK as MGR exports it, so both draw the same triangles.
+mgr_surfaces() {
+  ./build/mgr "$1" bench/ct_head_surfaces.yaml --set "surfaces.surfaces=[skull_layer]" --set skull_layer.opacity="$2" "${@:3}"
+}
+./build/mgr export bench/ct_head_surfaces.yaml --node skull_mesh -o "$out/skull.ply" >/dev/null
+for opacity in 1 0.4; do
+  m=$(mgr_surfaces bench "$opacity" --frames "$frames" --size 512x512 --json --save "$out/mgr_skull_$opacity.png")
+  v=$(xvfb /usr/bin/python3 bench/vtk_peer.py --tf scenes/ct_head.yaml --frames "$frames" --azimuth 30 --elevation 10 \
+    --mesh "$out/skull.ply" --mesh-opacity "$opacity" --peels 4 --out "$out/vtk_skull_$opacity.png")
+  ssim=$(./build/mgr compare "$out/mgr_skull_$opacity.png" "$out/vtk_skull_$opacity.png" | awk '{print $2}')
+  /usr/bin/python3 - "$m" "$v" "$ssim" "$opacity" <<'PY'
+import json, sys
+m, v = json.loads(sys.argv[1]), json.loads(sys.argv[2])
+kind = "opaque" if float(sys.argv[4]) >= 1 else f"translucent {sys.argv[4]}"
+print(f"skull {kind}: MGR {m['ms_per_frame']:.0f} ms/frame, VTK {v['ms_per_frame']:.0f} ms/frame, "
+      f"MGR / VTK fps {m['fps'] / v['fps']:.2f}x, SSIM MGR vs VTK {float(sys.argv[3]):.4f}")
+PY
+done

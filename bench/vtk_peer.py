@@ -1,6 +1,8 @@
 #!/usr/bin/python3
 """The VTK peer of MGR's ray caster: renders a CT with VTK 9.1's vtkGPUVolumeRayCastMapper,
-offscreen, on an orbit, and prints one JSON line with the timings.
+offscreen, on an orbit, and prints one JSON line with the timings. With --mesh, a surface
+(a PLY file, e.g. `mgr export` of a shape.mesh) is drawn with the volume by
+vtkPolyDataMapper: opaque, or translucent with VTK's depth peeling of geometry and volumes.
 
 Run with Debian's interpreter (python3-vtk9 installs there, not into a pyenv) under Xvfb,
 because Debian's VTK 9.1 is built against GLX and needs an X display even offscreen:
@@ -27,8 +29,11 @@ import yaml
 from vtkmodules.vtkCommonCore import vtkVersion, VTK_SHORT
 from vtkmodules.vtkCommonDataModel import vtkImageData, vtkPiecewiseFunction
 from vtkmodules.vtkIOImage import vtkPNGWriter
+from vtkmodules.vtkIOPLY import vtkPLYReader
 from vtkmodules.vtkRenderingCore import (
+    vtkActor,
     vtkColorTransferFunction,
+    vtkPolyDataMapper,
     vtkLight,
     vtkRenderer,
     vtkRenderWindow,
@@ -141,6 +146,34 @@ def camera_position(center, distance, azimuth_deg, elevation_deg):
     return [c + distance * o for c, o in zip(center, offset)]
 
 
+def add_mesh(renderer, args):
+    """The surface as MGR's surface_color + surface_phong fragments shade it (ambient 0.25,
+    diffuse 0.75, specular 0.3, power 24, a headlight), both sides lit; translucent meshes are
+    depth-peeled with the volume between their layers (VTK 9's volumetric depth peeling)."""
+    reader = vtkPLYReader()
+    reader.SetFileName(args.mesh)
+    mapper = vtkPolyDataMapper()
+    mapper.SetInputConnection(reader.GetOutputPort())
+    mapper.ScalarVisibilityOff()
+    actor = vtkActor()
+    actor.SetMapper(mapper)
+    p = actor.GetProperty()
+    p.SetColor(*[float(c) for c in args.mesh_color.split(",")])
+    p.SetOpacity(args.mesh_opacity)
+    p.SetAmbient(0.25)
+    p.SetDiffuse(0.75)
+    p.SetSpecular(0.3)
+    p.SetSpecularPower(24.0)
+    p.BackfaceCullingOff()
+    renderer.AddActor(actor)
+    renderer.SetTwoSidedLighting(1)
+    if args.mesh_opacity < 1.0:
+        renderer.SetUseDepthPeeling(1)
+        renderer.SetUseDepthPeelingForVolumes(1)
+        renderer.SetMaximumNumberOfPeels(args.peels)
+        renderer.SetOcclusionRatio(0.0)  # exact: peel until the limit or nothing is left
+
+
 def gl_renderer_string(window):
     caps = window.ReportCapabilities() or ""
     match = re.search(r"OpenGL renderer string:\s*(.*)", caps)
@@ -159,6 +192,11 @@ def main():
     ap.add_argument("--save-frame", type=int, default=0, help="orbit frame written to --out")
     ap.add_argument("--out", help="PNG path for --save-frame (none: no PNG)")
     ap.add_argument("--per-frame", action="store_true", help="add every frame's ms to the JSON")
+    ap.add_argument("--mesh", help="PLY surface drawn with the volume (world mm, LPS)")
+    ap.add_argument("--mesh-color", default="0.95,0.92,0.84", help="r,g,b")
+    ap.add_argument("--mesh-opacity", type=float, default=1.0, help="below 1: translucent, depth-peeled")
+    ap.add_argument("--peels", type=int, default=4, help="depth peels for a translucent mesh")
+    ap.add_argument("--no-volume", action="store_true", help="the mesh alone")
     args = ap.parse_args()
     width, height = (int(v) for v in args.size.lower().split("x"))
     if args.frames < 1:
@@ -208,7 +246,10 @@ def main():
 
     renderer = vtkRenderer()
     renderer.SetBackground(0.0, 0.0, 0.0)
-    renderer.AddVolume(volume)
+    if not args.no_volume:
+        renderer.AddVolume(volume)
+    if args.mesh:
+        add_mesh(renderer, args)
     # One explicit white headlight (at the camera), instead of relying on the automatic light.
     renderer.AutomaticLightCreationOff()
     light = vtkLight()
@@ -220,6 +261,7 @@ def main():
     window = vtkRenderWindow()
     window.SetOffScreenRendering(1)
     window.SetMultiSamples(0)  # MSAA does nothing for a ray cast but costs on llvmpipe
+    window.SetAlphaBitPlanes(1)  # depth peeling needs destination alpha
     window.SetSize(width, height)
     window.AddRenderer(renderer)
 
@@ -272,7 +314,8 @@ def main():
         writer.Write()
 
     result = {
-        "renderer": f"vtk {vtkVersion.GetVTKVersion()} vtkGPUVolumeRayCastMapper ({mapper.GetClassName()})",
+        "renderer": f"vtk {vtkVersion.GetVTKVersion()} vtkGPUVolumeRayCastMapper ({mapper.GetClassName()})"
+                    + (f" + vtkPolyDataMapper, opacity {args.mesh_opacity}" if args.mesh else ""),
         "gl_renderer": gl_renderer,
         "frames": args.frames,
         "fps": round(args.frames / total, 3),
