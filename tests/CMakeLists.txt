@@ -31,3 +31,7 @@ add_test(NAME cli.render_window
 add_test(NAME cli.viewer_session
   COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/viewer_test.sh $<TARGET_FILE:mgr>
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+# The same with a surface layer: the window matches the render, a surface fragment edit reloads.
+add_test(NAME cli.viewer_surfaces
+  COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/viewer_surfaces_test.sh $<TARGET_FILE:mgr>
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
