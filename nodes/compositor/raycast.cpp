@@ -198,13 +198,6 @@ Settings readSettings(const NodeContext& c)
     return s;
 }
 
-// The program's switch for surfaces: as many peel slots as the node asks for.
-std::vector<std::string> surfaceDefines(const NodeContext& c)
-{
-    if (!c.has("surfaces")) return {};
-    return {"MGR_SURFACES " + std::to_string(c.integer("peels"))};
-}
-
 std::string glsl(NodeContext& c) { return compositor::glsl(c, "raycast", surfaceDefines(c)); }
 
 void check(NodeContext& c) { compositor::compileDry(c, "raycast", "fullscreen", surfaceDefines(c)); }

@@ -117,12 +117,6 @@ Frame SlicesRenderer::render(const FrameRequest& request) const
     return frameFrom(target);  // cleared to 1 and not written: no depth
 }
 
-std::vector<std::string> surfaceDefines(const NodeContext& c)
-{
-    if (!c.has("surfaces")) return {};
-    return {"MGR_SURFACES " + std::to_string(c.integer("peels"))};
-}
-
 std::string glsl(NodeContext& c) { return compositor::glsl(c, "slices", surfaceDefines(c)); }
 
 void check(NodeContext& c) { compositor::compileDry(c, "slices", "slices", surfaceDefines(c)); }

@@ -123,6 +123,12 @@ std::shared_ptr<const gl::Program> mergeProgram(GpuContext& gpu)
     return gpu.program({{GL_VERTEX_SHADER, readFile(dir / "fullscreen.vert.glsl")}, {GL_FRAGMENT_SHADER, readFile(dir / "layers.frag.glsl")}});
 }
 
+std::vector<std::string> surfaceDefines(const NodeContext& c)
+{
+    if (!c.has("surfaces")) return {};
+    return {"MGR_SURFACES " + std::to_string(c.integer("peels"))};
+}
+
 SurfacePass surfacePass(const NodeContext& c)
 {
     std::vector<std::shared_ptr<const SurfaceLayer>> layers;

@@ -73,6 +73,8 @@ private:
 
 // The layers of a compositor's `surfaces` input and its `peels` parameter.
 SurfacePass surfacePass(const NodeContext& c);
+// The template switch for a compositor with `surfaces`: "MGR_SURFACES <peels>" (its slots).
+std::vector<std::string> surfaceDefines(const NodeContext& c);
 
 // The full-screen program that merges a pass's targets front to back over a background
 // (shaders/compositors/layers.frag.glsl), with as many slots as it has.
