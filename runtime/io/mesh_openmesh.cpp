@@ -6,6 +6,8 @@
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 
 #include <algorithm>
+#include <cmath>
+#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -155,13 +157,33 @@ DeclaredCounts offCounts(std::istream& in, const fs::path& path)
     return counts;
 }
 
+// A binary STL's vertices, read before OpenMesh: it merges vertices by position, and a NaN
+// (never equal to itself) makes its faces degenerate and silently dropped.
+void checkBinaryStl(std::ifstream& in, const fs::path& path, long long bytes)
+{
+    char head[84];
+    if (!in.read(head, 84) || std::string_view(head, 5) == "solid") return;  // ASCII STL: OpenMesh parses it
+    std::uint32_t facets = 0;
+    std::memcpy(&facets, head + 80, 4);
+    if (84 + 50LL * facets != bytes) return;  // not binary after all; OpenMesh decides
+    char facet[50];
+    for (std::uint32_t f = 0; f < facets && in.read(facet, 50); ++f)
+        for (int k = 0; k < 9; ++k) {
+            float v;
+            std::memcpy(&v, facet + 12 + 4 * k, 4);
+            if (!std::isfinite(v))
+                throw IoError(quoted(path) + ": facet " + std::to_string(f + 1) + " has a vertex coordinate that is not a finite number");
+        }
+}
+
 DeclaredCounts declaredCounts(const fs::path& path, const std::string& ext)
 {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw IoError(quoted(path) + ": cannot open");
-    DeclaredCounts counts = ext == ".ply" ? plyCounts(in, path) : ext == ".off" ? offCounts(in, path) : DeclaredCounts{};
     std::error_code ec;
     const auto bytes = static_cast<long long>(fs::file_size(path, ec));
+    if (ext == ".stl") checkBinaryStl(in, path, bytes);
+    DeclaredCounts counts = ext == ".ply" ? plyCounts(in, path) : ext == ".off" ? offCounts(in, path) : DeclaredCounts{};
     // Every vertex and face takes at least a byte.
     if (counts.vertices < -1 || counts.faces < -1 || std::max(counts.vertices, 0LL) + std::max(counts.faces, 0LL) > bytes)
         throw IoError(quoted(path) + ": the header declares " + std::to_string(counts.vertices) + " vertices and " +

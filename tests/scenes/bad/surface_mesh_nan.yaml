@@ -1,4 +1,4 @@
-# expect: 5: no triangles
+# expect: 5: has a vertex coordinate that is not a finite number
 # stage: evaluate
 mgr: 1
 nodes:
