@@ -46,7 +46,12 @@ Json schema(const NodeSpec& node, const std::string& templateName)
 std::vector<std::filesystem::path> shaderFiles(const std::vector<std::string>& names)
 {
     std::vector<std::filesystem::path> files{shaderDir() / "compositors" / "ray_builtins.yaml"};
-    for (const auto& name : names) files.push_back(shaderDir() / "compositors" / name);
+    for (const auto& name : names) {
+        files.push_back(shaderDir() / "compositors" / name);
+        const std::filesystem::path file = files.back();
+        if (file.extension() != ".glsl" || file.stem().extension() != "") continue;  // surface.vert.glsl, layers.frag.glsl
+        for (const auto& lib : compositorTemplate(file.stem().string())->libraries) files.push_back(shaderDir() / "lib" / (lib + ".glsl"));
+    }
     return files;
 }
 

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <map>
 
+#include "nodes/compositor/clipping.h"
 #include "nodes/compositor/compositor.h"
 #include "nodes/compositor/surfaces.h"
 #include "runtime/gl/context.h"
@@ -10,6 +11,7 @@
 #include "runtime/render/frame.h"
 #include "runtime/render/program_state.h"
 #include "runtime/base/text.h"
+#include "runtime/model/plane.h"
 
 namespace mgr {
 namespace {
@@ -27,6 +29,7 @@ class RaycastRenderer : public FrameSource {
 public:
     compositor::Drawn drawn;
     SurfacePass surfaces;
+    Clipping clipping;
     int maxPeels = 0;                                // the program's MGR_SURFACES (0: no surfaces)
     bool skipEmpty = false;                          // empty-space skipping was asked for and is safe
     mutable std::shared_ptr<gl::Texture> occupancy;  // per brick, built at the first full frame
@@ -74,6 +77,7 @@ void RaycastRenderer::setFrameUniforms(const FrameRequest& request) const
     program.set("u_coarse", 1);
     program.set("u_coarse_blocks", glm::vec3((bricks + kCoarse - 1) / kCoarse));
     program.set("u_coarse_factor", static_cast<float>(kCoarse));
+    clipping.apply(program);
 }
 
 // Draws the surfaces and binds what they left from texture unit 2 on; the next free unit.
@@ -200,12 +204,17 @@ Settings readSettings(const NodeContext& c)
 
 std::string glsl(NodeContext& c) { return compositor::glsl(c, "raycast", surfaceDefines(c)); }
 
-void check(NodeContext& c) { compositor::compileDry(c, "raycast", "fullscreen", surfaceDefines(c)); }
+void check(NodeContext& c)
+{
+    checkClipping(c);
+    compositor::compileDry(c, "raycast", "fullscreen", surfaceDefines(c));
+}
 
 Outputs evaluate(NodeContext& c)
 {
     auto r = std::make_shared<RaycastRenderer>();
     r->drawn = compositor::draw(c, "raycast", "fullscreen", surfaceDefines(c));
+    r->clipping = clippingOf(c);
     if (c.has("surfaces")) {
         r->surfaces = surfacePass(c);
         r->maxPeels = c.integer("peels");
@@ -222,7 +231,8 @@ const NodeRegistration registration{NodeTypeDef{
     .name = "compositor.raycast",
     .doc = "Front-to-back ray casting with fragments' GLSL.",
     .inputs = {{"volume", {Volume::kType, Labels::kType}, Arity::One},
-               {"surfaces", {SurfaceLayer::kType}, Arity::Many}},  // and the template's sinks
+               {"surfaces", {SurfaceLayer::kType}, Arity::Many},
+               {"clip", {Plane::kType}, Arity::Many}},  // and the template's sinks
     .outputs = {{"frame", FrameSource::kType, "renders a frame for a camera"}},
     .fileParams = {},
     .cache = CachePolicy::Memory,

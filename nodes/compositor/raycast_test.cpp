@@ -146,3 +146,76 @@ TEST_CASE("nodes/compositor.raycast: a second volume on its own grid lines up by
     const double expected = (clip.x / clip.w * 0.5 + 0.5) * 96 - 0.5;
     CHECK(sumX / count == doctest::Approx(expected).epsilon(0.03));
 }
+
+namespace {
+
+// A ball of radius 10 mm (1000 HU) in air, grey and nearly opaque, lit by phong; `clip` and
+// `extra` go to the ray caster. Orthographic, 64 x 64, 100 mm away: 0.837 mm per pixel.
+Frame clippedBall(const std::string& view, const std::string& planes, double azimuth = 0)
+{
+    auto f = loadYaml("mgr: 1\nnodes:\n"
+                      "  p: {type: image.phantom, kind: ellipsoid, size: [40, 40, 40], spacing: [1, 1, 1], ellipsoid: {radii: [10, 10, 10], value: 1000}}\n"
+                      "  v: {type: shader.fragment, file: " + fragmentFile("sample") + ", inputs: {volume: p.intensity}}\n"
+                      "  gr: {type: shader.fragment, file: " + fragmentFile("gradient") + ", inputs: {volume: p.intensity}}\n"
+                      "  w: {type: shader.fragment, file: " + fragmentFile("window") + ", inputs: {value: v.value}, params: {center: 500, width: 2000}}\n"
+                      "  g: {type: shader.fragment, file: " + fragmentFile("grayscale") + ", inputs: {level: w.windowed}, params: {opacity: 0.9}}\n"
+                      "  lit: {type: shader.fragment, file: " + fragmentFile("phong") + ", inputs: {color: g.color, gradient: gr.gradient}, params: {specular: 0}}\n" +
+                      planes + "  view: {type: compositor.raycast, volume: p.intensity, color: lit.shaded, jitter: 0" + view + "}\n");
+    FrameRequest r = request();
+    r.camera.projection = Projection::Orthographic;
+    r.camera.target = glm::dvec3(0.0);
+    r.camera.distance = 100.0;
+    r.camera.azimuth = azimuth;
+    return renderView(*f, "view", r);
+}
+
+// The first and last column of the middle row that the ball covers.
+std::pair<int, int> coveredColumns(const Frame& f)
+{
+    int first = -1, last = -1;
+    for (int x = 0; x < f.size.x; ++x)
+        if (f.depth[static_cast<size_t>(32 * f.size.x + x)] < 1.0f) {
+            if (first < 0) first = x;
+            last = x;
+        }
+    return {first, last};
+}
+
+const char* kPlaneAt3 = "  cut: {type: shape.plane, point: [3, 0, 0], normal: [1, 0, 0]}\n";
+
+}  // namespace
+
+TEST_CASE("nodes/compositor.raycast: a clip plane removes the side its normal points to, at its position")
+{
+    // Seen from the front (-y), +x is to the right; a pixel is 0.837 mm wide, column 32 at x = 0.
+    const auto whole = coveredColumns(clippedBall("", ""));
+    CHECK(whole.first == 20);  // x = -9.6 mm
+    CHECK(whole.second == 43);
+    const auto cut = coveredColumns(clippedBall(", clip: [cut]", kPlaneAt3));
+    CHECK(cut.first == 20);
+    CHECK(cut.second == 35);  // pixel 35's centre is at x = 2.9 mm, pixel 36's at 3.8 mm
+    const auto flipped = coveredColumns(clippedBall(", clip: [cut]", "  cut: {type: shape.plane, point: [3, 0, 0], normal: [1, 0, 0], flip: true}\n"));
+    CHECK(flipped.first == 36);
+    CHECK(flipped.second == 43);
+    // A crop box is six planes: keeping x in [-5, 5] leaves columns 26..37.
+    const auto cropped = coveredColumns(clippedBall(", crop: {min: [-5, -50, -50], max: [5, 50, 50]}", ""));
+    CHECK(cropped.first == 26);
+    CHECK(cropped.second == 37);
+}
+
+TEST_CASE("nodes/compositor.raycast: a cut face is a lit cap, not the unshaded inside")
+{
+    // From +x, looking at the cut face at x = 3 (a disk of radius 9.5 mm) head on.
+    const Frame capped = clippedBall(", clip: [cut]", kPlaneAt3, 90);
+    const Frame hollow = clippedBall(", clip: [cut], cap: 0", kPlaneAt3, 90);
+    // The inside has no gradient: phong leaves it its colour, 0.75, with or without a cap
+    // (a face lit head on by the headlight is 0.25 + 0.75 = 1 times its colour).
+    CHECK(pixel(capped, 32, 32) == doctest::Approx(0.75).epsilon(0.01));
+    CHECK(pixel(hollow, 32, 32) == doctest::Approx(0.75).epsilon(0.01));
+    // At the cut face's rim (radius 9.5 mm, columns 21-22 and 41-42) the inside's gradient
+    // turns away from the viewer: without a cap the rim is dark, with one it is the lit face.
+    for (const int x : {21, 22, 41, 42}) {
+        CAPTURE(x);
+        CHECK(pixel(capped, x, 32) > pixel(hollow, x, 32) + 0.15f);
+    }
+}

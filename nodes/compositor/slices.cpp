@@ -2,12 +2,14 @@
 #include <algorithm>
 #include <cmath>
 
+#include "nodes/compositor/clipping.h"
 #include "nodes/compositor/compositor.h"
 #include "nodes/compositor/surfaces.h"
 #include "runtime/gl/context.h"
 #include "runtime/gl/debug.h"
 #include "runtime/gl/pipeline.h"
 #include "runtime/render/frame.h"
+#include "runtime/model/plane.h"
 #include "runtime/render/program_state.h"
 
 namespace mgr {
@@ -19,6 +21,7 @@ class SlicesRenderer : public FrameSource {
 public:
     compositor::Drawn drawn;
     SurfacePass surfaces;
+    Clipping clipping;
     int maxPeels = 0;  // the program's MGR_SURFACES (0: no surfaces)
     std::shared_ptr<const gl::Program> merge;
     int planes = 200;
@@ -105,6 +108,7 @@ Frame SlicesRenderer::render(const FrameRequest& request) const
     // Coarser steps in interaction: fewer planes, each standing for more of the volume.
     const int count = std::max(2, static_cast<int>(planes / std::max(request.stepScale, 0.01f)));
     program.set("u_unit", unit);
+    clipping.apply(program);
     setPlanes(v, count);
     drawn.bindFragments(firstFragmentUnit);
     gl::draw(drawn.gpu->gl(), {.target = &target,
@@ -119,12 +123,17 @@ Frame SlicesRenderer::render(const FrameRequest& request) const
 
 std::string glsl(NodeContext& c) { return compositor::glsl(c, "slices", surfaceDefines(c)); }
 
-void check(NodeContext& c) { compositor::compileDry(c, "slices", "slices", surfaceDefines(c)); }
+void check(NodeContext& c)
+{
+    checkClipping(c);
+    compositor::compileDry(c, "slices", "slices", surfaceDefines(c));
+}
 
 Outputs evaluate(NodeContext& c)
 {
     auto r = std::make_shared<SlicesRenderer>();
     r->drawn = compositor::draw(c, "slices", "slices", surfaceDefines(c));
+    r->clipping = clippingOf(c);
     if (c.has("surfaces")) {
         r->surfaces = surfacePass(c);
         r->maxPeels = c.integer("peels");
@@ -140,7 +149,8 @@ const NodeRegistration registration{NodeTypeDef{
     .name = "compositor.slices",
     .doc = "Back-to-front blended planes (the seed's DVR), with fragments' GLSL.",
     .inputs = {{"volume", {Volume::kType, Labels::kType}, Arity::One},
-               {"surfaces", {SurfaceLayer::kType}, Arity::Many}},  // and the template's sinks
+               {"surfaces", {SurfaceLayer::kType}, Arity::Many},
+               {"clip", {Plane::kType}, Arity::Many}},  // and the template's sinks
     .outputs = {{"frame", FrameSource::kType, "renders a frame for a camera"}},
     .fileParams = {},
     .cache = CachePolicy::Memory,

@@ -1,6 +1,8 @@
 // compositor.surface: shader.surface layers alone, opaque by the depth test and translucent by
 // depth peeling, merged front to back over the background.
+#include "nodes/compositor/clipping.h"
 #include "nodes/compositor/surfaces.h"
+#include "runtime/model/plane.h"
 #include "runtime/base/paths.h"
 #include "runtime/engine/node_context.h"
 #include "runtime/gl/debug.h"
@@ -53,11 +55,11 @@ Outputs evaluate(NodeContext& c)
 const NodeRegistration registration{NodeTypeDef{
     .name = "compositor.surface",
     .doc = "Surfaces alone: opaque by the depth test, translucent by depth peeling, front to back.",
-    .inputs = {{"surfaces", {SurfaceLayer::kType}, Arity::Many}},
+    .inputs = {{"surfaces", {SurfaceLayer::kType}, Arity::Many}, {"clip", {Plane::kType}, Arity::Many}},
     .outputs = {{"frame", FrameSource::kType, "renders a frame for a camera"}},
     .fileParams = {},
     .cache = CachePolicy::Memory,
-    .check = {},
+    .check = checkClipping,
     .evaluate = evaluate,
     .implicitFiles = [](const NodeSpec&, const Scene&) {
         return std::vector<std::filesystem::path>{shaderDir() / "compositors" / "layers.frag.glsl",

@@ -156,3 +156,33 @@ TEST_CASE("nodes/compositor.slices: surfaces merge plane by plane as the ray cas
         CHECK(red > 20);
     }
 }
+
+TEST_CASE("nodes/compositor.surface: a clip plane cuts surfaces as it cuts the volume, in every compositor")
+{
+    // Keep x <= 0: the right half of each picture goes (seen from the front, +x is right).
+    auto rightmost = [](const Frame& f) {
+        int last = -1;
+        for (int x = 0; x < f.size.x; ++x)
+            if (f.depth[static_cast<size_t>(32 * f.size.x + x)] < 1.0f || f.rgba[4 * static_cast<size_t>(32 * f.size.x + x)] > 0.05f) last = x;
+        return last;
+    };
+    const std::string cut = "  cut: {type: shape.plane, point: [0, 0, 0], normal: [1, 0, 0]}\n";
+    auto f = loadYaml("mgr: 1\nnodes:\n" + ball("ball", "[0, 0, 0]", 10, kRed, 1.0) + cut +
+                      "  whole: {type: compositor.surface, surfaces: [ball]}\n"
+                      "  halved: {type: compositor.surface, surfaces: [ball], clip: [cut]}\n");
+    FrameRequest r;
+    r.size = {64, 64};
+    r.camera.target = glm::dvec3(0.0);
+    r.camera.distance = 150.0;
+    const int whole = rightmost(renderView(*f, "whole", r));
+    const int halved = rightmost(renderView(*f, "halved", r));
+    CHECK(whole >= 38);  // 10 mm is 8 pixels here
+    CHECK(halved >= 31);
+    CHECK(halved <= 33);  // column 32 is x = 0
+    for (const char* compositor : {"raycast", "slices"}) {
+        CAPTURE(compositor);
+        const Frame cutAll = withVolume(ball("ball", "[0, 0, 0]", 4, kRed, 1.0) + cut, ", surfaces: [ball], clip: [cut]", compositor);
+        CHECK(rightmost(cutAll) <= 33);
+        CHECK(rightmost(withVolume(ball("ball", "[0, 0, 0]", 4, kRed, 1.0), ", surfaces: [ball]", compositor)) > 36);
+    }
+}

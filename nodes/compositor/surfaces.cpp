@@ -31,8 +31,8 @@ std::string SurfaceLayer::describe() const
     return "surface of " + std::to_string(triangles) + " triangles, opacity " + std::to_string(opacity).substr(0, 4);
 }
 
-SurfacePass::SurfacePass(std::vector<std::shared_ptr<const SurfaceLayer>> layers, int peels)
-    : layers_(std::move(layers)), peels_(peels)
+SurfacePass::SurfacePass(std::vector<std::shared_ptr<const SurfaceLayer>> layers, int peels, Clipping clipping)
+    : layers_(std::move(layers)), peels_(peels), clipping_(std::move(clipping))
 {
     for (const auto& l : layers_) (l->opaque() ? opaque_ : translucent_) = true;
 }
@@ -66,6 +66,7 @@ void SurfacePass::drawLayers(const gl::Context& context, const View& view, const
         p.set("u_view_projection", viewProjection);
         p.set("u_eye", glm::vec3(view.eye));
         p.set("u_opacity", opaque ? 1.0f : layer->opacity);
+        clipping_.apply(p);
         // A texture that is not the target in every unit, read or not: no feedback loop.
         p.set("u_peel", previousPeel ? 1 : 0);
         p.set("u_peel_depth", static_cast<int>(kPeelDepthUnit));
@@ -137,7 +138,7 @@ SurfacePass surfacePass(const NodeContext& c)
         if (!layer) throw RuntimeError("node '" + c.id() + "': surfaces." + std::to_string(i) + " is not a surface");
         layers.push_back(layer);
     }
-    return SurfacePass(std::move(layers), c.integer("peels"));
+    return SurfacePass(std::move(layers), c.integer("peels"), clippingOf(c));
 }
 
 }  // namespace mgr

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "nodes/compositor/clipping.h"
 #include "nodes/compositor/compositor.h"
 #include "runtime/gl/objects.h"
 #include "runtime/render/camera.h"
@@ -46,7 +47,7 @@ struct SurfaceTargets {
 class SurfacePass {
 public:
     SurfacePass() = default;
-    SurfacePass(std::vector<std::shared_ptr<const SurfaceLayer>> layers, int peels);
+    SurfacePass(std::vector<std::shared_ptr<const SurfaceLayer>> layers, int peels, Clipping clipping = {});
 
     bool empty() const { return layers_.empty(); }
     int peels() const { return translucent_ ? peels_ : 0; }
@@ -67,11 +68,12 @@ private:
 
     std::vector<std::shared_ptr<const SurfaceLayer>> layers_;
     int peels_ = 0;
+    Clipping clipping_;
     bool opaque_ = false, translucent_ = false;
     mutable SurfaceTargets targets_;
 };
 
-// The layers of a compositor's `surfaces` input and its `peels` parameter.
+// The layers of a compositor's `surfaces` input, its `peels` parameter and its clipping.
 SurfacePass surfacePass(const NodeContext& c);
 // The template switch for a compositor with `surfaces`: "MGR_SURFACES <peels>" (its slots).
 std::vector<std::string> surfaceDefines(const NodeContext& c);

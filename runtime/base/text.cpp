@@ -1,5 +1,7 @@
 #include "runtime/base/text.h"
 
+#include <sstream>
+
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
@@ -187,6 +189,13 @@ std::string collapseSpace(std::string_view s)
         out += c;
     }
     return out;
+}
+
+std::string formatNumber(double value)
+{
+    std::ostringstream out;
+    out << value;  // the default stream format: %g with 6 digits
+    return out.str();
 }
 
 }  // namespace mgr

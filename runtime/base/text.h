@@ -37,5 +37,7 @@ std::string_view trim(std::string_view s);
 
 // Human-readable byte count: "12.5 MiB".
 std::string formatBytes(double bytes);
+// A number as a person writes it: "40", "2.5", "1e-06" (at most 6 significant digits).
+std::string formatNumber(double value);
 
 }  // namespace mgr

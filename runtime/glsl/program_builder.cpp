@@ -222,7 +222,7 @@ struct Builder {
     void declareLibraries()
     {
         for (const fs::path& file : valueTypeDeclarations()) declareFile(file);
-        std::vector<std::string> libs;
+        std::vector<std::string> libs = tmpl.libraries;
         for (const Instance& f : fragments)
             for (const auto& lib : f->def->libraries)
                 if (std::find(libs.begin(), libs.end(), lib) == libs.end()) libs.push_back(lib);
@@ -371,6 +371,7 @@ TemplateDef TemplateDef::load(const fs::path& file)
         t.sinks.push_back({s.first.Scalar(), s.second["type"].Scalar(), *after, doc});
     }
     for (const auto& n : header["nodes"]) t.nodes.push_back(n.Scalar());
+    for (const auto& n : header["requires"]) t.libraries.push_back(n.Scalar());
     for (const auto& n : header["needs"]) {
         if (!t.sink(n.Scalar())) throw RuntimeError(file.string() + ": 'needs' names '" + n.Scalar() + "', which is no sink");
         t.needs.push_back(n.Scalar());

@@ -32,6 +32,7 @@ struct TemplateDef {
     std::string builtinSet;                       // the shared list's name ("ray_builtins"), if any
     std::vector<Stage> stages;                    // its `#pragma mgr_stage` slots, in order
     std::vector<std::string> nodes;               // header `nodes`: the node types it makes programs for (messages)
+    std::vector<std::string> libraries;           // header `requires`: shaders/lib/<name>.glsl the template calls into
     std::vector<Sink> sinks;
     std::vector<std::string> needs;  // at least one of these sinks must be set (header `needs`)
 

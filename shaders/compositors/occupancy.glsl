@@ -36,6 +36,7 @@ void main()
                 float ray_step = 1.0;
                 vec3 ray_eye = ray_position - 1000.0 * ray_direction;
                 float ray_distance = 0.0;
+                vec3 ray_cut_normal = vec3(0.0);
                 vec4 ray_accumulated = vec4(0.0);
                 vec4 ray_color = vec4(0.0);
 #pragma mgr_stage(warp)

@@ -3,6 +3,7 @@ name: raycast
 doc: Front-to-back ray casting through the primary volume's box, one sample every step mm.
 builtins: ray_builtins  # shaders/compositors/ray_builtins.yaml
 nodes: [compositor.raycast]
+requires: [clip]  # shaders/lib/clip.glsl: the compositor's planes and crop box
 sinks:
   position: {type: vec3, after: warp, doc: "A warp fragment output (vec3): where each sample is really taken."}
   color: {type: vec4, after: shade, doc: "The fragment output (vec4) that is each sample's colour and opacity."}
@@ -93,6 +94,9 @@ void main()
     vec2 interval = boxInterval(origin, dir);
     float tStart = max(interval.x, 0.0);  // the camera may be inside the volume
     float tEnd = interval.y;
+    vec3 cutNormal;  // where the ray starts on a clip's cut face: its normal
+    mgr_clip_interval(origin, dir, tStart, tEnd, cutNormal);
+    float tCut = tStart;
     vec4 ray_accumulated = vec4(0.0);
     float hitDistance = -1.0;
 #ifdef MGR_SURFACES
@@ -149,6 +153,7 @@ void main()
         float ray_step = u_step;
         vec3 ray_eye = u_eye;
         float ray_distance = length(ray_position - u_eye);
+        vec3 ray_cut_normal = t - tCut < u_cap_depth ? cutNormal : vec3(0.0);
         vec4 ray_color = vec4(0.0);
 #pragma mgr_stage(warp)
 #pragma mgr_stage(fetch)

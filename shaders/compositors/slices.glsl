@@ -7,6 +7,7 @@ doc: >
   ray. No composite stage (the blending is the composite) and no depth.
 builtins: ray_builtins  # shaders/compositors/ray_builtins.yaml
 nodes: [compositor.slices]
+requires: [clip]  # shaders/lib/clip.glsl: the compositor's planes and crop box
 sinks:
   position: {type: vec3, after: warp, doc: "A warp fragment output (vec3): where each sample is really taken."}
   color: {type: vec4, after: shade, doc: "The fragment output (vec4) that is each sample's colour and opacity."}
@@ -75,7 +76,7 @@ vec4 layersBetween(float from, float to)
 
 void main()
 {
-    if (outsideBox(v_world)) discard;
+    if (outsideBox(v_world) || mgr_clipped(v_world)) discard;
     vec3 ray_position = v_world;
     vec3 ray_direction = normalize(v_world - u_eye);
     // The ray crosses planes obliquely: the material between two of them is longer.
@@ -98,6 +99,7 @@ void main()
 #endif
     vec3 ray_eye = u_eye;
     float ray_distance = length(v_world - u_eye);
+    vec3 ray_cut_normal = mgr_cut_normal_near(v_world, ray_direction, u_cap_depth);
     vec4 ray_accumulated = vec4(0.0);
     vec4 ray_color = vec4(0.0);
 #pragma mgr_stage(warp)

@@ -8,6 +8,7 @@ doc: >
   pixel behind the opaque surfaces' depth is discarded.
 builtins: surface_builtins  # shaders/compositors/surface_builtins.yaml
 nodes: [shader.surface]
+requires: [clip]  # shaders/lib/clip.glsl: surfaces are cut by the compositor's clips
 sinks:
   color: {type: vec4, after: composite, doc: "The surface fragment output (vec4) that is each pixel's colour and opacity, not premultiplied."}
 needs: [color]
@@ -33,6 +34,7 @@ void main()
     ivec2 pixel = ivec2(gl_FragCoord.xy);
     if (u_peel != 0 && gl_FragCoord.z <= texelFetch(u_peel_depth, pixel, 0).r) discard;
     if (u_behind_opaque != 0 && gl_FragCoord.z >= texelFetch(u_opaque_depth, pixel, 0).r) discard;
+    if (mgr_clipped(v_position)) discard;
     vec3 ray_position = v_position;
     vec3 ray_eye = u_eye;
     vec3 ray_direction = normalize(v_position - u_eye);

@@ -6,6 +6,7 @@ inputs:
   color: {type: vec4}
   gradient: {type: vec3}
   direction: {type: vec3, builtin: direction}
+  cut_normal: {type: vec3, builtin: cut_normal, doc: "On a clip's cap, its normal: the cut face is lit as a flat face."}
 params:
   cool: {type: color3, default: [0.0, 0.0, 0.55], ui: color}
   warm: {type: color3, default: [0.3, 0.3, 0.0], ui: color}
@@ -15,11 +16,13 @@ params:
 outputs:
   shaded: {type: vec4}
 ---*/
-void mgr_gooch(vec4 color, vec3 gradient, vec3 direction, vec3 cool, vec3 warm, float alpha, float beta,
+void mgr_gooch(vec4 color, vec3 gradient, vec3 direction, vec3 cut_normal, vec3 cool, vec3 warm, float alpha, float beta,
                float min_gradient, out vec4 shaded)
 {
-    float m = length(gradient);
-    vec3 n = m > 0.0 ? -gradient / m : -direction;
+    // A cap is a flat cut face: its normal, fully shaded, whatever the gradient inside.
+    bool cap = dot(cut_normal, cut_normal) > 0.0;
+    float m = cap ? 1e30 : length(gradient);
+    vec3 n = cap ? cut_normal : m > 0.0 ? -gradient / m : -direction;
     if (dot(n, direction) > 0.0) n = -n;
     float ln = dot(-direction, n);
     vec3 kCool = cool + alpha * color.rgb;

@@ -6,6 +6,7 @@ inputs:
   color: {type: vec4}
   gradient: {type: vec3}
   direction: {type: vec3, builtin: direction}
+  cut_normal: {type: vec3, builtin: cut_normal, doc: "On a clip's cap, its normal: the cut face is lit as a flat face."}
 params:
   ambient: {type: float, default: 0.25, min: 0.0, max: 1.0, ui: slider}
   diffuse: {type: float, default: 0.75, min: 0.0, max: 1.0, ui: slider}
@@ -15,12 +16,14 @@ params:
 outputs:
   shaded: {type: vec4}
 ---*/
-void mgr_phong(vec4 color, vec3 gradient, vec3 direction, float ambient, float diffuse, float specular,
+void mgr_phong(vec4 color, vec3 gradient, vec3 direction, vec3 cut_normal, float ambient, float diffuse, float specular,
                float shininess, float min_gradient, out vec4 shaded)
 {
-    float m = length(gradient);
+    // A cap is a flat cut face: its normal, fully shaded, whatever the gradient inside.
+    bool cap = dot(cut_normal, cut_normal) > 0.0;
+    float m = cap ? 1e30 : length(gradient);
     // Two-sided: the normal faces the viewer whichever way the gradient points.
-    vec3 n = m > 0.0 ? -gradient / m : -direction;
+    vec3 n = cap ? cut_normal : m > 0.0 ? -gradient / m : -direction;
     if (dot(n, direction) > 0.0) n = -n;
     vec3 l = -direction;  // a headlight: light comes from the eye
     vec3 h = normalize(l - direction);

@@ -18,6 +18,7 @@ uniform vec3 u_normal;
 uniform float u_facing;
 uniform vec3 u_uvt;
 uniform vec3 u_medial;
+uniform vec3 u_cut_normal;
 
 layout(location = 0) out vec4 o_result;
 
@@ -33,6 +34,7 @@ void main()
     float ray_facing = u_facing;
     vec3 ray_uvt = u_uvt;
     vec3 ray_medial = u_medial;
+    vec3 ray_cut_normal = u_cut_normal;
     vec2 ray_pixel = gl_FragCoord.xy;
     float ray_result_float = 0.0;
     vec3 ray_result_vec3 = vec3(0.0);
