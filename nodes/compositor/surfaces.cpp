@@ -66,7 +66,7 @@ void SurfacePass::drawLayers(const gl::Context& context, const View& view, const
         p.set("u_view_projection", viewProjection);
         p.set("u_eye", glm::vec3(view.eye));
         p.set("u_opacity", opaque ? 1.0f : layer->opacity);
-        clipping_.apply(p);
+        (layer->clipped ? clipping_ : Clipping{}).apply(p);
         // A texture that is not the target in every unit, read or not: no feedback loop.
         p.set("u_peel", previousPeel ? 1 : 0);
         p.set("u_peel_depth", static_cast<int>(kPeelDepthUnit));
@@ -122,6 +122,34 @@ std::shared_ptr<const gl::Program> mergeProgram(GpuContext& gpu)
 {
     const auto dir = shaderDir() / "compositors";
     return gpu.program({{GL_VERTEX_SHADER, readFile(dir / "fullscreen.vert.glsl")}, {GL_FRAGMENT_SHADER, readFile(dir / "layers.frag.glsl")}});
+}
+
+namespace {
+Bounds boundsOfMesh(const Mesh& m)
+{
+    const glm::dvec3 lo(m.boundsMin()), hi(m.boundsMax());
+    return {(lo + hi) / 2.0, std::max(glm::length(hi - lo) / 2.0, 1e-3)};
+}
+}  // namespace
+
+std::shared_ptr<SurfaceLayer> makeLayer(NodeContext& c, const std::string& templateName, const PortValuePtr& meshValue)
+{
+    const auto& mesh = dynamic_cast<const Mesh&>(*meshValue);
+    auto layer = std::make_shared<SurfaceLayer>();
+    layer->gpu = c.gpu();
+    gl::ScopedNode scope(c.id());
+    layer->nodeId = c.id();
+    std::shared_ptr<const compositor::Program> made = compositor::makeProgram(c, templateName);
+    layer->made = made;
+    layer->program = compileProgram(*layer->gpu, made->generated, made->request, compositor::vertexFile("surface"));
+    layer->data = uploadData(*layer->gpu, made->generated);
+    layer->mesh = layer->gpu->cached<GpuMesh>(meshValue, [](const PortValue& v) { return uploadMesh(static_cast<const Mesh&>(v)); });
+    layer->bounds = boundsOfMesh(mesh);
+    layer->opacity = static_cast<float>(c.number("opacity"));
+    layer->clipped = c.flag("clipped");
+    layer->triangles = static_cast<int>(mesh.triangles.size());
+    gl::checkErrors("node '" + c.id() + "'");
+    return layer;
 }
 
 std::vector<std::string> surfaceDefines(const NodeContext& c)

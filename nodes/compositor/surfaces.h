@@ -30,6 +30,7 @@ public:
     std::shared_ptr<const GpuMesh> mesh;
     Bounds bounds;
     float opacity = 1.0f;
+    bool clipped = true;  // the compositor's clips cut it
     std::string nodeId;
     int triangles = 0;
 
@@ -72,6 +73,10 @@ private:
     bool opaque_ = false, translucent_ = false;
     mutable SurfaceTargets targets_;
 };
+
+// A layer node's layer: the program of `templateName` from the node's sinks, the mesh on the
+// GPU (once per value), the node's `opacity`.
+std::shared_ptr<SurfaceLayer> makeLayer(NodeContext& c, const std::string& templateName, const PortValuePtr& mesh);
 
 // The layers of a compositor's `surfaces` input, its `peels` parameter and its clipping.
 SurfacePass surfacePass(const NodeContext& c);

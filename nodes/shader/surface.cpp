@@ -44,12 +44,6 @@ void checkAttributes(NodeContext& c, const ProgramRequest& request, const Mesh& 
     }
 }
 
-Bounds boundsOfMesh(const Mesh& m)
-{
-    const glm::dvec3 lo(m.boundsMin()), hi(m.boundsMax());
-    return {(lo + hi) / 2.0, std::max(glm::length(hi - lo) / 2.0, 1e-3)};
-}
-
 void check(NodeContext& c) { compositor::compileDry(c, kTemplate, kTemplate); }
 
 std::string glsl(NodeContext& c) { return compositor::glsl(c, kTemplate); }
@@ -58,20 +52,8 @@ Outputs evaluate(NodeContext& c)
 {
     const auto& mesh = c.inputAs<Mesh>("mesh");
     if (const auto problem = meshProblem(mesh)) throw c.error("mesh", "'" + c.text("mesh") + "': " + *problem);
-    auto layer = std::make_shared<SurfaceLayer>();
-    layer->gpu = c.gpu();
-    gl::ScopedNode scope(c.id());
-    layer->nodeId = c.id();
-    std::shared_ptr<const compositor::Program> made = compositor::makeProgram(c, kTemplate);
-    checkAttributes(c, made->request, mesh);
-    layer->made = made;
-    layer->program = compileProgram(*layer->gpu, made->generated, made->request, compositor::vertexFile(kTemplate));
-    layer->data = uploadData(*layer->gpu, made->generated);
-    layer->mesh = layer->gpu->cached<GpuMesh>(c.input("mesh"), [](const PortValue& v) { return uploadMesh(static_cast<const Mesh&>(v)); });
-    layer->bounds = boundsOfMesh(mesh);
-    layer->opacity = static_cast<float>(c.number("opacity"));
-    layer->triangles = static_cast<int>(mesh.triangles.size());
-    gl::checkErrors("node '" + c.id() + "'");
+    auto layer = makeLayer(c, kTemplate, c.input("mesh"));
+    checkAttributes(c, layer->made->request, mesh);
     return {{"surface", layer}};
 }
 

@@ -103,7 +103,9 @@ void main()
     ivec2 pixel = ivec2(gl_FragCoord.xy);
     float opaqueZ = texelFetch(u_opaque_depth, pixel, 0).r;
     float opaqueT = opaqueZ < 1.0 ? surfaceDistance(opaqueZ, origin, dir) : 1e30;
-    tEnd = min(tEnd, opaqueT);
+    // Samples end half a step before an opaque surface: a sample stands for the step behind
+    // it, and a surface on a cut face (a cut plane) would otherwise show speckles of volume.
+    tEnd = min(tEnd, opaqueT - 0.5 * u_step);
     float layerT[MGR_SURFACES];
     vec4 layerColor[MGR_SURFACES];
     int layers = 0;

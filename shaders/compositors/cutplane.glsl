@@ -1,0 +1,54 @@
+/*--- mgr-compositor
+name: cutplane
+doc: >
+  A cut plane's pixels: the plane's polygon inside a volume's box, drawn like a surface layer
+  (depth test, depth peeling, the compositor's clips), each pixel coloured by ray-sample
+  fragments at its world position (warp, fetch, classify, shade: a CT window, label colours, the
+  catalog's (u, v, t)). The fragment's alpha is the plane's own (not per mm), times the layer's
+  opacity.
+builtins: ray_builtins  # shaders/compositors/ray_builtins.yaml
+nodes: [shader.plane]
+requires: [clip]
+sinks:
+  position: {type: vec3, after: warp, doc: "A warp fragment output (vec3): where each pixel is really sampled."}
+  color: {type: vec4, after: shade, doc: "The fragment output (vec4) that is each pixel's colour and opacity, not premultiplied."}
+needs: [color]
+---*/
+#version 450 core
+#pragma mgr_declarations
+
+uniform vec3 u_eye;
+uniform float u_opacity;
+uniform int u_peel;
+uniform sampler2D u_peel_depth;
+uniform int u_behind_opaque;
+uniform sampler2D u_opaque_depth;
+
+in vec3 v_position;
+in vec3 v_normal;
+in vec3 v_uvt;
+in vec3 v_medial;
+layout(location = 0) out vec4 o_color;
+
+void main()
+{
+    ivec2 pixel = ivec2(gl_FragCoord.xy);
+    if (u_peel != 0 && gl_FragCoord.z <= texelFetch(u_peel_depth, pixel, 0).r) discard;
+    if (u_behind_opaque != 0 && gl_FragCoord.z >= texelFetch(u_opaque_depth, pixel, 0).r) discard;
+    if (mgr_clipped(v_position)) discard;
+    vec3 ray_position = v_position;
+    vec3 ray_direction = normalize(v_position - u_eye);
+    float ray_step = 1.0;
+    vec3 ray_eye = u_eye;
+    float ray_distance = length(v_position - u_eye);
+    vec4 ray_accumulated = vec4(0.0);
+    vec3 ray_cut_normal = vec3(0.0);
+    vec4 ray_color = vec4(0.0);
+#pragma mgr_stage(warp)
+#pragma mgr_stage(fetch)
+#pragma mgr_stage(classify)
+#pragma mgr_stage(shade)
+    float alpha = clamp(ray_color.a * u_opacity, 0.0, 1.0);
+    if (alpha <= 0.0) discard;
+    o_color = vec4(clamp(ray_color.rgb, 0.0, 1.0) * alpha, alpha);
+}
