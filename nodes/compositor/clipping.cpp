@@ -45,7 +45,7 @@ void checkCount(const NodeContext& c, size_t planes)
 
 void checkClipping(const NodeContext& c) { checkCount(c, c.inputCount("clip") + cropPlanes(c).size()); }
 
-Clipping clippingOf(const NodeContext& c)
+Clipping clippingOf(const NodeContext& c, bool caps)
 {
     Clipping out;
     for (size_t i = 0; i < c.inputCount("clip"); ++i) {
@@ -55,7 +55,7 @@ Clipping clippingOf(const NodeContext& c)
     const std::vector<glm::vec4> crop = cropPlanes(c);
     out.planes.insert(out.planes.end(), crop.begin(), crop.end());
     checkCount(c, out.planes.size());
-    out.capDepth = static_cast<float>(c.number("cap"));
+    out.capDepth = caps ? static_cast<float>(c.number("cap")) : 0.0f;
     return out;
 }
 

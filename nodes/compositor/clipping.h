@@ -21,8 +21,9 @@ struct Clipping {
     void apply(const gl::Program& program) const;  // u_clip_count, u_clip[k], u_cap_depth
 };
 
-// From the node's `clip`, `crop` and `cap`; a SceneError for a crop box inside out or too many planes.
-Clipping clippingOf(const NodeContext& c);
+// From the node's `clip`, `crop` and (with `caps`) `cap`; a SceneError for a crop box inside
+// out or too many planes.
+Clipping clippingOf(const NodeContext& c, bool caps = true);
 // The same checks without the planes' values (`mgr validate`'s dry pass has none).
 void checkClipping(const NodeContext& c);
 

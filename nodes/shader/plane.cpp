@@ -14,35 +14,14 @@ namespace {
 
 constexpr const char* kTemplate = "cutplane";
 
-// The polygon where the plane crosses the box of voxel centres, as a triangle fan; empty when
-// it misses the box.
+// The plane's polygon in the box as a triangle fan about its centre; empty when it misses.
 Mesh polygonInBox(const Plane& plane, const Geometry& g)
 {
-    const glm::dmat4 toWorld = indexToWorld(g);
-    const glm::dvec3 last = glm::dvec3(g.size) - 1.0;
-    std::vector<glm::dvec3> corners;
-    for (int k = 0; k < 8; ++k)
-        corners.push_back(glm::dvec3(toWorld * glm::dvec4((k & 1) * last.x, ((k >> 1) & 1) * last.y, ((k >> 2) & 1) * last.z, 1.0)));
-    std::vector<glm::dvec3> points;
-    for (int a = 0; a < 8; ++a)
-        for (int bit = 0; bit < 3; ++bit) {
-            const int b = a | (1 << bit);
-            if (b == a) continue;  // each edge once: from the corner with the bit clear
-            const double da = plane.distance(corners[a]), db = plane.distance(corners[b]);
-            if ((da < 0) == (db < 0) && da != 0) continue;
-            const double t = da == db ? 0.0 : da / (da - db);
-            points.push_back(glm::mix(corners[a], corners[b], t));
-        }
+    const std::vector<glm::dvec3> points = planeInBox(plane, g);
     Mesh m;
     if (points.size() < 3) return m;
     glm::dvec3 centre(0.0);
     for (const auto& p : points) centre += p / static_cast<double>(points.size());
-    // Around the normal, by angle in the plane.
-    const glm::dvec3 u = glm::normalize(glm::abs(plane.normal.x) < 0.9 ? glm::cross(plane.normal, {1, 0, 0}) : glm::cross(plane.normal, {0, 1, 0}));
-    const glm::dvec3 v = glm::cross(plane.normal, u);
-    std::sort(points.begin(), points.end(), [&](const glm::dvec3& a, const glm::dvec3& b) {
-        return std::atan2(glm::dot(a - centre, v), glm::dot(a - centre, u)) < std::atan2(glm::dot(b - centre, v), glm::dot(b - centre, u));
-    });
     m.positions.push_back(glm::vec3(centre));
     for (const auto& p : points) m.positions.push_back(glm::vec3(p));
     const auto n = static_cast<std::uint32_t>(points.size());

@@ -3,6 +3,7 @@
 // program and textures, made once); each frame is then a call with a camera, not a new
 // evaluation.
 #include <filesystem>
+#include <optional>
 #include <vector>
 
 #include "runtime/render/camera.h"
@@ -35,6 +36,9 @@ public:
     virtual Bounds bounds() const = 0;  // what the default camera frames
     // True while deferred work remains, which the next frame without `draft` does.
     virtual bool deferred() const { return false; }
+    // The world point (mm) a pixel (x right, y down from the top-left, pixel centres at +0.5)
+    // of a frame of `size` shows, where that is one point (a slice view); else nullopt.
+    virtual std::optional<glm::dvec3> worldAt(glm::dvec2 /*pixel*/, glm::ivec2 /*size*/) const { return std::nullopt; }
 };
 
 // PNG (8-bit, clamped) or EXR (float RGBA) by extension, through a temporary file and a
