@@ -82,6 +82,7 @@ private:
     void pollScene();
     bool interacting() const;
     void handleMouse();
+    void drawCursorPosition();
     void handleKeys();
     void renderPicture();
     void adaptScale();
@@ -318,6 +319,20 @@ void Viewer::edit(const std::string& key, const Json& value)
     lastEdit_ = Clock::now();
 }
 
+// The world point under the cursor, in mm, where the view has one per pixel (slice views).
+void Viewer::drawCursorPosition()
+{
+    const ImGuiIO& io = ImGui::GetIO();
+    if (!live_.source() || io.WantCaptureMouse || io.MousePos.x < 0 || io.MousePos.y < 0) return;
+    const glm::ivec2 size(io.DisplaySize.x, io.DisplaySize.y);
+    const auto world = live_.source()->worldAt({io.MousePos.x, io.MousePos.y}, size);
+    if (!world) return;
+    ImGui::SetNextWindowPos({10, io.DisplaySize.y - 10}, ImGuiCond_Always, {0, 1});
+    ImGui::Begin("cursor", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoInputs | ImGuiWindowFlags_AlwaysAutoResize);
+    ImGui::Text("%.1f, %.1f, %.1f mm (LPS)", world->x, world->y, world->z);
+    ImGui::End();
+}
+
 void Viewer::drawPanels()
 {
     ImGui::SetNextWindowPos({10, 10}, ImGuiCond_FirstUseEver);
@@ -359,6 +374,7 @@ void Viewer::drawOverlay()
         ImGui::TextUnformatted(live_.source() ? "Showing the last good scene; fix the file to reload." : "Fix the file to load the scene.");
         ImGui::End();
     }
+    drawCursorPosition();
     if (live_.busy() || !notice_.empty()) {
         ImGui::SetNextWindowPos({io.DisplaySize.x - 10, 10}, ImGuiCond_Always, {1, 0});
         ImGui::Begin("status", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoInputs | ImGuiWindowFlags_AlwaysAutoResize);
