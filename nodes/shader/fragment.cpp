@@ -53,8 +53,10 @@ Json paramSchema(const FragmentParam& p)
         if (p.type.rfind("color", 0) == 0) item = {{"type", "number"}, {"minimum", 0}, {"maximum", 1}};
         s = {{"type", "array"}, {"items", item}, {"minItems", n}, {"maxItems", n}};
     }
-    if (p.min) s["minimum"] = *p.min;
-    if (p.max) s["maximum"] = *p.max;
+    // A vector's bounds hold for each of its components.
+    Json& bounded = s.contains("items") ? s["items"] : s;
+    if (p.min) bounded["minimum"] = *p.min;
+    if (p.max) bounded["maximum"] = *p.max;
     s["default"] = p.defaultValue;
     if (!p.doc.empty()) s["description"] = p.doc;
     if (!p.ui.empty()) s["x-mgr-ui"] = p.ui;  // the viewer's hint; validators ignore unknown keywords
