@@ -60,11 +60,17 @@ nodes:
   section_color: {type: shader.fragment, file: ../shaders/fragments/tf1d.glsl, inputs: {value: ct_value.value, lut: bone_window}}
   section: {type: shader.plane, plane: ears, volume: ct, color: section_color.color, clipped: false}
 
-  # The same coronal section as a 2D slice view (mgr render --view coronal_section), the CT in
-  # a soft-tissue window, opaque grey: the viewer shows the world point under the cursor.
+  # The same coronal section as a 2D slice view (mgr render --view coronal_section): the CT in
+  # a soft-tissue window, opaque grey, with the bone label's outline in yellow; the viewer shows
+  # the world point under the cursor.
   soft_window: {type: shader.fragment, file: ../shaders/fragments/window.glsl, inputs: {value: ct_value.value}, params: {center: 40, width: 400}}
   soft_gray: {type: shader.fragment, file: ../shaders/fragments/grayscale.glsl, inputs: {level: soft_window.windowed}, params: {opacity: 1.0, ramp: false}}
-  coronal_section: {type: compositor.slice_view, volume: ct, plane: ears, color: soft_gray.color}
+  bone_outline:
+    type: shader.fragment
+    file: ../shaders/fragments/label_outline.glsl
+    inputs: {color: soft_gray.color, labels: tissue}
+    params: {label: 2, width: 0.6}
+  coronal_section: {type: compositor.slice_view, volume: ct, plane: ears, color: bone_outline.outlined}
 
   view:
     type: compositor.raycast

@@ -35,3 +35,39 @@ TEST_CASE("nodes/shape.plane: a zero normal is an error at its line")
     CHECK(e.line() == 3);
     CHECK(e.message().find("must not be zero") != std::string::npos);
 }
+
+TEST_CASE("nodes/shape.plane: placed from a medial model, across its curve or along its sheet, it follows the object")
+{
+    auto scene = [](const std::string& centre) {
+        return "mgr: 1\nnodes:\n"
+               "  ell: {type: image.phantom, kind: ellipsoid, size: [80, 60, 40], spacing: [1, 1, 1], center: " + centre +
+               ", ellipsoid: {center: " + centre + ", radii: [30, 20, 8]}}\n"
+               "  slab: {type: shape.medial, fit: {labels: ell.labels, kind: slab, grid: [10, 6]}}\n"
+               "  across: {type: shape.plane, model: slab.medial, u: 0.5}\n"
+               "  along: {type: shape.plane, model: slab.medial, u: 0.5, mode: along}\n"
+               "  quarter: {type: shape.plane, model: slab.medial, u: 0.25}\n";
+    };
+    auto f = loadYaml(scene("[0, 0, 0]"));
+    const auto across = f->evaluateAs<Plane>("across");
+    CHECK(std::abs(across->normal.x) > 0.95);           // square to the long axis
+    CHECK(glm::length(across->point) < 2.0);           // through the middle
+    const auto along = f->evaluateAs<Plane>("along");
+    CHECK(std::abs(along->normal.z) > 0.95);            // the sheet is the mid-plane of the thin axis
+    const auto quarter = f->evaluateAs<Plane>("quarter");
+    CHECK(std::abs(quarter->point.x) > 8.0);            // a quarter of the way along
+    // The same object 10 mm to the left and 5 back: the planes move with it.
+    auto moved = loadYaml(scene("[10, 5, 0]"));
+    const auto a2 = moved->evaluateAs<Plane>("across");
+    CHECK(a2->point.x - across->point.x == doctest::Approx(10.0).epsilon(0.1));
+    CHECK(a2->point.y - across->point.y == doctest::Approx(5.0).epsilon(0.1));
+    CHECK(std::abs(glm::dot(a2->normal, across->normal)) > 0.99);
+}
+
+TEST_CASE("nodes/shape.plane: a tube has no sheet to be tangent to")
+{
+    const SceneError e = expectSceneError("mgr: 1\nnodes:\n  arc: {type: image.phantom, kind: tube}\n"
+                                          "  tube: {type: shape.medial, fit: {labels: arc.labels, kind: tube, grid: [14, 1], spokes: 16}}\n"
+                                          "  sheet: {type: shape.plane, model: tube.medial, mode: along}\n");
+    CHECK(e.nodeId() == "sheet");
+    CHECK(e.message().find("is a tube") != std::string::npos);
+}
