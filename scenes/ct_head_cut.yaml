@@ -72,6 +72,13 @@ nodes:
     params: {label: 2, width: 0.6}
   coronal_section: {type: compositor.slice_view, volume: ct, plane: ears, color: bone_outline.outlined}
 
+  # Slicer's four-up (mgr view scenes/ct_head_cut.yaml --view four_up): the 3D view, axial,
+  # coronal and sagittal slices. Dragging up or down in the coronal slice moves the plane 'ears',
+  # and with it the cut plane in the 3D view.
+  axial_section: {type: compositor.slice_view, volume: ct, orientation: axial, location: 60, color: bone_outline.outlined}
+  sagittal_section: {type: compositor.slice_view, volume: ct, orientation: sagittal, location: 122, color: bone_outline.outlined}
+  four_up: {type: compositor.tiles, views: [view, axial_section, coronal_section, sagittal_section]}
+
   view:
     type: compositor.raycast
     volume: ct

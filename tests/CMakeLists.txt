@@ -31,6 +31,10 @@ add_test(NAME cli.render_window
 add_test(NAME cli.viewer_session
   COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/viewer_test.sh $<TARGET_FILE:mgr>
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+# A four-up layout: dragging in a slice view moves its plane in the 3D view too.
+add_test(NAME cli.viewer_slices
+  COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/viewer_slices_test.sh $<TARGET_FILE:mgr>
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 # The same with a surface layer: the window matches the render, a surface fragment edit reloads.
 add_test(NAME cli.viewer_surfaces
   COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/viewer_surfaces_test.sh $<TARGET_FILE:mgr>

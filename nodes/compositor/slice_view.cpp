@@ -24,11 +24,19 @@ public:
     glm::dvec2 extent{1.0};   // mm the plane's crossing with the box spans along right and up
     double field = 0;         // mm the shorter side spans; 0: fit the extent
     Clipping clipping;
+    std::optional<SliceDrag> drag;  // the parameter that moves the plane, if one does
     mutable std::unique_ptr<gl::Framebuffer> target;
 
     std::string describe() const override { return "slice view, " + plane.describe(); }
     Bounds bounds() const override { return {centre, 0.5 * glm::length(extent)}; }
     Frame render(const FrameRequest& request) const override;
+    std::optional<SliceDrag> sliceAt(glm::dvec2, glm::ivec2 size) const override
+    {
+        if (!drag) return std::nullopt;
+        SliceDrag d = *drag;
+        d.mmPerPixel = 2.0 * halfSize(size).y / size.y;
+        return d;
+    }
     std::optional<glm::dvec3> worldAt(glm::dvec2 pixel, glm::ivec2 size) const override
     {
         const glm::dvec2 half = halfSize(size);
@@ -93,6 +101,19 @@ void check(NodeContext& c)
 
 std::string glsl(NodeContext& c) { return compositor::glsl(c, kTemplate); }
 
+// What moves the plane along its normal: the node's own `location`, or the `position` of the
+// patient plane it takes; none for a plane from a point and normal or a model.
+std::optional<SliceDrag> dragOf(const NodeContext& c, const Plane& plane)
+{
+    const int axis = std::abs(plane.normal.x) > 0.5 ? 0 : std::abs(plane.normal.y) > 0.5 ? 1 : 2;
+    if (!c.has("plane")) return SliceDrag{c.id() + ".location", plane.point[axis], 1.0};
+    const std::string source = splitReference(c.text("plane")).first;
+    const NodeSpec* node = c.scene().find(source);
+    if (!node || !node->params.contains("orientation")) return std::nullopt;
+    const double position = node->params.contains("position") ? node->params["position"].get<double>() : 0.0;
+    return SliceDrag{source + ".position", position, 1.0};
+}
+
 Outputs evaluate(NodeContext& c)
 {
     checkParams(c);
@@ -114,6 +135,7 @@ Outputs evaluate(NodeContext& c)
     v->centre = v->plane.point + mid.x * v->axes.right + mid.y * v->axes.up;
     v->field = c.has("field") ? c.number("field") : 0.0;
     v->clipping = clippingOf(c, false);
+    v->drag = dragOf(c, v->plane);
     return {{"frame", v}};
 }
 

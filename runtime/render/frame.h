@@ -4,6 +4,7 @@
 // evaluation.
 #include <filesystem>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "runtime/render/camera.h"
@@ -28,6 +29,14 @@ struct FrameRequest {
     bool draft = false;
 };
 
+// What dragging in a view moves: a scene parameter (a slice's position, mm), and how many mm a
+// pixel of vertical drag is. Slice views offer one; other views none.
+struct SliceDrag {
+    std::string key;      // "node.param", as the viewer's panels edit it
+    double value = 0;     // its value now
+    double mmPerPixel = 1;
+};
+
 class FrameSource : public PortValue {
 public:
     static constexpr PortType kType{"frame"};
@@ -39,6 +48,8 @@ public:
     // The world point (mm) a pixel (x right, y down from the top-left, pixel centres at +0.5)
     // of a frame of `size` shows, where that is one point (a slice view); else nullopt.
     virtual std::optional<glm::dvec3> worldAt(glm::dvec2 /*pixel*/, glm::ivec2 /*size*/) const { return std::nullopt; }
+    // What a drag at the pixel moves, where the view has a plane to move; else nullopt.
+    virtual std::optional<SliceDrag> sliceAt(glm::dvec2 /*pixel*/, glm::ivec2 /*size*/) const { return std::nullopt; }
 };
 
 // PNG (8-bit, clamped) or EXR (float RGBA) by extension, through a temporary file and a

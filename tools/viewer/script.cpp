@@ -11,7 +11,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::set<std::string> kKinds{"frames", "idle", "set", "write", "replace", "camera", "drag", "screenshot", "capture", "save", "expect", "stats", "quit"};
+const std::set<std::string> kKinds{"frames", "idle", "set", "write", "replace", "camera", "drag", "slice_drag", "screenshot", "capture", "save", "expect", "stats", "quit"};
 
 void require(bool ok, const SourceMark& mark, const std::string& message)
 {
@@ -40,6 +40,10 @@ void checkArgs(const Action& a, const SourceMark& mark)
         require(v.is_object() && v.contains("file") && v["file"].is_string() &&
                     ((v.contains("text") && v["text"].is_string()) || (v.contains("from") && v["from"].is_string())),
                 mark, a.kind + ": expected {file: NAME, text: TEXT} or {file: NAME, from: OTHER}");
+    if (a.kind == "slice_drag")
+        require(v.is_object() && v.contains("x") && isNumber(v["x"]) && v.contains("y") && isNumber(v["y"]) && v.contains("pixels") &&
+                    isNumber(v["pixels"]),
+                mark, "slice_drag: expected {x: FRACTION, y: FRACTION, pixels: UPWARD}");
     if (a.kind == "drag")
         require(v.is_object() && v.contains("frames") && isCount(v["frames"]) && v["frames"].get<int>() > 0 &&
                     optional(v, "azimuth", isNumber),

@@ -11,6 +11,8 @@
 //   - replace: {file: F, text: T} write a new file and rename it over F, as many editors save
 //   - camera: {azimuth: A, elevation: E, distance: D}
 //   - drag: {frames: N, azimuth: DEG}   orbit with the mouse held: draft frames; prints fps
+//   - slice_drag: {x: X, y: Y, pixels: P}   drag P pixels up at (X, Y), fractions of the window:
+//                               in a slice view, its plane moves as a mouse drag moves it
 //   - screenshot: OUT.png       the picture at full quality (relative to the script)
 //   - capture: OUT.png          the window as shown, panels included
 //   - save: OUT.yaml            write the scene with the edits to a new file

@@ -82,6 +82,7 @@ private:
     void pollScene();
     bool interacting() const;
     void handleMouse();
+    bool dragSlice(glm::dvec2 pixel, double upward);  // false: no slice there
     void drawCursorPosition();
     void handleKeys();
     void renderPicture();
@@ -116,6 +117,8 @@ private:
     double frameMs_ = 0, uiMs_ = 0;
     double overheadMs_ = 10;                  // a frame's time besides rendering: UI, upload, swap
     int frameCount_ = 0;
+    std::optional<SliceDrag> sliceDrag_;      // a drag that started on a slice view moves its plane
+    double sliceDragged_ = 0;                 // pixels upward since it started
     bool dragging_ = false, scriptDrag_ = false, playing_ = false, showPanels_ = true, showHelp_ = false, askSave_ = false;
     Clock::time_point lastEdit_ = Clock::now() - std::chrono::hours(1), lastTick_ = Clock::now();
     std::optional<Clock::time_point> changeSeen_;  // a watched file changed: time it until shown
@@ -192,6 +195,18 @@ bool Viewer::interacting() const
     return dragging_ || scriptDrag_ || playing_ || ImGui::IsAnyItemActive() || msSince(lastEdit_) < 300.0;
 }
 
+// Moves the slice under `pixel` by `upward` pixels from where its drag started: the drag edits
+// the parameter that places its plane, as the panels would.
+bool Viewer::dragSlice(glm::dvec2 pixel, double upward)
+{
+    const ImGuiIO& io = ImGui::GetIO();
+    if (!sliceDrag_) sliceDrag_ = live_.source()->sliceAt(pixel, {io.DisplaySize.x, io.DisplaySize.y});
+    if (!sliceDrag_) return false;
+    sliceDragged_ += upward;
+    edit(sliceDrag_->key, sliceDrag_->value + sliceDragged_ * sliceDrag_->mmPerPixel);
+    return true;
+}
+
 void Viewer::handleMouse()
 {
     const ImGuiIO& io = ImGui::GetIO();
@@ -199,6 +214,16 @@ void Viewer::handleMouse()
     if (io.WantCaptureMouse) return;
     const bool left = ImGui::IsMouseDown(ImGuiMouseButton_Left), right = ImGui::IsMouseDown(ImGuiMouseButton_Right);
     const ImVec2 d = io.MouseDelta;
+    if (!left) sliceDrag_.reset(), sliceDragged_ = 0;
+    if (left && live_.source() && (sliceDrag_ || ImGui::IsMouseClicked(ImGuiMouseButton_Left))) {
+        const glm::dvec2 at(io.MousePos.x, io.MousePos.y);
+        if ((sliceDrag_ || live_.source()->sliceAt(at, {io.DisplaySize.x, io.DisplaySize.y})) && !right && !io.KeyShift) {
+            if (d.y != 0) dragSlice(at, -d.y);
+            else if (!sliceDrag_) sliceDrag_ = live_.source()->sliceAt(at, {io.DisplaySize.x, io.DisplaySize.y});
+            dragging_ = true;
+            return;
+        }
+    }
     if ((left || right) && (d.x != 0 || d.y != 0)) {
         if (right || io.KeyShift) {
             // Pan in the view plane, scaled so the point under the cursor follows it.
@@ -504,6 +529,18 @@ bool Viewer::stepAction(const Action& a)
         std::ofstream(written, std::ios::binary | std::ios::trunc) << text;
         if (a.kind == "replace") fs::rename(written, target);
         written_ = Clock::now();
+    }
+    if (a.kind == "slice_drag") {
+        const ImGuiIO& io = ImGui::GetIO();
+        const glm::dvec2 at(a.args["x"].get<double>() * io.DisplaySize.x, a.args["y"].get<double>() * io.DisplaySize.y);
+        sliceDrag_.reset();
+        sliceDragged_ = 0;
+        if (!live_.source() || !dragSlice(at, a.args["pixels"].get<double>())) {
+            std::cerr << options_.script << ":" << a.line << ": no slice view at (" << at.x << ", " << at.y << ")\n";
+            exitCode_ = 1;
+        }
+        sliceDrag_.reset();
+        sliceDragged_ = 0;
     }
     if (a.kind == "camera") {
         camera_.azimuth = a.args.value("azimuth", camera_.azimuth);
