@@ -186,3 +186,22 @@ TEST_CASE("nodes/compositor.surface: a clip plane cuts surfaces as it cuts the v
         CHECK(rightmost(withVolume(ball("ball", "[0, 0, 0]", 4, kRed, 1.0), ", surfaces: [ball]", compositor)) > 36);
     }
 }
+
+TEST_CASE("nodes/compositor.surface: a closed surface cut by a clip is capped at the cut, not hollow")
+{
+    // From +x, a ball of radius 10 cut at x = 3 (x > 3 removed): the centre pixel is the cap,
+    // at the depth of the plane x = 3 -- where a ball 7 mm further back, uncut, has its front.
+    const std::string cut = "  cut: {type: shape.plane, point: [3, 0, 0], normal: [1, 0, 0]}\n";
+    auto f = loadYaml("mgr: 1\nnodes:\n" + ball("ball", "[0, 0, 0]", 10, kRed, 1.0) + ball("back", "[-7, 0, 0]", 10, kBlue, 1.0) + cut +
+                      "  capped: {type: compositor.surface, surfaces: [ball], clip: [cut]}\n"
+                      "  whole: {type: compositor.surface, surfaces: [back]}\n");
+    FrameRequest r;
+    r.size = {64, 64};
+    r.camera.target = glm::dvec3(0.0);
+    r.camera.distance = 150.0;
+    r.camera.azimuth = 90;
+    const size_t mid = 32 * 64 + 32;
+    const Frame capped = renderView(*f, "capped", r), whole = renderView(*f, "whole", r);
+    CHECK(capped.depth[mid] == doctest::Approx(whole.depth[mid]).epsilon(1e-4));
+    CHECK(capped.rgba[4 * mid] > 0.9f);  // the cap is the ball's red, lit
+}

@@ -5,6 +5,7 @@
 #include "runtime/base/paths.h"
 #include "runtime/gl/debug.h"
 #include "runtime/gl/pipeline.h"
+#include "runtime/io/mesh_io.h"
 
 namespace mgr {
 
@@ -67,6 +68,7 @@ void SurfacePass::drawLayers(const gl::Context& context, const View& view, const
         p.set("u_eye", glm::vec3(view.eye));
         p.set("u_opacity", opaque ? 1.0f : layer->opacity);
         (layer->clipped ? clipping_ : Clipping{}).apply(p);
+        p.set("u_cap_closed", layer->closed && layer->clipped && !clipping_.planes.empty() ? 1 : 0);
         // A texture that is not the target in every unit, read or not: no feedback loop.
         p.set("u_peel", previousPeel ? 1 : 0);
         p.set("u_peel_depth", static_cast<int>(kPeelDepthUnit));
@@ -147,6 +149,7 @@ std::shared_ptr<SurfaceLayer> makeLayer(NodeContext& c, const std::string& templ
     layer->bounds = boundsOfMesh(mesh);
     layer->opacity = static_cast<float>(c.number("opacity"));
     layer->clipped = c.flag("clipped");
+    layer->closed = isClosed(mesh);
     layer->triangles = static_cast<int>(mesh.triangles.size());
     gl::checkErrors("node '" + c.id() + "'");
     return layer;

@@ -31,6 +31,7 @@ public:
     Bounds bounds;
     float opacity = 1.0f;
     bool clipped = true;  // the compositor's clips cut it
+    bool closed = false;  // a closed mesh: capped where a clip cuts it
     std::string nodeId;
     int triangles = 0;
 

@@ -22,6 +22,8 @@ uniform int u_peel;               // 1: keep only what lies behind u_peel_depth
 uniform sampler2D u_peel_depth;   // the previous peel's window depth
 uniform int u_behind_opaque;      // 1: discard what lies behind u_opaque_depth
 uniform sampler2D u_opaque_depth; // the opaque surfaces' window depth
+uniform int u_cap_closed;         // a closed mesh: what is seen of its inside through a cut is capped
+uniform mat4 u_view_projection;
 
 in vec3 v_position;
 in vec3 v_normal;
@@ -32,8 +34,6 @@ layout(location = 0) out vec4 o_color;
 void main()
 {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
-    if (u_peel != 0 && gl_FragCoord.z <= texelFetch(u_peel_depth, pixel, 0).r) discard;
-    if (u_behind_opaque != 0 && gl_FragCoord.z >= texelFetch(u_opaque_depth, pixel, 0).r) discard;
     if (mgr_clipped(v_position)) discard;
     vec3 ray_position = v_position;
     vec3 ray_eye = u_eye;
@@ -43,6 +43,25 @@ void main()
     vec3 outward = n > 0.0 ? v_normal / n : -ray_direction;
     float ray_facing = dot(outward, ray_direction) <= 0.0 ? 1.0 : -1.0;
     vec3 ray_normal = ray_facing * outward;
+    float depth = gl_FragCoord.z;
+    // A closed surface's inside is seen only through a cut: there the cut face is its cap, at
+    // the cut's depth, lit by the cut's normal, as a solid would be.
+    if (u_cap_closed != 0 && ray_facing < 0.0) {
+        float t0 = 0.0, t1 = 1e30;
+        vec3 cut;
+        mgr_clip_interval(u_eye, ray_direction, t0, t1, cut);
+        if (dot(cut, cut) > 0.0 && t0 < ray_distance) {
+            ray_position = u_eye + t0 * ray_direction;
+            ray_distance = t0;
+            ray_normal = cut;
+            ray_facing = 1.0;
+            vec4 clip = u_view_projection * vec4(ray_position, 1.0);
+            depth = clamp(0.5 * clip.z / clip.w + 0.5, 0.0, 1.0);
+        }
+    }
+    gl_FragDepth = depth;
+    if (u_peel != 0 && depth <= texelFetch(u_peel_depth, pixel, 0).r) discard;
+    if (u_behind_opaque != 0 && depth >= texelFetch(u_opaque_depth, pixel, 0).r) discard;
     vec3 ray_uvt = v_uvt;
     vec3 ray_medial = v_medial;
     vec2 ray_pixel = gl_FragCoord.xy;
