@@ -80,9 +80,7 @@ std::optional<SliceDrag> Tiles::sliceAt(glm::dvec2 pixel, glm::ivec2 size) const
 {
     glm::dvec2 local;
     const int k = tileAt(pixel, size, local);
-    if (k < 0) return std::nullopt;
-    std::optional<SliceDrag> drag = views[static_cast<size_t>(k)]->sliceAt(local, tileSize(size));
-    return drag;
+    return k < 0 ? std::nullopt : views[static_cast<size_t>(k)]->sliceAt(local, tileSize(size));
 }
 
 Outputs evaluate(NodeContext& c)

@@ -4,7 +4,6 @@
 #include "nodes/compositor/compositor.h"
 #include "nodes/compositor/surfaces.h"
 #include "runtime/engine/node_context.h"
-#include "runtime/gl/debug.h"
 #include "runtime/glsl/fragment_value.h"
 
 namespace mgr {

@@ -8,7 +8,7 @@ doc: >
   opacity.
 builtins: ray_builtins  # shaders/compositors/ray_builtins.yaml
 nodes: [shader.plane]
-requires: [clip]
+requires: [clip, layer]  # shaders/lib: the compositor's clips; peeling and opacity
 sinks:
   position: {type: vec3, after: warp, doc: "A warp fragment output (vec3): where each pixel is really sampled."}
   color: {type: vec4, after: shade, doc: "The fragment output (vec4) that is each pixel's colour and opacity, not premultiplied."}
@@ -18,11 +18,6 @@ needs: [color]
 #pragma mgr_declarations
 
 uniform vec3 u_eye;
-uniform float u_opacity;
-uniform int u_peel;
-uniform sampler2D u_peel_depth;
-uniform int u_behind_opaque;
-uniform sampler2D u_opaque_depth;
 
 in vec3 v_position;
 in vec3 v_normal;
@@ -32,9 +27,7 @@ layout(location = 0) out vec4 o_color;
 
 void main()
 {
-    ivec2 pixel = ivec2(gl_FragCoord.xy);
-    if (u_peel != 0 && gl_FragCoord.z <= texelFetch(u_peel_depth, pixel, 0).r) discard;
-    if (u_behind_opaque != 0 && gl_FragCoord.z >= texelFetch(u_opaque_depth, pixel, 0).r) discard;
+    if (mgr_layer_hidden(gl_FragCoord.z)) discard;
     if (mgr_clipped(v_position)) discard;
     vec3 ray_position = v_position;
     vec3 ray_direction = normalize(v_position - u_eye);
@@ -48,7 +41,6 @@ void main()
 #pragma mgr_stage(fetch)
 #pragma mgr_stage(classify)
 #pragma mgr_stage(shade)
-    float alpha = clamp(ray_color.a * u_opacity, 0.0, 1.0);
-    if (alpha <= 0.0) discard;
-    o_color = vec4(clamp(ray_color.rgb, 0.0, 1.0) * alpha, alpha);
+    o_color = mgr_layer_color(ray_color);
+    if (o_color.a <= 0.0) discard;
 }

@@ -8,7 +8,7 @@ doc: >
   pixel behind the opaque surfaces' depth is discarded.
 builtins: surface_builtins  # shaders/compositors/surface_builtins.yaml
 nodes: [shader.surface]
-requires: [clip]  # shaders/lib/clip.glsl: surfaces are cut by the compositor's clips
+requires: [clip, layer]  # shaders/lib: the compositor's clips; peeling and opacity
 sinks:
   color: {type: vec4, after: composite, doc: "The surface fragment output (vec4) that is each pixel's colour and opacity, not premultiplied."}
 needs: [color]
@@ -17,11 +17,6 @@ needs: [color]
 #pragma mgr_declarations
 
 uniform vec3 u_eye;
-uniform float u_opacity;          // the layer's: multiplies the colour's alpha
-uniform int u_peel;               // 1: keep only what lies behind u_peel_depth
-uniform sampler2D u_peel_depth;   // the previous peel's window depth
-uniform int u_behind_opaque;      // 1: discard what lies behind u_opaque_depth
-uniform sampler2D u_opaque_depth; // the opaque surfaces' window depth
 uniform int u_cap_closed;         // a closed mesh: what is seen of its inside through a cut is capped
 uniform mat4 u_view_projection;
 
@@ -33,7 +28,6 @@ layout(location = 0) out vec4 o_color;
 
 void main()
 {
-    ivec2 pixel = ivec2(gl_FragCoord.xy);
     if (mgr_clipped(v_position)) discard;
     vec3 ray_position = v_position;
     vec3 ray_eye = u_eye;
@@ -60,8 +54,7 @@ void main()
         }
     }
     gl_FragDepth = depth;
-    if (u_peel != 0 && depth <= texelFetch(u_peel_depth, pixel, 0).r) discard;
-    if (u_behind_opaque != 0 && depth >= texelFetch(u_opaque_depth, pixel, 0).r) discard;
+    if (mgr_layer_hidden(depth)) discard;
     vec3 ray_uvt = v_uvt;
     vec3 ray_medial = v_medial;
     vec2 ray_pixel = gl_FragCoord.xy;
@@ -69,7 +62,6 @@ void main()
 #pragma mgr_stage(attributes)
 #pragma mgr_stage(shade)
 #pragma mgr_stage(composite)
-    float alpha = clamp(ray_color.a * u_opacity, 0.0, 1.0);
-    if (alpha <= 0.0) discard;
-    o_color = vec4(clamp(ray_color.rgb, 0.0, 1.0) * alpha, alpha);  // premultiplied
+    o_color = mgr_layer_color(ray_color);
+    if (o_color.a <= 0.0) discard;
 }
