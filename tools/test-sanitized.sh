@@ -1,13 +1,12 @@
 #!/usr/bin/env bash
 # The whole suite again, built by clang with AddressSanitizer and UndefinedBehaviorSanitizer and
-# instrumented for libFuzzer, in build-asan/; then each fuzz target for a short, fixed time on
-# its seed corpus (docs/hardening.md). CI runs it after tools/test.sh. Safe to run again.
+# instrumented for libFuzzer, in build-asan/; then each fuzz target for a fixed number of
+# inputs on its seed corpus (docs/hardening.md). CI runs it after tools/test.sh. Safe to run again.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
 bash tools/install-deps.sh
-CC=clang CXX=clang++ cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMGR_FUZZ=ON \
-  -DMGR_FUZZ_SECONDS="${MGR_FUZZ_SECONDS:-20}" >/dev/null
+CC=clang CXX=clang++ cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMGR_FUZZ=ON >/dev/null
 cmake --build build-asan --parallel "$(nproc)"
 [ -d data/mricron ] || bash tools/fetch-data.sh
 # Leaks inside Mesa's llvmpipe, X, fontconfig, ITK and OpenMesh are theirs

@@ -427,6 +427,16 @@ TEST_CASE("nodes/shape.mesh: garbage and truncated files are errors, not crashes
         {"noformat.ply", "ply\nelement vertex 1\nproperty float x\nend_header\n0\n"},
         {"keyword.off", "OFFp\n"},  // found by fuzzing: OpenMesh allocated without bound
         {"nocounts.off", "OFF\n# only a comment\n"},
+        {"samelinecounts.off", "OFF 4 0\n"},  // found by fuzzing: OpenMesh reserved without bound
+        {"shortface.off", "OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n 2\n"},  // OpenMesh ran out of memory
+        {"binary.off", "OFF BINARY\n"},
+        {"fourd.off", "4OFF\n1 0 0\n0 0 0 0\n"},
+        // Found by fuzzing: OpenMesh looped for ever on these PLY headers, asserted on the OBJ face.
+        {"version.ply", "ply\nformat ascii x.0\nelement vertex 1\nproperty float x\nend_header\n0\n"},
+        {"type.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty floproperty x\nend_header\n0\n"},
+        {"shortlist.ply", "ply\nformat ascii 1.0\nelement face 1\nproperty list uchar indices\nend_header\n0\n"},
+        {"noindex.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf /1 2 3\n"},
+        {"twovertex.obj", "v 0 0 0\nv 1 0 0\nf 1 2\n"},
     };
     for (const auto& [name, text] : files) {
         const std::string file = name;  // CAPTURE is a lambda: clang 14 cannot capture a structured binding
@@ -442,7 +452,14 @@ TEST_CASE("nodes/shape.mesh: garbage and truncated files are errors, not crashes
     CHECK_THROWS_WITH_AS(readMesh(dir / "orphan.ply"), doctest::Contains(":3: a property before any element"), IoError);
     CHECK_THROWS_WITH_AS(readMesh(dir / "noformat.ply"), doctest::Contains("needs a 'format' line"), IoError);
     CHECK_THROWS_WITH_AS(readMesh(dir / "keyword.off"), doctest::Contains(":1: expected the OFF keyword"), IoError);
-    CHECK_THROWS_WITH_AS(readMesh(dir / "nocounts.off"), doctest::Contains("no 'VERTICES FACES EDGES' line"), IoError);
+    CHECK_THROWS_WITH_AS(readMesh(dir / "samelinecounts.off"), doctest::Contains(":1: the counts 'VERTICES FACES EDGES' go on their own line"), IoError);
+    CHECK_THROWS_WITH_AS(readMesh(dir / "shortface.off"), doctest::Contains(":7: expected a face 'N i1 ... iN'"), IoError);
+    CHECK_THROWS_WITH_AS(readMesh(dir / "binary.off"), doctest::Contains("binary OFF is not read"), IoError);
+    CHECK_THROWS_WITH_AS(readMesh(dir / "version.ply"), doctest::Contains(":2: expected one 'format"), IoError);
+    CHECK_THROWS_WITH_AS(readMesh(dir / "type.ply"), doctest::Contains(":4: expected 'property TYPE NAME'"), IoError);
+    CHECK_THROWS_WITH_AS(readMesh(dir / "noindex.obj"), doctest::Contains(":4: a face vertex must be V, V/T, V//N or V/T/N"), IoError);
+    CHECK_THROWS_WITH_AS(readMesh(dir / "twovertex.obj"), doctest::Contains(":3: a face needs three or more vertices"), IoError);
+    CHECK_THROWS_WITH_AS(readMesh(dir / "nocounts.off"), doctest::Contains("ends before the 'VERTICES FACES EDGES' line"), IoError);
 }
 
 TEST_CASE("nodes/shape.mesh: writeMesh refuses unknown formats and leaves nothing behind on failure")

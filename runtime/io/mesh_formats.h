@@ -17,7 +17,10 @@ void addFan(const std::vector<std::uint32_t>& polygon, std::vector<glm::uvec3>& 
 // mesh_byu.cpp: BYU with its sidecars (name-normals.byu, name-uvt.byu, name-mpos.byu).
 Mesh readByu(const std::filesystem::path& path);
 
-// mesh_openmesh.cpp: OBJ, PLY, STL, OFF (`ext` lower case with the dot); writes PLY.
+// mesh_off.cpp: ASCII OFF.
+Mesh readOff(const std::filesystem::path& path);
+
+// mesh_openmesh.cpp: OBJ, PLY, STL (`ext` lower case with the dot); writes PLY.
 Mesh readWithOpenMesh(const std::filesystem::path& path, const std::string& ext);
 void writeWithOpenMesh(const Mesh& mesh, const std::filesystem::path& path, MeshEncoding encoding);
 

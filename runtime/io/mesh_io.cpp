@@ -52,6 +52,7 @@ void addFan(const std::vector<std::uint32_t>& polygon, std::vector<glm::uvec3>& 
 using mesh_io::quoted;
 using mesh_io::readByu;
 using mesh_io::readGltf;
+using mesh_io::readOff;
 using mesh_io::readWithOpenMesh;
 using mesh_io::writeGltf;
 using mesh_io::writeWithOpenMesh;
@@ -100,7 +101,10 @@ Mesh readMesh(const fs::path& path)
     if (std::find(known.begin(), known.end(), ext) == known.end())
         throw IoError(quoted(path) + ": unsupported mesh format '" + ext + "' (supported: " + join(known, ", ") + ")");
     checkRegularFile(path, memoryBudget());
-    Mesh m = ext == ".byu" ? readByu(path) : ext == ".gltf" || ext == ".glb" ? readGltf(path, ext) : readWithOpenMesh(path, ext);
+    Mesh m = ext == ".byu"                     ? readByu(path)
+             : ext == ".off"                   ? readOff(path)
+             : ext == ".gltf" || ext == ".glb" ? readGltf(path, ext)
+                                               : readWithOpenMesh(path, ext);
     // Whatever the reader let through, consumers get finite positions and valid indices.
     for (std::size_t i = 0; i < m.positions.size(); ++i)
         if (!std::isfinite(m.positions[i].x) || !std::isfinite(m.positions[i].y) || !std::isfinite(m.positions[i].z))

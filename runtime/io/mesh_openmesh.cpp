@@ -1,4 +1,4 @@
-// OBJ, PLY, STL and OFF through OpenMesh, with the PLY and OFF headers' declared counts checked first.
+// OBJ, PLY and STL through OpenMesh, with what it would crash on (PLY headers, OBJ faces, binary STL NaNs) checked first.
 #include "runtime/io/mesh_formats.h"
 
 // OpenMesh's IO header must come before its mesh kernels (it registers the readers).
@@ -24,28 +24,32 @@ namespace {
 
 using OmMesh = OpenMesh::TriMesh_ArrayKernelT<>;
 
-// OpenMesh reports problems on its own streams (omerr, omlog), by default to the console. While
-// alive, this collects them instead, so they can go into the error message. The streams are
-// process-wide: this assumes one mesh read or write at a time (the evaluator is sequential).
-// OpenMesh's disconnect() does not free its small forwarding object: a few bytes per use.
+// OpenMesh reports problems on its own streams (omerr, omlog, omout), by default to the console.
+// They are sent once, for the whole process, to one text buffer instead (OpenMesh frees no
+// target it disconnects, so connecting per read leaked). A reader's scope starts the buffer
+// empty and reads what OpenMesh said during it, to go into the error message. This assumes one
+// mesh read or write at a time (the evaluator is sequential).
+std::ostringstream& openMeshText()
+{
+    static std::ostringstream text;
+    static const bool connected = [] {
+        for (OpenMesh::mostream* s : {&omerr(), &omlog(), &omout()}) {
+            s->flush();
+            s->connect(text);
+            for (std::ostream* console : {&std::cerr, &std::clog, &std::cout}) s->disconnect(*console);
+        }
+        return true;
+    }();
+    (void)connected;
+    return text;
+}
+
 class OpenMeshMessages {
 public:
-    OpenMeshMessages()
+    OpenMeshMessages() : text_(openMeshText())
     {
-        for (OpenMesh::mostream* s : {&omerr(), &omlog(), &omout()}) {
-            s->flush();
-            s->connect(text_);
-            for (std::ostream* console : {&std::cerr, &std::clog, &std::cout})
-                if (s->disconnect(*console)) restore_.push_back({s, console});
-        }
-    }
-    ~OpenMeshMessages()
-    {
-        for (OpenMesh::mostream* s : {&omerr(), &omlog(), &omout()}) {
-            s->flush();
-            s->disconnect(text_);
-        }
-        for (auto [s, console] : restore_) s->connect(*console);
+        for (OpenMesh::mostream* s : {&omerr(), &omlog(), &omout()}) s->flush();
+        text_.str("");
     }
     OpenMeshMessages(const OpenMeshMessages&) = delete;
     OpenMeshMessages& operator=(const OpenMeshMessages&) = delete;
@@ -72,7 +76,7 @@ public:
     }
 
 private:
-    std::ostringstream text_;
+    std::ostringstream& text_;
     std::vector<std::pair<OpenMesh::mostream*, std::ostream*>> restore_;
 };
 
@@ -83,6 +87,29 @@ struct DeclaredCounts {
     long long vertices = -1;
     long long faces = -1;
 };
+
+const std::vector<std::string>& plyTypes()
+{
+    static const std::vector<std::string> types = {"char", "uchar", "short", "ushort", "int", "uint", "float", "double",
+                                                   "int8", "uint8", "int16", "uint16", "int32", "uint32", "float32", "float64"};
+    return types;
+}
+
+// The rest of a property line: a scalar type and a name, or "list", two scalar types and a name.
+// OpenMesh loops for ever on some types it does not know.
+bool plyProperty(std::istringstream& words)
+{
+    auto known = [](const std::string& type) { return std::find(plyTypes().begin(), plyTypes().end(), type) != plyTypes().end(); };
+    std::string type, name;
+    if (!(words >> type)) return false;
+    if (type == "list") {
+        std::string count, item;
+        if (!(words >> count >> item) || !known(count) || !known(item)) return false;
+    } else if (!known(type)) {
+        return false;
+    }
+    return static_cast<bool>(words >> name);
+}
 
 // A PLY header, checked line by line before OpenMesh reads it (its reader crashes on some
 // malformed headers, e.g. a property before any element): "ply", one "format", then
@@ -105,7 +132,9 @@ DeclaredCounts plyCounts(std::istream& in, const fs::path& path)
         } else if (keyword == "format") {
             std::string kind, version;
             words >> kind >> version;
-            if (format || (kind != "ascii" && kind != "binary_little_endian" && kind != "binary_big_endian"))
+            // OpenMesh reads the version as a number and loops for ever on one that is not.
+            if (format || (kind != "ascii" && kind != "binary_little_endian" && kind != "binary_big_endian") ||
+                (version != "1.0" && version != "1"))
                 throw fail(n + 1, "expected one 'format ascii|binary_little_endian|binary_big_endian 1.0'");
             format = true;
         } else if (keyword == "element") {
@@ -116,9 +145,9 @@ DeclaredCounts plyCounts(std::istream& in, const fs::path& path)
             if (name == "face") counts.faces = count;
             element = true;
         } else if (keyword == "property") {
-            std::string type, a, b;
             if (!element) throw fail(n + 1, "a property before any element");
-            if (!(words >> type >> a) || (type == "list" && !(words >> b))) throw fail(n + 1, "expected 'property TYPE NAME'");
+            if (!plyProperty(words)) throw fail(n + 1, "expected 'property TYPE NAME' or 'property list TYPE TYPE NAME' (TYPE: " +
+                                                         join(plyTypes(), ", ") + ")");
         } else if (keyword == "end_header") {
             ended = true;
         } else if (keyword != "comment" && keyword != "obj_info" && !keyword.empty()) {
@@ -126,34 +155,6 @@ DeclaredCounts plyCounts(std::istream& in, const fs::path& path)
         }
     }
     if (!format || !ended) throw fail(n, "the header needs a 'format' line and ends with 'end_header'");
-    return counts;
-}
-
-// An OFF header: the keyword ([ST][C][N][4][n]OFF, optionally followed by BINARY), then the
-// counts "VERTICES FACES EDGES" on the next line that is not a comment. OpenMesh allocates
-// without bound on a keyword it half understands ("OFFp"), so anything else is an error here.
-// Binary files and nOFF (a dimension line first) keep their counts unread (-1).
-DeclaredCounts offCounts(std::istream& in, const fs::path& path)
-{
-    DeclaredCounts counts;
-    std::string first;
-    std::getline(in, first);
-    std::istringstream words(first);
-    std::string keyword, binary;
-    words >> keyword >> binary;
-    std::string_view rest = keyword;
-    for (const char* prefix : {"ST", "C", "N", "4", "n"})
-        if (rest.rfind(prefix, 0) == 0) rest.remove_prefix(std::string_view(prefix).size());
-    if (rest != "OFF")
-        throw IoError(quoted(path) + ":1: expected the OFF keyword (OFF, COFF, NOFF, STOFF, 4OFF, ...), got '" +
-                      keyword.substr(0, 20) + "'");
-    if (binary == "BINARY" || keyword.find('n') != std::string::npos) return counts;
-    std::string line = first.substr(first.find(keyword) + keyword.size());  // counts may follow the keyword
-    for (int n = 1; trim(line).empty() || trim(line)[0] == '#'; ++n)
-        if (!std::getline(in, line) || n > 1000) throw IoError(quoted(path) + ": no 'VERTICES FACES EDGES' line");
-    std::istringstream numbers(line);
-    if (!(numbers >> counts.vertices >> counts.faces) || counts.vertices < 0 || counts.faces < 0)
-        throw IoError(quoted(path) + ": expected 'VERTICES FACES EDGES', got '" + std::string(trim(line)).substr(0, 40) + "'");
     return counts;
 }
 
@@ -176,6 +177,38 @@ void checkBinaryStl(std::ifstream& in, const fs::path& path, long long bytes)
         }
 }
 
+// One vertex of an OBJ face: V, V/T, V//N or V/T/N, each an integer (negative counts back).
+bool objFaceVertex(std::string_view token)
+{
+    auto integer = [](std::string_view s) {
+        if (!s.empty() && s[0] == '-') s.remove_prefix(1);
+        return !s.empty() && s.size() < 12 && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
+    };
+    const std::vector<std::string> parts = split(std::string(token), '/');
+    if (parts.empty() || parts.size() > 3 || !integer(parts[0])) return false;
+    for (size_t k = 1; k < parts.size(); ++k)
+        if (!parts[k].empty() && !integer(parts[k])) return false;
+    return true;
+}
+
+// An OBJ's face lines, checked before OpenMesh: it asserts (aborts) on a face none of whose
+// vertices it can parse. A face is "f" and three or more vertices.
+void checkObjFaces(std::istream& in, const fs::path& path)
+{
+    std::string line;
+    for (long long n = 1; std::getline(in, line); ++n) {
+        std::istringstream words(line);
+        std::string keyword, token;
+        if (!(words >> keyword) || keyword != "f") continue;
+        int count = 0;
+        for (; words >> token; ++count)
+            if (!objFaceVertex(token))
+                throw IoError(quoted(path) + ":" + std::to_string(n) + ": a face vertex must be V, V/T, V//N or V/T/N (integers), got '" +
+                              token.substr(0, 20) + "'");
+        if (count < 3) throw IoError(quoted(path) + ":" + std::to_string(n) + ": a face needs three or more vertices");
+    }
+}
+
 DeclaredCounts declaredCounts(const fs::path& path, const std::string& ext)
 {
     std::ifstream in(path, std::ios::binary);
@@ -183,7 +216,8 @@ DeclaredCounts declaredCounts(const fs::path& path, const std::string& ext)
     std::error_code ec;
     const auto bytes = static_cast<long long>(fs::file_size(path, ec));
     if (ext == ".stl") checkBinaryStl(in, path, bytes);
-    DeclaredCounts counts = ext == ".ply" ? plyCounts(in, path) : ext == ".off" ? offCounts(in, path) : DeclaredCounts{};
+    if (ext == ".obj") checkObjFaces(in, path);
+    DeclaredCounts counts = ext == ".ply" ? plyCounts(in, path) : DeclaredCounts{};
     // Every vertex and face takes at least a byte.
     if (counts.vertices < -1 || counts.faces < -1 || std::max(counts.vertices, 0LL) + std::max(counts.faces, 0LL) > bytes)
         throw IoError(quoted(path) + ": the header declares " + std::to_string(counts.vertices) + " vertices and " +

@@ -312,6 +312,21 @@ void checkDataSize(const fs::path& path, const VolumeInfo& info)
                       std::to_string(actual));
 }
 
+// A MetaImage's separate data file must exist before MetaIO opens it: MetaIO leaks its
+// stream when it cannot (compressed data skips MGR's size check). LOCAL and the slice-list
+// forms (LIST, a printf pattern) are left to MetaIO, which reports them itself.
+void checkMetaDataFile(const fs::path& header, const std::string& name)
+{
+    if (name.empty() || name == "LOCAL" || name == "Local" || name == "local") return;
+    if (name.rfind("LIST", 0) == 0 || name.find('%') != std::string::npos) return;
+    const fs::path data = fs::path(name).is_absolute() ? fs::path(name) : header.parent_path() / name;
+    for (const char* suffix : {"", ".gz", ".Z"}) {
+        std::error_code ec;
+        if (fs::is_regular_file(data.string() + suffix, ec)) return;
+    }
+    throw IoError(quoted(header) + ": its ElementDataFile " + quoted(data) + " is not a file");
+}
+
 // ITK's MetaIO copies each header key into a 255-byte field with strcpy: a longer key
 // overflows it (glibc's fortified strcpy aborts the process). Checked here first.
 void checkMetaHeader(const fs::path& path)
@@ -325,7 +340,10 @@ void checkMetaHeader(const fs::path& path)
         if (key.size() > 200)
             throw IoError(quoted(path) + ":" + std::to_string(n) + ": a MetaImage header key of " + std::to_string(key.size()) +
                           " characters (at most 200)");
-        if (key == "ElementDataFile") break;  // the last field: the voxels follow
+        if (key == "ElementDataFile") {  // the last field: the voxels follow
+            if (eq != std::string::npos) checkMetaDataFile(path, std::string(trim(std::string_view(line).substr(eq + 1))));
+            break;
+        }
     }
 }
 
