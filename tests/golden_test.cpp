@@ -40,21 +40,32 @@ TEST_CASE("golden: every scene renders as its golden image, and none is blank")
             continue;
         }
         auto scene = loadFile(entry.path());
-        FrameRequest request = outputRequest(scene->scene);
-        request.size = {128, 128};
-        const Frame frame = renderView(*scene, outputView(scene->scene), request);
-        const ImageStats stats = imageStats(frame);
-        CHECK_MESSAGE(stats.spread > 0.02, "the picture is (nearly) constant");
-        CHECK_MESSAGE(stats.covered > 0.05, "the picture is (nearly) all background");
         const fs::path golden = fs::path(MGR_TEST_DIR) / "golden" / (name + ".png");
         REQUIRE_MESSAGE(fs::exists(golden), "no golden image: look at the render, then run tools/update-golden.sh");
-        const Tolerance t = kTolerances.count(name) ? kTolerances.at(name) : Tolerance{};
-        const ImageDifference d = compareFrames(frame, readFrame(golden));
-        CAPTURE(d.ssim);
-        CAPTURE(d.meanError);
-        CHECK(d.ssim >= t.ssim);
-        CHECK(d.meanError <= t.meanError);
-        ++compared;
+        // NAME.png at the scene's time; NAME-tT.png, where there is one, at time T.
+        std::vector<std::pair<fs::path, double>> goldens{{golden, outputRequest(scene->scene).time}};
+        for (const auto& other : fs::directory_iterator(golden.parent_path())) {
+            const std::string file = other.path().filename().string();
+            if (file.rfind(name + "-t", 0) == 0 && other.path().extension() == ".png")
+                goldens.push_back({other.path(), std::stod(other.path().stem().string().substr(name.size() + 2))});
+        }
+        for (const auto& [file, time] : goldens) {
+            CAPTURE(time);
+            FrameRequest request = outputRequest(scene->scene);
+            request.size = {128, 128};
+            request.time = time;
+            const Frame frame = renderView(*scene, outputView(scene->scene), request);
+            const ImageStats stats = imageStats(frame);
+            CHECK_MESSAGE(stats.spread > 0.02, "the picture is (nearly) constant");
+            CHECK_MESSAGE(stats.covered > 0.05, "the picture is (nearly) all background");
+            const Tolerance t = kTolerances.count(name) ? kTolerances.at(name) : Tolerance{};
+            const ImageDifference d = compareFrames(frame, readFrame(file));
+            CAPTURE(d.ssim);
+            CAPTURE(d.meanError);
+            CHECK(d.ssim >= t.ssim);
+            CHECK(d.meanError <= t.meanError);
+            ++compared;
+        }
     }
     CHECK(compared >= (haveSampleData() ? 2 : 1));
 }

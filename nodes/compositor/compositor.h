@@ -45,8 +45,11 @@ struct Drawn {
     Geometry geometry;
     std::string nodeId;
 
-    // The fragments' uniforms and data, from texture unit `firstUnit` on.
-    void bindFragments(unsigned firstUnit) const { mgr::bindFragments(*program, made->generated, data, firstUnit); }
+    // The fragments' uniforms, the time and the data, from texture unit `firstUnit` on.
+    void bindFragments(unsigned firstUnit, double time) const
+    {
+        mgr::bindFragments(*program, made->generated, data, firstUnit, static_cast<float>(time));
+    }
 };
 
 // Generates, compiles and uploads for the node's `volume` and sinks.

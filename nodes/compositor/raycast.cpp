@@ -49,7 +49,7 @@ public:
 
 private:
     void setFrameUniforms(const FrameRequest& request) const;
-    unsigned bindSurfaces(const View& v, glm::ivec2 size) const;
+    unsigned bindSurfaces(const View& v, glm::ivec2 size, double time) const;
     void buildSkipping() const;
 };
 
@@ -81,10 +81,10 @@ void RaycastRenderer::setFrameUniforms(const FrameRequest& request) const
 }
 
 // Draws the surfaces and binds what they left from texture unit 2 on; the next free unit.
-unsigned RaycastRenderer::bindSurfaces(const View& v, glm::ivec2 size) const
+unsigned RaycastRenderer::bindSurfaces(const View& v, glm::ivec2 size, double time) const
 {
     if (!maxPeels) return 2;
-    surfaces.render(drawn.gpu->gl(), v, size);
+    surfaces.render(drawn.gpu->gl(), v, size, time);
     return surfaces.bindTargets(*drawn.program, maxPeels, 2);
 }
 
@@ -95,10 +95,10 @@ Frame RaycastRenderer::render(const FrameRequest& request) const
     if (!target || target->size() != request.size)
         target = std::make_unique<gl::Framebuffer>(gl::FramebufferDesc{request.size, GL_RGBA32F, true});
     setFrameUniforms(request);
-    const unsigned firstFragmentUnit = bindSurfaces(makeView(request.camera, bounds(), request.size), request.size);
+    const unsigned firstFragmentUnit = bindSurfaces(makeView(request.camera, bounds(), request.size), request.size, request.time);
     if (occupancy) occupancy->bind(0);
     if (coarse) coarse->bind(1);
-    drawn.bindFragments(firstFragmentUnit);
+    drawn.bindFragments(firstFragmentUnit, request.time);
     gl::draw(drawn.gpu->gl(), {.target = target.get(), .program = drawn.program.get(), .pipeline = {.depth = gl::Depth::Always}});
     gl::checkErrors("rendering");
     return frameFrom(*target);
@@ -150,7 +150,7 @@ std::vector<std::uint8_t> buildOccupancy(const compositor::Drawn& drawn, glm::iv
     const auto program = compileProgram(*drawn.gpu, generated, r, compositor::vertexFile("fullscreen"));
     // One draw per layer of bricks: a layer is at most (4096 / kBrick)^2 pixels for any volume.
     gl::Framebuffer target(gl::FramebufferDesc{{bricks.x, bricks.y}, GL_R32F, false});
-    bindFragments(*program, generated, drawn.data, 2);
+    bindFragments(*program, generated, drawn.data, 2, 0.0f);  // the grid is built only without warps
     program->set("u_index_to_world", drawn.box->indexToWorld);
     program->set("u_size", glm::ivec3(drawn.box->size));
     program->set("u_bricks", bricks);

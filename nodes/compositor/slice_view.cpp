@@ -66,7 +66,7 @@ Frame SliceView::render(const FrameRequest& request) const
     p.set("u_normal", glm::vec3(plane.normal));
     p.set("u_background", request.background);
     clipping.apply(p);
-    drawn.bindFragments(0);
+    drawn.bindFragments(0, request.time);
     gl::draw(drawn.gpu->gl(), {.target = target.get(), .program = &p, .pipeline = {.depth = gl::Depth::Always}});
     gl::checkErrors("rendering");
     return frameFrom(*target);

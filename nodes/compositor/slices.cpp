@@ -38,7 +38,7 @@ public:
 
 private:
     void setPlanes(const View& v, int count) const;
-    unsigned drawSurfaces(const View& v, const gl::Framebuffer& target) const;
+    unsigned drawSurfaces(const View& v, const gl::Framebuffer& target, double time) const;
 };
 
 // Axis-aligned: cut across the texture axis most along the view; back to front (seed L1991).
@@ -77,10 +77,10 @@ void SlicesRenderer::setPlanes(const View& v, int count) const
 
 // Draws the surfaces, merges them where the rays miss the box (the planes merge the rest),
 // and binds their targets to the planes' program from unit 1 on; the next free unit.
-unsigned SlicesRenderer::drawSurfaces(const View& v, const gl::Framebuffer& target) const
+unsigned SlicesRenderer::drawSurfaces(const View& v, const gl::Framebuffer& target, double time) const
 {
     if (!maxPeels) return 1;
-    surfaces.render(drawn.gpu->gl(), v, target.size());
+    surfaces.render(drawn.gpu->gl(), v, target.size(), time);
     const glm::mat4 inverse = glm::mat4(glm::inverse(v.projection * v.view));
     surfaces.bindTargets(*merge, kMergeSlots, 0);
     merge->set("u_background", glm::vec4(0.0f));
@@ -101,7 +101,7 @@ Frame SlicesRenderer::render(const FrameRequest& request) const
     const View v = makeView(request.camera, bounds(), request.size);
     const glm::vec4 bg = request.background;
     gl::clear(target, {glm::vec4(glm::vec3(bg) * bg.a, bg.a), 1.0f});
-    const unsigned firstFragmentUnit = drawSurfaces(v, target);
+    const unsigned firstFragmentUnit = drawSurfaces(v, target, request.time);
     program.set("u_view_projection", glm::mat4(v.projection * v.view));
     program.set("u_eye", glm::vec3(v.eye));
     program.set("u_box_world_to_tex", drawn.box->worldToTex);
@@ -110,7 +110,7 @@ Frame SlicesRenderer::render(const FrameRequest& request) const
     program.set("u_unit", unit);
     clipping.apply(program);
     setPlanes(v, count);
-    drawn.bindFragments(firstFragmentUnit);
+    drawn.bindFragments(firstFragmentUnit, request.time);
     gl::draw(drawn.gpu->gl(), {.target = &target,
                                .program = &program,
                                .pipeline = {.blend = gl::Blend::PremultipliedOver},  // back to front

@@ -30,7 +30,7 @@ Frame SurfaceRenderer::render(const FrameRequest& request) const
 {
     gl::ScopedNode scope(nodeId);
     const View v = makeView(request.camera, bounds(), request.size);
-    pass.render(gpu->gl(), v, request.size);
+    pass.render(gpu->gl(), v, request.size, request.time);
     if (!target || target->size() != request.size)
         target = std::make_unique<gl::Framebuffer>(gl::FramebufferDesc{request.size, GL_RGBA32F, true});
     const gl::Program& p = *merge;

@@ -56,8 +56,8 @@ std::string SurfacePass::describe() const
            (translucent_ ? ", " + std::to_string(peels_) + " depth peels" : "");
 }
 
-void SurfacePass::drawLayers(const gl::Context& context, const View& view, const gl::Framebuffer& target, bool opaque,
-                             const gl::Framebuffer* previousPeel) const
+void SurfacePass::drawLayers(const gl::Context& context, const View& view, double time, const gl::Framebuffer& target,
+                             bool opaque, const gl::Framebuffer* previousPeel) const
 {
     const glm::mat4 viewProjection = glm::mat4(view.projection * view.view);
     for (const auto& layer : layers_) {
@@ -76,13 +76,13 @@ void SurfacePass::drawLayers(const gl::Context& context, const View& view, const
         p.set("u_behind_opaque", opaque ? 0 : 1);
         p.set("u_opaque_depth", static_cast<int>(kOpaqueDepthUnit));
         (opaque ? *targets_.blank : targets_.opaque->depth()).bind(kOpaqueDepthUnit);
-        bindFragments(p, layer->made->generated, layer->data, kFirstFragmentUnit);
+        bindFragments(p, layer->made->generated, layer->data, kFirstFragmentUnit, static_cast<float>(time));
         gl::draw(context, {.target = &target, .program = &p, .pipeline = {.depth = gl::Depth::Less},
                            .vertices = layer->mesh->indexCount, .mesh = &layer->mesh->vertices});
     }
 }
 
-const SurfaceTargets& SurfacePass::render(const gl::Context& context, const View& view, glm::ivec2 size) const
+const SurfaceTargets& SurfacePass::render(const gl::Context& context, const View& view, glm::ivec2 size, double time) const
 {
     auto made = [&] { return std::make_unique<gl::Framebuffer>(gl::FramebufferDesc{size, GL_RGBA16F, true}); };
     if (!targets_.blank) targets_.blank = std::make_unique<gl::Texture>(gl::TextureDesc{GL_TEXTURE_2D, GL_R32F, {1, 1, 1}, GL_NEAREST});
@@ -93,10 +93,10 @@ const SurfaceTargets& SurfacePass::render(const gl::Context& context, const View
     }
     const gl::Clear clear{glm::vec4(0.0f), 1.0f};
     gl::clear(*targets_.opaque, clear);
-    if (opaque_) drawLayers(context, view, *targets_.opaque, true, nullptr);
+    if (opaque_) drawLayers(context, view, time, *targets_.opaque, true, nullptr);
     for (int k = 0; k < peels(); ++k) {
         gl::clear(*targets_.peels[k], clear);
-        drawLayers(context, view, *targets_.peels[k], false, k > 0 ? targets_.peels[k - 1].get() : nullptr);
+        drawLayers(context, view, time, *targets_.peels[k], false, k > 0 ? targets_.peels[k - 1].get() : nullptr);
     }
     gl::checkErrors("drawing surfaces");
     return targets_;

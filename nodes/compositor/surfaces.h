@@ -54,8 +54,8 @@ public:
     bool empty() const { return layers_.empty(); }
     int peels() const { return translucent_ ? peels_ : 0; }
     bool hasOpaque() const { return opaque_; }
-    // Draws every layer for the view into targets of `size`, kept between frames of one size.
-    const SurfaceTargets& render(const gl::Context& context, const View& view, glm::ivec2 size) const;
+    // Draws every layer for the view at `time` into targets of `size`, kept between frames of one size.
+    const SurfaceTargets& render(const gl::Context& context, const View& view, glm::ivec2 size, double time) const;
     // Binds the last render's targets to a program that merges them (u_opaque_color,
     // u_opaque_depth, u_peel_color[k], u_peel_depth[k] for k < slots, u_peels) from texture
     // unit `firstUnit` on; returns the next free unit. Slots the pass does not draw get the
@@ -65,7 +65,7 @@ public:
     std::string describe() const;
 
 private:
-    void drawLayers(const gl::Context& context, const View& view, const gl::Framebuffer& target, bool opaque,
+    void drawLayers(const gl::Context& context, const View& view, double time, const gl::Framebuffer& target, bool opaque,
                     const gl::Framebuffer* previousPeel) const;
 
     std::vector<std::shared_ptr<const SurfaceLayer>> layers_;

@@ -67,9 +67,11 @@ NodePorts ports(const NodeSpec& node, const Scene& scene)
 {
     const auto def = definition(node, scene);
     NodePorts out;
+    // A builtin input takes the compositor's builtin unless the scene wires it to a fragment
+    // output (one warp's position into the next: chained fields).
     for (const auto& in : def->inputs)
-        if (in.builtin.empty())
-            out.inputs.push_back({"inputs." + in.name, accepted(in), Arity::One, in.isData() ? "" : in.type});
+        out.inputs.push_back({"inputs." + in.name, accepted(in), in.builtin.empty() ? Arity::One : Arity::Optional,
+                              in.isData() ? "" : in.type});
     for (const auto& o : def->outputs) out.outputs.push_back({o.name, FragmentValue::kType, o.doc, o.type});
     return out;
 }
@@ -116,11 +118,11 @@ Json fragmentSchema(const FragmentDef& def, bool forFile)
     Json inputs = {{"type", "object"}, {"additionalProperties", false}, {"properties", Json::object()}};
     Json required = Json::array();
     for (const auto& in : def.inputs) {
-        if (!in.builtin.empty()) continue;
         Json ref = {{"$ref", common + "node_ref"}};
-        ref["description"] = in.type + (in.doc.empty() ? "" : ": " + in.doc);
+        ref["description"] = in.type + (in.doc.empty() ? "" : ": " + in.doc) +
+                             (in.builtin.empty() ? "" : " (default: the compositor's builtin '" + in.builtin + "')");
         inputs["properties"][in.name] = ref;
-        required.push_back(in.name);
+        if (in.builtin.empty()) required.push_back(in.name);
     }
     inputs["required"] = required;
     Json params = {{"type", "object"}, {"additionalProperties", false}, {"properties", Json::object()}};
@@ -157,7 +159,8 @@ std::shared_ptr<const FragmentValue> buildFragment(const Scene& scene, const Nod
     for (const auto& in : f->def->inputs) {
         FragmentBinding b;
         const std::string key = "inputs." + in.name;
-        if (!in.builtin.empty()) {
+        const bool wired = node.params.contains("inputs") && node.params["inputs"].contains(in.name);
+        if (!in.builtin.empty() && !wired) {
             b.builtin = in.builtin;
         } else if (in.isData()) {
             b.data = resolve(key);

@@ -91,12 +91,16 @@ std::size_t Geometry::voxelCount() const
     return static_cast<std::size_t>(size.x) * static_cast<std::size_t>(size.y) * static_cast<std::size_t>(size.z);
 }
 
-Geometry rigidlyMoved(const Geometry& g, const glm::dvec3& translate, const glm::dvec3& rotateDegrees)
+glm::dmat3 rigidRotation(const glm::dvec3& rotateDegrees)
 {
     const glm::dvec3 r = glm::radians(rotateDegrees);
-    const glm::dmat3 rotation = glm::dmat3(glm::rotate(glm::dmat4(1.0), r.z, {0, 0, 1})) *
-                                glm::dmat3(glm::rotate(glm::dmat4(1.0), r.y, {0, 1, 0})) *
-                                glm::dmat3(glm::rotate(glm::dmat4(1.0), r.x, {1, 0, 0}));
+    return glm::dmat3(glm::rotate(glm::dmat4(1.0), r.z, {0, 0, 1})) * glm::dmat3(glm::rotate(glm::dmat4(1.0), r.y, {0, 1, 0})) *
+           glm::dmat3(glm::rotate(glm::dmat4(1.0), r.x, {1, 0, 0}));
+}
+
+Geometry rigidlyMoved(const Geometry& g, const glm::dvec3& translate, const glm::dvec3& rotateDegrees)
+{
+    const glm::dmat3 rotation = rigidRotation(rotateDegrees);
     const glm::dvec3 centre = g.indexToWorld(glm::dvec3(g.size - 1) / 2.0);
     Geometry moved = g;
     moved.direction = rotation * g.direction;
@@ -337,6 +341,22 @@ std::string Volume::probe(double x, double y, double z) const
                 << " (nearest voxel)\n";
         }
     }
+    return out.str();
+}
+
+double Field::largest() const
+{
+    double most = 0;
+    for (size_t i = 0; i < voxelCount(); ++i)
+        most = std::max(most, std::sqrt(at(i, 0) * at(i, 0) + at(i, 1) * at(i, 1) + at(i, 2) * at(i, 2)));
+    return most;
+}
+
+std::string Field::describe() const
+{
+    std::ostringstream out;
+    out << "displacement field " << geometry.size.x << " x " << geometry.size.y << " x " << geometry.size.z << ", largest "
+        << std::fixed << std::setprecision(2) << largest() << " mm" << (halfFloat ? ", half float" : "");
     return out.str();
 }
 

@@ -72,6 +72,7 @@ Bounds boundsOf(const Geometry& g);
 
 // Rotates (degrees about world x, then y, then z) about the grid's centre, then translates (mm).
 Geometry rigidlyMoved(const Geometry& g, const glm::dvec3& translate, const glm::dvec3& rotateDegrees);
+glm::dmat3 rigidRotation(const glm::dvec3& rotateDegrees);  // about x, then y, then z
 
 struct Window {
     double center = 0.0;
@@ -169,6 +170,19 @@ public:
     std::string describe() const override;
     // Label values present in the volume, sorted, with their voxel counts.
     std::vector<std::pair<int, std::size_t>> histogram() const;
+};
+
+// A displacement field: per voxel, three float components, the displacement in world mm (LPS),
+// on the field's own grid. image.field makes one from the vector files registration tools
+// write; warp fragments read it (docs/deformation.md).
+class Field : public Volume {
+public:
+    bool halfFloat = false;  // on the GPU as RGB16F (the seed's half-float) rather than RGB32F
+
+    static constexpr PortType kType{"field"};
+    PortType type() const override { return kType; }
+    std::string describe() const override;
+    double largest() const;  // the largest displacement, mm
 };
 
 // A 2D image (texture, photograph, color map): channels interleaved, rows top-down as in the

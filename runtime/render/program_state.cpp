@@ -41,9 +41,10 @@ BoundData uploadData(GpuContext& gpu, const GeneratedProgram& program)
     return data;
 }
 
-void bindFragments(const gl::Program& gl, const GeneratedProgram& program, const BoundData& data, unsigned firstUnit)
+void bindFragments(const gl::Program& gl, const GeneratedProgram& program, const BoundData& data, unsigned firstUnit, float time)
 {
     for (const auto& u : program.uniforms) setUniform(gl, u);
+    gl.set("u_time", time);
     for (size_t i = 0; i < program.samplers.size(); ++i) {
         const auto& s = program.samplers[i];
         data[i]->bind(gl, s.sampler, s.info, firstUnit + static_cast<unsigned>(i));

@@ -20,8 +20,9 @@ std::shared_ptr<const gl::Program> compileProgram(GpuContext& gpu, const Generat
 using BoundData = std::vector<std::shared_ptr<const GpuData>>;
 BoundData uploadData(GpuContext& gpu, const GeneratedProgram& program);
 
-// Sets every fragment parameter uniform and binds each sampler's data, from texture unit
-// `firstUnit` on. Done before every draw: programs are shared by identical sources.
-void bindFragments(const gl::Program& gl, const GeneratedProgram& program, const BoundData& data, unsigned firstUnit);
+// Sets every fragment parameter uniform and the animation time (u_time, the `time` builtin),
+// and binds each sampler's data, from texture unit `firstUnit` on. Done before every draw:
+// programs are shared by identical sources.
+void bindFragments(const gl::Program& gl, const GeneratedProgram& program, const BoundData& data, unsigned firstUnit, float time);
 
 }  // namespace mgr

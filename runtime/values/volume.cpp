@@ -110,6 +110,22 @@ const std::vector<std::string> kVolumeFiles{".nrrd", ".nhdr", ".nii", ".nii.gz",
 
 void exportVolume(const PortValue& v, const std::filesystem::path& file) { writeVolume(static_cast<const Volume&>(v), file); }
 
+// A field's three float components, as RGB32F (or RGB16F) whatever its file held.
+std::shared_ptr<const GpuData> uploadField(const PortValue& value)
+{
+    const auto& field = static_cast<const Field&>(value);
+    auto gpu = std::make_shared<GpuVolume>();
+    const std::vector<float> data = asFloats(field);
+    gpu->texture = gl::Texture(gl::TextureDesc{GL_TEXTURE_3D, field.halfFloat ? GLenum(GL_RGB16F) : GLenum(GL_RGB32F),
+                                               field.geometry.size, GL_LINEAR, GL_CLAMP_TO_EDGE});
+    gpu->texture.upload({GL_RGB, GL_FLOAT, data.data()});
+    gpu->worldToTex = glm::mat4(worldToTexture(field.geometry));
+    gpu->indexToWorld = glm::mat4(indexToWorld(field.geometry));
+    gpu->size = glm::vec3(field.geometry.size);
+    gpu->spacing = glm::vec3(field.geometry.spacing);
+    return gpu;
+}
+
 std::shared_ptr<const GpuData> uploadAny(const PortValue& v)
 {
     return uploadOf(static_cast<const Volume&>(v), v.type() == Labels::kType);
@@ -146,6 +162,26 @@ const ValueTypeRegistration labelsType{ValueTypeDef{
                         }},
     .exporter = ValueExport{kVolumeFiles, exportVolume},
     .gpu = GpuBinding{"usampler3D", "MgrVolume", "values/volume.glsl", uploadAny},
+}};
+
+const ValueTypeRegistration fieldType{ValueTypeDef{
+    .type = Field::kType,
+    .doc = "displacement field: three float components per voxel, world mm, on its own grid",
+    .madeOn = MadeOn::AnyThread,
+    .codec = ValueCodec{[](std::ostream& out, const PortValue& v) {
+                            const auto& field = static_cast<const Field&>(v);
+                            writeVolumeRecord(out, field);
+                            codec::put<std::uint8_t>(out, field.halfFloat ? 1 : 0);
+                        },
+                        [](std::istream& in) -> PortValuePtr {
+                            auto v = std::make_shared<Field>();
+                            readVolumeRecord(in, *v);
+                            v->halfFloat = codec::get<std::uint8_t>(in) != 0;
+                            if (v->components != 3 || v->scalar != ScalarType::F32) throw IoError("corrupt cache file");
+                            return v;
+                        }},
+    .exporter = ValueExport{kVolumeFiles, exportVolume},
+    .gpu = GpuBinding{"sampler3D", "MgrVolume", "values/volume.glsl", uploadField},
 }};
 
 }  // namespace

@@ -17,6 +17,8 @@ needs: [color]
 #version 450 core
 #pragma mgr_declarations
 
+uniform float u_time;  // FrameRequest.time, [0, 1]
+
 uniform vec3 u_eye;
 
 in vec3 v_position;
@@ -30,6 +32,8 @@ void main()
     if (mgr_layer_hidden(gl_FragCoord.z)) discard;
     if (mgr_clipped(v_position)) discard;
     vec3 ray_position = v_position;
+    vec3 ray_unwarped = ray_position;
+    float ray_time = u_time;
     vec3 ray_direction = normalize(v_position - u_eye);
     float ray_step = 1.0;
     vec3 ray_eye = u_eye;

@@ -13,6 +13,8 @@ sinks:
 #version 450 core
 #pragma mgr_declarations
 
+uniform float u_time;  // FrameRequest.time, [0, 1]
+
 uniform mat4 u_index_to_world;
 uniform ivec3 u_size;    // voxels
 uniform ivec3 u_bricks;  // bricks along i, j, k
@@ -32,6 +34,8 @@ void main()
                 ivec3 voxel = brick * u_brick + ivec3(i, j, k);
                 if (any(greaterThanEqual(voxel, u_size))) continue;
                 vec3 ray_position = (u_index_to_world * vec4(vec3(voxel), 1.0)).xyz;
+                vec3 ray_unwarped = ray_position;
+                float ray_time = u_time;
                 vec3 ray_direction = vec3(0.0, 0.0, 1.0);
                 float ray_step = 1.0;
                 vec3 ray_eye = ray_position - 1000.0 * ray_direction;

@@ -1,6 +1,8 @@
 # The values every ray-sample template offers fragments as builtins (header `builtins:
 # ray_builtins`); the GLSL variable is ray_<name>.
 position: vec3     # the sample, world mm (after warp)
+unwarped: vec3     # the sample before any warp, world mm: what stays fixed in world while anatomy moves (a dose grid)
+time: float        # the animation time, [0, 1]: --time, the viewer's slider
 direction: vec3    # the ray, unit length, world
 step: float        # mm between samples along the ray
 eye: vec3          # the camera, world mm

@@ -13,6 +13,8 @@ needs: [color, accumulated]  # at least one of them
 #version 450 core
 #pragma mgr_declarations
 
+uniform float u_time;  // FrameRequest.time, [0, 1]
+
 uniform mat4 u_inverse_view_projection;
 uniform mat4 u_view_projection;
 uniform vec3 u_eye;
@@ -151,6 +153,8 @@ void main()
             }
         }
         vec3 ray_position = origin + t * dir;
+        vec3 ray_unwarped = ray_position;
+        float ray_time = u_time;
         vec3 ray_direction = dir;
         float ray_step = u_step;
         vec3 ray_eye = u_eye;

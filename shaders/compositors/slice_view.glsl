@@ -15,6 +15,8 @@ needs: [color]
 #version 450 core
 #pragma mgr_declarations
 
+uniform float u_time;  // FrameRequest.time, [0, 1]
+
 uniform vec3 u_origin;      // world mm at the frame's centre
 uniform vec3 u_right;       // world mm per NDC unit along x
 uniform vec3 u_up;          // world mm per NDC unit along y
@@ -33,6 +35,8 @@ void main()
         return;
     }
     vec3 ray_position = world;
+    vec3 ray_unwarped = ray_position;
+    float ray_time = u_time;
     vec3 ray_direction = -u_normal;  // looking at the plane along its normal
     float ray_step = 1.0;
     vec3 ray_eye = world + 1000.0 * u_normal;

@@ -16,6 +16,8 @@ needs: [color]  # at least one of them
 #version 450 core
 #pragma mgr_declarations
 
+uniform float u_time;  // FrameRequest.time, [0, 1]
+
 uniform vec3 u_eye;
 uniform mat4 u_box_world_to_tex;
 uniform vec3 u_plane_normal;   // world, unit
@@ -78,6 +80,8 @@ void main()
 {
     if (outsideBox(v_world) || mgr_clipped(v_world)) discard;
     vec3 ray_position = v_world;
+    vec3 ray_unwarped = ray_position;
+    float ray_time = u_time;
     vec3 ray_direction = normalize(v_world - u_eye);
     // The ray crosses planes obliquely: the material between two of them is longer.
     float ray_step = u_plane_spacing / max(abs(dot(ray_direction, u_plane_normal)), 1e-3);

@@ -16,6 +16,8 @@ needs: [color]
 #version 450 core
 #pragma mgr_declarations
 
+uniform float u_time;  // FrameRequest.time, [0, 1]
+
 uniform vec3 u_eye;
 uniform int u_cap_closed;         // a closed mesh: what is seen of its inside through a cut is capped
 uniform mat4 u_view_projection;
@@ -31,6 +33,7 @@ void main()
     if (mgr_clipped(v_position)) discard;
     vec3 ray_position = v_position;
     vec3 ray_eye = u_eye;
+    float ray_time = u_time;
     vec3 ray_direction = normalize(v_position - u_eye);
     float ray_distance = length(v_position - u_eye);
     float n = length(v_normal);

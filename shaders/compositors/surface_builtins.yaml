@@ -10,3 +10,4 @@ direction: vec3  # from the eye to the point, unit length, world
 eye: vec3        # the camera, world mm
 distance: float  # mm from the eye
 pixel: vec2      # the pixel's window coordinates (gl_FragCoord.xy)
+time: float      # the animation time, [0, 1]: --time, the viewer's slider

@@ -9,6 +9,7 @@ namespace fs = std::filesystem;
 
 namespace {
 const std::string kPelvis = std::string(MGR_SOURCE_DIR) + "/scenes/phantom_pelvis.yaml";
+const std::string kPlanning = std::string(MGR_SOURCE_DIR) + "/scenes/pelvis_planning.yaml";
 }
 
 TEST_CASE("cli/render: PNG and EXR, at the asked size, atomically")
@@ -34,6 +35,50 @@ TEST_CASE("cli/render: --frames renders a numbered orbit")
     CHECK_FALSE(fs::exists(dir / "o_0001.png"));
     // Half an orbit apart: front and back differ.
     CHECK(compareFrames(readFrame(dir / "o_0000.png"), readFrame(dir / "o_0002.png")).meanError > 0.005);
+}
+
+TEST_CASE("cli/render: --time T renders at that time; --time A:B:STEP a numbered sweep with the camera fixed")
+{
+    TempDir dir;
+    const auto render = [&](const std::string& args) { return runMgr("render " + kPlanning + " --size 48x24 --no-cache " + args); };
+    CHECK(render("-o " + (dir / "t0.png").string() + " --time 0").code == 0);
+    CHECK(render("-o " + (dir / "t1.png").string() + " --time 1").code == 0);
+    CHECK(render("-o " + (dir / "s.png").string() + " --time 0:1:0.5").code == 0);
+    for (const char* name : {"s_0000.png", "s_0001.png", "s_0002.png"}) CHECK(fs::exists(dir / name));
+    CHECK_FALSE(fs::exists(dir / "s_0003.png"));
+    // The sweep's ends are the single frames at those times, and the bladder fills between them.
+    CHECK(compareFrames(readFrame(dir / "s_0000.png"), readFrame(dir / "t0.png")).meanError < 1e-4);
+    CHECK(compareFrames(readFrame(dir / "s_0002.png"), readFrame(dir / "t1.png")).meanError < 1e-4);
+    CHECK(compareFrames(readFrame(dir / "t0.png"), readFrame(dir / "t1.png")).meanError > 0.002);
+    for (const char* bad : {"--time 2", "--time 1:0:0.5", "--time 0:1:0", "--time x", "--time 0:1:0.5 --frames 0:4"}) {
+        CAPTURE(bad);
+        const CommandResult r = render("-o " + (dir / "bad.png").string() + " " + bad);
+        CHECK(r.code == 2);
+        CHECK(r.err.find("--time") != std::string::npos);
+        CHECK_FALSE(fs::exists(dir / "bad.png"));
+    }
+}
+
+TEST_CASE("cli/render: a time sweep as a video through ffmpeg")
+{
+    if (std::system("command -v ffmpeg >/dev/null 2>&1") != 0) {
+        MESSAGE("skipped: no ffmpeg (tools/install-deps.sh installs it)");
+        return;
+    }
+    TempDir dir;
+    for (const char* name : {"sweep.mp4", "sweep.gif"}) {
+        CAPTURE(name);
+        const CommandResult r = runMgr("render " + kPlanning + " --size 51x25 --no-cache --time 0:1:0.25 --fps 10 -o " + (dir / name).string());
+        CHECK(r.code == 0);
+        CHECK(r.out.find("5 frames") != std::string::npos);
+        REQUIRE(fs::exists(dir / name));
+        CHECK(fs::file_size(dir / name) > 500);
+    }
+    // ffprobe reads back five frames, padded to an even size for H.264.
+    const CommandResult probe = runCommand("ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames,width,height -of csv=p=0 " +
+                                           (dir / "sweep.mp4").string());
+    CHECK(probe.out.find("52,26,5") != std::string::npos);
+    for (const auto& e : fs::directory_iterator(dir.path())) CHECK(e.path().filename().string().rfind(".tmp", 0) != 0);
 }
 
 TEST_CASE("cli/render: bad options and bad scenes exit 2 and write nothing")

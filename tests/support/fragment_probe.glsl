@@ -19,12 +19,16 @@ uniform float u_facing;
 uniform vec3 u_uvt;
 uniform vec3 u_medial;
 uniform vec3 u_cut_normal;
+uniform vec3 u_unwarped;
+uniform float u_time;
 
 layout(location = 0) out vec4 o_result;
 
 void main()
 {
     vec3 ray_position = u_position;
+    vec3 ray_unwarped = u_unwarped;
+    float ray_time = u_time;
     vec3 ray_direction = u_direction;
     float ray_step = u_step;
     vec3 ray_eye = u_position - 100.0 * u_direction;

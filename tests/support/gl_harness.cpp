@@ -86,7 +86,8 @@ glm::vec4 runFragment(const std::string& name, const Json& params, const ProbeCa
     const GeneratedProgram generated = generateProgram(request);
     const auto program = compileProgram(*gpu, generated, request, (shaderDir() / "compositors" / "fullscreen.vert.glsl").string());
     gl::Framebuffer target(gl::FramebufferDesc{{1, 1}, GL_RGBA32F, false});
-    bindFragments(*program, generated, uploadData(*gpu, generated), 1);
+    bindFragments(*program, generated, uploadData(*gpu, generated), 1, probe.time);
+    program->set("u_unwarped", probe.unwarped.value_or(probe.position));
     program->set("u_position", probe.position);
     program->set("u_direction", probe.direction);
     program->set("u_accumulated", probe.accumulated);

@@ -2,6 +2,7 @@
 // GL test helpers: run one fragment on given values, render a scene's compositor. Real GL
 // (EGL, llvmpipe here), never mocked.
 #include <map>
+#include <optional>
 #include <variant>
 
 #include "runtime/render/frame.h"
@@ -22,6 +23,8 @@ struct ProbeCase {
     float facing = 1.0f;
     glm::vec3 uvt{0.0f};
     glm::vec3 medial{0.0f};
+    float time = 0.0f;
+    std::optional<glm::vec3> unwarped;  // unset: the position
 };
 
 // The fragment `name` (shaders/fragments/<name>.glsl) with `params` (header defaults for the

@@ -95,11 +95,12 @@ SceneError expectSceneError(const std::string& yaml)
     return expectErrorFrom([&] { return loadYaml(yaml); }, ":\n" + yaml);
 }
 
-CommandResult runMgr(const std::string& args)
+CommandResult runMgr(const std::string& args) { return runCommand(std::string(MGR_BINARY) + " " + args); }
+
+CommandResult runCommand(const std::string& shellCommand)
 {
     TempDir dir;
-    const std::string command = std::string(MGR_BINARY) + " " + args + " >" + (dir / "out").string() + " 2>" +
-                                (dir / "err").string();
+    const std::string command = shellCommand + " >" + (dir / "out").string() + " 2>" + (dir / "err").string();
     const int status = std::system(command.c_str());
     CommandResult r;
     r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

@@ -62,6 +62,7 @@ struct CommandResult {
     std::string err;
 };
 CommandResult runMgr(const std::string& args);
+CommandResult runCommand(const std::string& command);  // any shell command
 
 bool haveSampleData();  // tools/fetch-data.sh has run
 

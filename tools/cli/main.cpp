@@ -64,9 +64,11 @@ int main(int argc, char** argv)
     RenderOptions renderOptions;
     auto* render = app.add_subcommand("render", "Render the scene headless to a PNG or EXR");
     render->add_option("scene", options.scene, "Scene file")->required();
-    render->add_option("-o,--output", renderOptions.output, "Output file (.png or .exr)")->required();
+    render->add_option("-o,--output", renderOptions.output, "Output file: .png or .exr, or a video of the frames (.mp4, .webm, .mkv, .gif; needs ffmpeg)")->required();
     render->add_option("--size", renderOptions.size, "Image size WxH (default: the scene's output.size)");
     render->add_option("--frames", renderOptions.frames, "A:B[:STEP]: an orbit of frames to OUT_NNNN.png");
+    render->add_option("--time", renderOptions.time, "T, or A:B:STEP: the animation time in [0, 1], or a sweep of it from A to B with the camera fixed, to OUT_NNNN.png");
+    render->add_option("--fps", renderOptions.fps, "Frames per second of a video output (default 25)");
     render->add_option("--view", renderOptions.view, "The compositor to render (default: output.view, else the last)");
     render->add_flag("--window", renderOptions.window, "Also show each frame in a window (needs a display)");
     addSceneOptions(render, options);

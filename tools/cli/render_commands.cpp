@@ -3,7 +3,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
+#include <optional>
 
 #include "runtime/render/gpu_context.h"
 #include "nodes/shader/fragment.h"
@@ -13,6 +15,7 @@
 #include "runtime/base/paths.h"
 #include "runtime/render/image_compare.h"
 #include "runtime/render/output.h"
+#include "runtime/render/video.h"
 #include "runtime/base/text.h"
 
 namespace mgr::cli {
@@ -55,41 +58,106 @@ fs::path numbered(const fs::path& file, int frame)
     return file.parent_path() / (file.stem().string() + suffix + file.extension().string());
 }
 
+// A whole string as a finite number, else nothing.
+std::optional<double> number(const std::string& text)
+{
+    char* end = nullptr;
+    const double v = std::strtod(text.c_str(), &end);
+    if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v)) return std::nullopt;
+    return v;
+}
+
+// The times of --time: T, or A:B:STEP from A up to B, both ends included.
+std::vector<double> parseTimes(const std::string& text)
+{
+    const auto fail = [&] {
+        return commandLineError("--time", "expected T or A:B:STEP with times in [0, 1], A < B and STEP > 0, got '" + text + "'");
+    };
+    const auto parts = split(text, ':');
+    std::vector<double> numbers;
+    for (const auto& part : parts) {
+        const auto value = number(part);
+        if (!value) throw fail();
+        numbers.push_back(*value);
+    }
+    if (numbers.size() == 1 && numbers[0] >= 0 && numbers[0] <= 1) return numbers;
+    if (numbers.size() != 3 || numbers[0] < 0 || numbers[1] > 1 || numbers[0] >= numbers[1] || numbers[2] <= 0) throw fail();
+    const double steps = std::floor((numbers[1] - numbers[0]) / numbers[2] + 1e-9);
+    if (steps > 100000) throw commandLineError("--time", "more than 100000 frames in '" + text + "'");
+    std::vector<double> times;
+    for (int k = 0; k <= static_cast<int>(steps); ++k) times.push_back(numbers[0] + k * numbers[2]);
+    return times;
+}
+
+struct NumberedRequest {
+    int number = 0;  // OUT_NNNN
+    FrameRequest request;
+};
+
+// What a render writes: an orbit (--frames, time going 0 to 1 with it), a time sweep with the
+// camera fixed (--time A:B:STEP), or one frame (at --time T, else the scene's time).
+std::vector<NumberedRequest> frameSequence(const FrameRequest& base, const RenderOptions& options)
+{
+    if (!options.frames.empty() && !options.time.empty())
+        throw commandLineError("--time", "give --frames (an orbit) or --time (a sweep with the camera fixed), not both");
+    std::vector<NumberedRequest> out;
+    if (!options.frames.empty()) {
+        const FrameRange range = parseFrames(options.frames);
+        for (int f = range.first; f < range.last; f += range.step) {
+            FrameRequest r = base;
+            const double u = static_cast<double>(f - range.first) / (range.last - range.first);
+            r.camera.azimuth = base.camera.azimuth + 360.0 * u;  // an orbit about the superior axis
+            r.time = u;
+            out.push_back({f, r});
+        }
+        return out;
+    }
+    const std::vector<double> times = options.time.empty() ? std::vector<double>{base.time} : parseTimes(options.time);
+    for (size_t k = 0; k < times.size(); ++k) {
+        FrameRequest r = base;
+        r.time = times[k];
+        out.push_back({static_cast<int>(k), r});
+    }
+    return out;
+}
+
 }  // namespace
 
 int renderCommand(const SceneOptions& sceneOptions, const RenderOptions& options)
 {
     const fs::path output = options.output;
-    if (output.extension() != ".png" && output.extension() != ".exr")
-        throw commandLineError("-o", "write a .png or .exr, not '" + options.output + "'");
+    const bool video = isVideoFile(output);
+    if (output.extension() != ".png" && output.extension() != ".exr" && !video)
+        throw commandLineError("-o", "write a .png or .exr, or a video (.mp4, .webm, .mkv, .gif), not '" + options.output + "'");
+    if (!(options.fps > 0 && options.fps <= 240)) throw commandLineError("--fps", "expected a frame rate in (0, 240]");
     auto s = Session::open(sceneOptions);
     const std::string view = outputView(s->scene, options.view);
     FrameRequest base = outputRequest(s->scene);
     if (!options.size.empty()) base.size = parseSize(options.size);
+    const std::vector<NumberedRequest> frames = frameSequence(base, options);
     // Before any GL work: the window's context is then the one every node uses.
     std::shared_ptr<GpuContext> window;
     if (options.window) window = GpuContext::openWindow(base.size.x, base.size.y, "mgr: " + s->scene.path);
     s->evaluate({splitReference(view).first});
     const auto source = std::dynamic_pointer_cast<const FrameSource>(s->evaluator->value(view));
-    if (options.frames.empty()) {
-        const Frame frame = source->render(base);
+    const auto render = [&](const FrameRequest& r) {
+        const Frame frame = source->render(r);
         if (window) window->present(frame);
-        writeFrame(frame, output);
+        return frame;
+    };
+    if (video) {
+        writeVideo(output, base.size, options.fps, static_cast<int>(frames.size()), [&](int k) { return render(frames[k].request); });
+        std::cout << "wrote " << output.string() << " (" << frames.size() << " frames, " << base.size.x << " x " << base.size.y << ")\n";
+        return 0;
+    }
+    if (options.frames.empty() && frames.size() == 1) {
+        writeFrame(render(frames[0].request), output);
         std::cout << "wrote " << output.string() << " (" << base.size.x << " x " << base.size.y << ")\n";
         return 0;
     }
-    const FrameRange range = parseFrames(options.frames);
-    for (int f = range.first; f < range.last; f += range.step) {
-        FrameRequest r = base;
-        const double u = static_cast<double>(f - range.first) / (range.last - range.first);
-        r.camera.azimuth = base.camera.azimuth + 360.0 * u;  // an orbit about the superior axis
-        r.time = u;
-        const Frame frame = source->render(r);
-        if (window) window->present(frame);
-        writeFrame(frame, numbered(output, f));
-    }
-    std::cout << "wrote " << numbered(output, range.first).string() << " .. " << numbered(output, range.last - 1).string()
-              << "\n";
+    for (const auto& f : frames) writeFrame(render(f.request), numbered(output, f.number));
+    std::cout << "wrote " << numbered(output, frames.front().number).string() << " .. "
+              << numbered(output, frames.back().number).string() << "\n";
     return 0;
 }
 

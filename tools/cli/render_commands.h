@@ -9,7 +9,9 @@ namespace mgr::cli {
 struct RenderOptions {
     std::string output;  // -o
     std::string size;    // --size WxH
-    std::string frames;  // --frames A:B:STEP
+    std::string frames;  // --frames A:B:STEP: an orbit
+    std::string time;    // --time T, or A:B:STEP: a sweep with the camera fixed
+    double fps = 25;     // --fps: of a video (-o NAME.mp4, .webm, .mkv, .gif)
     std::string view;    // --view ID: the compositor; default output.view or the last one
     bool window = false; // --window: also show each frame in a GLFW window
 };

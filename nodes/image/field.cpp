@@ -1,0 +1,109 @@
+// image.field: a displacement field from a vector file, as world mm on its own grid.
+#include "runtime/engine/node_context.h"
+#include "runtime/io/volume_io.h"
+#include "runtime/model/volume.h"
+
+namespace mgr {
+namespace {
+
+// A file's vectors, as written by ITK, elastix/transformix (-def all), ANTs and plastimatch:
+// displacements in world mm (LPS, ITK's physical space), one per voxel.
+void fromDisplacements(const Volume& file, Field& field, double scale)
+{
+    for (size_t i = 0; i < file.voxelCount(); ++i)
+        for (int c = 0; c < 3; ++c) field.set(i, c, file.at(i, c) * scale);
+}
+
+// The seed's ImMap h-fields (L7201–7267): each voxel holds its destination in the field's
+// voxel coordinates. Subtracting the identity (MGR_SUBTRACT_IDENTITY_FLAG) leaves a voxel
+// displacement, which the grid's spacing and direction make world mm.
+void fromDestinations(const Volume& file, Field& field, double scale)
+{
+    const Geometry& g = file.geometry;
+    for (int k = 0; k < g.size.z; ++k)
+        for (int j = 0; j < g.size.y; ++j)
+            for (int i = 0; i < g.size.x; ++i) {
+                const size_t n = file.index(i, j, k);
+                const glm::dvec3 voxels = glm::dvec3(file.at(n, 0), file.at(n, 1), file.at(n, 2)) - glm::dvec3(i, j, k);
+                const glm::dvec3 mm = g.direction * (g.spacing * voxels) * scale;
+                for (int c = 0; c < 3; ++c) field.set(n, c, mm[c]);
+            }
+}
+
+// A rigid motion moves the grid and turns the vectors with it.
+void moveRigidly(const NodeContext& c, Field& field)
+{
+    if (!c.has("transform")) return;
+    const glm::dvec3 rotate = c.vec3("transform.rotate");
+    field.geometry = rigidlyMoved(field.geometry, c.vec3("transform.translate"), rotate);
+    const glm::dmat3 r = rigidRotation(rotate);
+    for (size_t i = 0; i < field.voxelCount(); ++i) {
+        const glm::dvec3 d = r * glm::dvec3(field.at(i, 0), field.at(i, 1), field.at(i, 2));
+        for (int k = 0; k < 3; ++k) field.set(i, k, d[k]);
+    }
+}
+
+// The field's source: `file`, or `volume` (another node's vector volume, e.g. a phantom's).
+const char* sourceKey(const NodeContext& c) { return c.has("file") ? "file" : "volume"; }
+
+void checkComponents(NodeContext& c, int components)
+{
+    if (components != 3)
+        throw c.error(sourceKey(c), "'" + c.text(sourceKey(c)) + "' has " + std::to_string(components) + " component" +
+                                        (components == 1 ? "" : "s") + " per voxel; a displacement field has 3 (a vector " +
+                                        (c.has("file") ? "file" : "volume") + (components == 1 ? ", not a scalar volume" : "") + ")");
+}
+
+void check(NodeContext& c)
+{
+    if (c.has("file") == c.has("volume")) throw c.error("file", "give a 'file' or a 'volume', one of them");
+    if (!c.has("file")) return;
+    try {
+        checkComponents(c, readVolumeInfo(c.file("file")).components);
+    } catch (const IoError& e) {
+        throw c.error("file", e.what());
+    }
+}
+
+Volume source(NodeContext& c)
+{
+    if (c.has("volume")) {
+        const Volume& v = c.inputAs<Volume>("volume");
+        checkComponents(c, v.components);
+        return v;
+    }
+    try {
+        return readVolume(c.file("file"));
+    } catch (const IoError& e) {
+        throw c.error("file", e.what());
+    }
+}
+
+Outputs evaluate(NodeContext& c)
+{
+    const Volume file = source(c);
+    auto field = std::make_shared<Field>();
+    static_cast<Volume&>(*field) = Volume::allocate(file.geometry, ScalarType::F32, 3);
+    field->units = "mm";
+    const double scale = c.number("scale");
+    if (c.text("convention") == "destination_voxels") fromDestinations(file, *field, scale);
+    else fromDisplacements(file, *field, scale);
+    moveRigidly(c, *field);
+    field->halfFloat = c.text("precision") == "float16";
+    field->computeRange();
+    return {{"field", field}};
+}
+
+const NodeRegistration registration{NodeTypeDef{
+    .name = "image.field",
+    .doc = "A displacement field from a vector NRRD, NIfTI or MetaImage file (ITK, elastix, ANTs, plastimatch), an ImMap h-field, or another node's vector volume.",
+    .inputs = {{"volume", {Volume::kType}, Arity::Optional}},
+    .outputs = {{"field", Field::kType, "per voxel, a displacement in world mm, on the file's grid"}},
+    .fileParams = {"file"},
+    .cache = CachePolicy::Memory,
+    .check = check,
+    .evaluate = evaluate,
+}};
+
+}  // namespace
+}  // namespace mgr

@@ -1,0 +1,93 @@
+#include <doctest/doctest.h>
+
+#include <functional>
+
+#include "runtime/io/volume_io.h"
+#include "tests/support/harness.h"
+
+using namespace mgr;
+using namespace mgr::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+// A 4 x 3 x 2 grid, 2 x 3 x 4 mm voxels, with `value(i, j, k)` per voxel, in `ext`.
+fs::path writeVectors(const fs::path& file, const std::function<glm::dvec3(int, int, int)>& value)
+{
+    Geometry g;
+    g.size = {4, 3, 2};
+    g.spacing = {2, 3, 4};
+    g.origin = {-5, 7, 1};
+    Volume v = Volume::allocate(g, ScalarType::F32, 3);
+    for (int k = 0; k < 2; ++k)
+        for (int j = 0; j < 3; ++j)
+            for (int i = 0; i < 4; ++i)
+                for (int c = 0; c < 3; ++c) v.set(v.index(i, j, k), c, value(i, j, k)[c]);
+    writeVolume(v, file);
+    return file;
+}
+
+glm::dvec3 vectorAt(const Field& f, int i, int j, int k)
+{
+    const size_t n = f.index(i, j, k);
+    return {f.at(n, 0), f.at(n, 1), f.at(n, 2)};
+}
+
+}  // namespace
+
+TEST_CASE("nodes/image.field: displacements in mm from NRRD, NIfTI and MetaImage, on the file's grid")
+{
+    TempDir dir;
+    for (const char* name : {"h.nrrd", "h.nii.gz", "h.mha"}) {
+        CAPTURE(name);
+        writeVectors(dir / name, [](int i, int j, int k) { return glm::dvec3(i, -j, 0.5 * k); });
+        writeText(dir / "s.yaml", std::string("mgr: 1\nnodes:\n  h: {type: image.field, file: ") + name + ", scale: 2}\n");
+        auto f = loadFile(dir / "s.yaml");
+        const auto h = f->evaluateAs<Field>("h");
+        CHECK(h->components == 3);
+        CHECK(h->units == "mm");
+        CHECK(h->geometry.spacing.y == doctest::Approx(3));
+        CHECK(h->geometry.origin.x == doctest::Approx(-5));
+        CHECK(vectorAt(*h, 3, 2, 1) == glm::dvec3(6, -4, 1));  // scaled by 2
+        CHECK(h->largest() == doctest::Approx(std::sqrt(36.0 + 16 + 1)));
+        CHECK(h->describe().find("displacement field 4 x 3 x 2") != std::string::npos);
+    }
+}
+
+TEST_CASE("nodes/image.field: an ImMap h-field holds destinations in voxels; the identity is subtracted")
+{
+    TempDir dir;
+    // Every voxel goes one voxel along i and two back along k: 2 mm in x, -8 mm in z.
+    writeVectors(dir / "immap.mha", [](int i, int j, int k) { return glm::dvec3(i + 1, j, k - 2); });
+    writeText(dir / "s.yaml", "mgr: 1\nnodes:\n  h: {type: image.field, file: immap.mha, convention: destination_voxels}\n");
+    auto f = loadFile(dir / "s.yaml");
+    const auto h = f->evaluateAs<Field>("h");
+    for (int i = 0; i < 4; ++i) CHECK(vectorAt(*h, i, 1, 1) == glm::dvec3(2, 0, -8));
+}
+
+TEST_CASE("nodes/image.field: a rigid transform moves the grid and turns the vectors with it")
+{
+    TempDir dir;
+    writeVectors(dir / "h.nrrd", [](int, int, int) { return glm::dvec3(1, 0, 0); });
+    writeText(dir / "s.yaml", "mgr: 1\nnodes:\n  h: {type: image.field, file: h.nrrd, precision: float16, "
+                              "transform: {rotate: [0, 0, 90], translate: [10, 0, 0]}}\n");
+    auto f = loadFile(dir / "s.yaml");
+    const auto h = f->evaluateAs<Field>("h");
+    const glm::dvec3 d = vectorAt(*h, 0, 0, 0);
+    CHECK(d.x == doctest::Approx(0).epsilon(1e-6));
+    CHECK(d.y == doctest::Approx(1));
+    CHECK(h->halfFloat);
+}
+
+TEST_CASE("nodes/image.field: a scalar volume where a field is expected is an error at the file line")
+{
+    TempDir dir;
+    Geometry g;
+    g.size = {3, 3, 3};
+    writeVolumeFile(dir / "ct.nrrd", g, ScalarType::I16, [](int, int, int) { return 0; });
+    const SceneError e = expectSceneError("mgr: 1\nnodes:\n  h:\n    type: image.field\n    file: " + (dir / "ct.nrrd").string() + "\n");
+    CHECK(e.nodeId() == "h");
+    CHECK(e.field() == "file");
+    CHECK(e.line() == 5);
+    CHECK(e.message().find("has 1 component per voxel; a displacement field has 3 (a vector file, not a scalar volume)") != std::string::npos);
+}

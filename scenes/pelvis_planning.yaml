@@ -1,0 +1,59 @@
+mgr: 1
+doc: >
+  Radiotherapy planning over time on the analytic pelvis (the seed's planning vignettes,
+  Programs 15 and 27): the bladder fills from a quarter to full as time goes from 0 to 1,
+  pulled along the phantom's own displacement field, while the prostate dose stays where the
+  plan put it (sampled at the unwarped point). Left: the ray-cast pelvis; right: a sagittal
+  slice through the bladder and prostate with the same fragments. Sweep it with
+  `mgr render scenes/pelvis_planning.yaml --time 0:1:0.05 -o sweep.mp4`.
+nodes:
+  pelvis:
+    type: image.phantom
+    kind: pelvis
+    pelvis: {bladder_fill: 0.25, fill_to: 1.0}
+    displacement: {convention: pull}
+  filling: {type: image.field, volume: pelvis.displacement}
+  pull: {type: shader.fragment, file: ../shaders/fragments/warp_pull.glsl, inputs: {field: filling}}
+
+  # The anatomy, read where the warp says: organs in their colours, shaded by the CT's gradient.
+  organs:
+    type: transfer.label_colors
+    labels: pelvis.labels
+    opacity: 1.0
+    hide: [1]   # the body: see into it
+    colors:
+      "2": [0.93, 0.90, 0.82, 1.0]    # bone
+      "3": [0.95, 0.80, 0.25, 0.08]   # bladder
+      "4": [0.35, 0.50, 0.95, 0.5]    # prostate
+      "5": [0.65, 0.40, 0.30, 0.2]    # rectum
+  ct: {type: shader.fragment, file: ../shaders/fragments/sample.glsl, inputs: {volume: pelvis.intensity}}
+  gradient: {type: shader.fragment, file: ../shaders/fragments/gradient.glsl, inputs: {volume: pelvis.intensity}}
+  classify: {type: shader.fragment, file: ../shaders/fragments/label_color.glsl, inputs: {labels: pelvis.labels, colors: organs}}
+  # The dose: read at the unwarped point, fixed in world.
+  fixed: {type: shader.fragment, file: ../shaders/fragments/unwarped.glsl}
+  dose: {type: shader.fragment, file: ../shaders/fragments/sample.glsl, inputs: {volume: pelvis.dose, position: fixed.position}}
+  overlay:
+    type: shader.fragment
+    file: ../shaders/fragments/dose_overlay.glsl
+    inputs: {color: classify.color, dose: dose.value}
+    params: {threshold: 50, maximum: 78, opacity: 0.08}
+  shade:
+    type: shader.fragment
+    file: ../shaders/fragments/phong.glsl
+    inputs: {color: overlay.tinted, gradient: gradient.gradient}
+  view: {type: compositor.raycast, volume: pelvis.intensity, color: shade.shaded, position: pull.warped, step: 0.5}
+
+  # The sagittal slice: soft-tissue window, the dose tinted over it.
+  window: {type: shader.fragment, file: ../shaders/fragments/window.glsl, inputs: {value: ct.value}, params: {center: 40, width: 400}}
+  grey: {type: shader.fragment, file: ../shaders/fragments/grayscale.glsl, inputs: {level: window.windowed}, params: {opacity: 1.0, ramp: false}}
+  slice_dose:
+    type: shader.fragment
+    file: ../shaders/fragments/dose_overlay.glsl
+    inputs: {color: grey.color, dose: dose.value}
+    params: {threshold: 40, maximum: 78, opacity: 1.0}
+  sagittal: {type: compositor.slice_view, volume: pelvis.intensity, orientation: sagittal, location: 0, color: slice_dose.tinted, position: pull.warped}
+  both: {type: compositor.tiles, views: [view, sagittal], columns: 2}
+output:
+  size: [768, 384]
+  view: both
+  camera: {azimuth: -60, elevation: 15}

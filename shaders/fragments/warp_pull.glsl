@@ -1,0 +1,20 @@
+/*--- mgr-fragment
+name: warp_pull
+doc: "Pulls each sample along a displacement field (the seed's Program 15): the sample at X is taken at X + amount * time * H(X), so content moves by -amount * time * H. Chain fields by wiring one warp_pull's `warped` into the next one's `position` (X1 = X + t H0(X), X2 = X1 + t H1(X1)). Outside the field's grid H is 0: the sample stays where it is."
+stage: warp
+requires: [volume]
+inputs:
+  field: {type: field, doc: "The displacement field (image.field), world mm."}
+  position: {type: vec3, builtin: position, doc: "Where the sample would be taken, world mm: the ray's point, or the previous warp's output."}
+  time: {type: float, builtin: time, doc: "The animation time; 0 leaves every sample in place."}
+params:
+  amount: {type: float, default: 1.0, min: -10.0, max: 10.0, ui: slider, doc: "Multiplies the displacement; -1 reverses it."}
+outputs:
+  warped: {type: vec3, doc: "Where the sample is really taken, world mm (bind to the compositor's position sink)."}
+---*/
+void mgr_warp_pull(sampler3D field, MgrVolume field_info, vec3 position, float time, float amount, out vec3 warped)
+{
+    vec3 tex = mgr_volume_tex(field_info, position);
+    vec3 h = mgr_volume_inside_at(tex) ? textureLod(field, tex, 0.0).rgb : vec3(0.0);
+    warped = position + amount * time * h;
+}
