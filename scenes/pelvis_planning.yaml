@@ -4,7 +4,7 @@ doc: >
   Programs 15 and 27): the bladder fills from a quarter to full as time goes from 0 to 1,
   pulled along the phantom's own displacement field, while the prostate dose stays where the
   plan put it (sampled at the unwarped point). Left: the ray-cast pelvis; right: a sagittal
-  slice through the bladder and prostate with the same fragments. Sweep it with
+  slice through the bladder and prostate with isodose lines at 20, 50, 70 and 76 Gy. Sweep it with
   `mgr render scenes/pelvis_planning.yaml --time 0:1:0.05 -o sweep.mp4`.
 nodes:
   pelvis:
@@ -43,15 +43,15 @@ nodes:
     inputs: {color: overlay.tinted, gradient: gradient.gradient}
   view: {type: compositor.raycast, volume: pelvis.intensity, color: shade.shaded, position: pull.warped, step: 0.5}
 
-  # The sagittal slice: soft-tissue window, the dose tinted over it.
+  # The sagittal slice: soft-tissue window, isodose lines over it (fixed in world).
   window: {type: shader.fragment, file: ../shaders/fragments/window.glsl, inputs: {value: ct.value}, params: {center: 40, width: 400}}
   grey: {type: shader.fragment, file: ../shaders/fragments/grayscale.glsl, inputs: {level: window.windowed}, params: {opacity: 1.0, ramp: false}}
-  slice_dose:
+  isodose:
     type: shader.fragment
-    file: ../shaders/fragments/dose_overlay.glsl
-    inputs: {color: grey.color, dose: dose.value}
-    params: {threshold: 40, maximum: 78, opacity: 1.0}
-  sagittal: {type: compositor.slice_view, volume: pelvis.intensity, orientation: sagittal, location: 0, color: slice_dose.tinted, position: pull.warped}
+    file: ../shaders/fragments/isodose.glsl
+    inputs: {color: grey.color, dose: pelvis.dose, position: fixed.position}
+    params: {levels: [20, 50, 70, 76], width: 1.2}
+  sagittal: {type: compositor.slice_view, volume: pelvis.intensity, orientation: sagittal, location: 0, color: isodose.lined, position: pull.warped}
   both: {type: compositor.tiles, views: [view, sagittal], columns: 2}
 output:
   size: [768, 384]
