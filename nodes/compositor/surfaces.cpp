@@ -24,6 +24,7 @@ const ValueTypeRegistration surfaceType{ValueTypeDef{
 constexpr unsigned kPeelDepthUnit = 0;
 constexpr unsigned kOpaqueDepthUnit = 1;
 constexpr unsigned kFirstFragmentUnit = 2;
+constexpr unsigned kFieldUnit = 31;  // the vertex shader's field: past any fragment's units (GL 4.5 has 48 or more)
 
 }  // namespace
 
@@ -77,6 +78,10 @@ void SurfacePass::drawLayers(const gl::Context& context, const View& view, doubl
         p.set("u_opaque_depth", static_cast<int>(kOpaqueDepthUnit));
         (opaque ? *targets_.blank : targets_.opaque->depth()).bind(kOpaqueDepthUnit);
         bindFragments(p, layer->made->generated, layer->data, kFirstFragmentUnit, static_cast<float>(time));
+        // Its own unit, field or none: a sampler3D must not share a unit with the 2D targets.
+        p.set("u_field", static_cast<int>(kFieldUnit));
+        p.set("u_field_amount", layer->field ? layer->fieldAmount : 0.0f);
+        if (layer->field) layer->field->bind(p, "u_field", "u_field_info", kFieldUnit);
         gl::draw(context, {.target = &target, .program = &p, .pipeline = {.depth = gl::Depth::Less},
                            .vertices = layer->mesh->indexCount, .mesh = &layer->mesh->vertices});
     }

@@ -32,6 +32,8 @@ public:
     float opacity = 1.0f;
     bool clipped = true;  // the compositor's clips cut it
     bool closed = false;  // a closed mesh: capped where a clip cuts it
+    std::shared_ptr<const GpuData> field;  // the vertices move along it with the time (surface.vert.glsl)
+    float fieldAmount = 0.0f;
     std::string nodeId;
     int triangles = 0;
 

@@ -5,6 +5,7 @@
 #include "nodes/compositor/surfaces.h"
 #include "runtime/engine/node_context.h"
 #include "runtime/glsl/fragment_value.h"
+#include "runtime/model/volume.h"
 
 namespace mgr {
 namespace {
@@ -53,13 +54,17 @@ Outputs evaluate(NodeContext& c)
     if (const auto problem = meshProblem(mesh)) throw c.error("mesh", "'" + c.text("mesh") + "': " + *problem);
     auto layer = makeLayer(c, kTemplate, c.input("mesh"));
     checkAttributes(c, layer->made->request, mesh);
+    if (c.has("field")) {
+        layer->field = layer->gpu->upload(c.input("field"));
+        layer->fieldAmount = static_cast<float>(c.number("field_amount"));
+    }
     return {{"surface", layer}};
 }
 
 const NodeRegistration registration{NodeTypeDef{
     .name = "shader.surface",
     .doc = "A mesh shaded by surface fragments (attributes, shade, composite), with an opacity: a layer for compositors.",
-    .inputs = {{"mesh", {Mesh::kType}, Arity::One}},  // and the surface template's sinks
+    .inputs = {{"mesh", {Mesh::kType}, Arity::One}, {"field", {Field::kType}, Arity::Optional}},  // and the surface template's sinks
     .outputs = {{"surface", SurfaceLayer::kType, "the mesh on the GPU with its program and opacity"}},
     .fileParams = {},
     .cache = CachePolicy::Memory,

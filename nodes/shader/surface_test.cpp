@@ -110,3 +110,67 @@ TEST_CASE("nodes/shader.surface: meshes that cannot be drawn are named with why"
     uvt.uvt = {{0, 0, 1}};
     CHECK(meshProblem(uvt).value().find("1 values for 3 vertices") != std::string::npos);
 }
+
+namespace {
+
+// The pelvis's bladder filling over time (the phantom's pull field): `surface` draws the
+// bladder's t = 0 mesh moved along the field (field_amount `amount`) over a hidden volume;
+// `volume` ray-casts the bladder label pulled by warp_pull. Both from one camera, one box.
+std::string fillingScene(double amount)
+{
+    return "mgr: 1\nnodes:\n"
+           "  pelvis: {type: image.phantom, kind: pelvis, pelvis: {bladder_fill: 0.2, fill_to: 1.0}, displacement: {convention: pull}}\n"
+           "  filling: {type: image.field, volume: pelvis.displacement}\n"
+           "  pull: {type: shader.fragment, file: " + fragmentFile("warp_pull") + ", inputs: {field: filling}}\n"
+           "  bladder_only: {type: transfer.label_colors, labels: pelvis.labels, opacity: 1.0, hide: [1, 2, 4, 5], colors: {\"3\": [1, 1, 0, 1]}}\n"
+           "  nothing: {type: transfer.label_colors, labels: pelvis.labels, hide: [1, 2, 3, 4, 5]}\n"
+           "  bladder_label: {type: shader.fragment, file: " + fragmentFile("label_color") + ", inputs: {labels: pelvis.labels, colors: bladder_only}}\n"
+           "  hidden: {type: shader.fragment, file: " + fragmentFile("label_color") + ", inputs: {labels: pelvis.labels, colors: nothing}}\n"
+           "  bladder_mesh: {type: shape.mesh, labels: pelvis.labels, label: 3}\n"
+           "  white: {type: shader.fragment, file: " + fragmentFile("surface_color") + "}\n"
+           "  moved: {type: shader.surface, mesh: bladder_mesh, color: white.color, field: filling, field_amount: " + std::to_string(amount) + "}\n"
+           "  surface: {type: compositor.raycast, volume: pelvis.intensity, color: hidden.color, surfaces: [moved]}\n"
+           "  volume: {type: compositor.raycast, volume: pelvis.intensity, color: bladder_label.color, position: pull.warped, step: 0.5}\n";
+}
+
+std::vector<bool> maskOf(const Frame& f)
+{
+    std::vector<bool> m(f.rgba.size() / 4);
+    for (size_t p = 0; p < m.size(); ++p) m[p] = f.rgba[4 * p + 3] > 0.5f;
+    return m;
+}
+
+double overlap(const std::vector<bool>& a, const std::vector<bool>& b)  // intersection over union
+{
+    int both = 0, either = 0;
+    for (size_t p = 0; p < a.size(); ++p) {
+        both += a[p] && b[p];
+        either += a[p] || b[p];
+    }
+    return either ? static_cast<double>(both) / either : 0.0;
+}
+
+}  // namespace
+
+TEST_CASE("nodes/shader.surface: with the volume's field, a surface stays on its organ as the volume deforms")
+{
+    auto f = loadYaml(fillingScene(1.0));
+    FrameRequest r;
+    r.size = {96, 96};
+    r.camera.azimuth = 90;  // from the side: the bladder grows toward the front and up
+    r.background = {0, 0, 0, 0};
+    const auto surface = f->evaluateAs<FrameSource>("surface");
+    const auto volume = f->evaluateAs<FrameSource>("volume");
+    const auto still = maskOf(surface->render(r));
+    r.time = 1.0;
+    const auto filledVolume = maskOf(volume->render(r));
+    const auto filledSurface = maskOf(surface->render(r));
+    CAPTURE(overlap(still, filledVolume));
+    CAPTURE(overlap(filledSurface, filledVolume));
+    MESSAGE("IoU still " << overlap(still, filledVolume) << ", moved " << overlap(filledSurface, filledVolume));
+    CHECK(overlap(still, filledVolume) < 0.7);        // the bladder did grow
+    CHECK(overlap(filledSurface, filledVolume) > 0.9); // and the surface went with it
+    // The opposite sign would take the surface the other way.
+    auto wrong = loadYaml(fillingScene(-1.0));
+    CHECK(overlap(maskOf(wrong->evaluateAs<FrameSource>("surface")->render(r)), filledVolume) < 0.6);
+}

@@ -8,16 +8,50 @@ layout(location = 3) in vec3 a_medial;
 
 uniform mat4 u_view_projection;
 
+// A displacement field the volume is pulled along (shader.surface's field): as
+// shaders/values/volume.glsl declares it for fragments.
+struct MgrVolume {
+    mat4 world_to_tex;
+    vec3 size;
+    vec3 spacing;
+    float scale;
+    float offset;
+    vec2 range;
+};
+uniform sampler3D u_field;
+uniform MgrVolume u_field_info;
+uniform float u_field_amount;  // warp_pull's amount; 0: no field
+uniform float u_time;
+
 out vec3 v_position;
 out vec3 v_normal;
 out vec3 v_uvt;
 out vec3 v_medial;
 
+vec3 fieldAt(vec3 x)
+{
+    vec3 t = (u_field_info.world_to_tex * vec4(x, 1.0)).xyz;
+    return all(greaterThanEqual(t, vec3(0.0))) && all(lessThanEqual(t, vec3(1.0))) ? textureLod(u_field, t, 0.0).rgb : vec3(0.0);
+}
+
+// The volume pulls (warp_pull): what lies at p shows at the x with x + s H(x) = p. A vertex
+// goes there too, so the surface stays on its organ: x by fixed-point iteration, which
+// converges while s |dH/dx| < 1 (smooth fields). Normals are left as they are.
+vec3 moved(vec3 p)
+{
+    float s = u_field_amount * u_time;
+    if (s == 0.0) return p;
+    vec3 x = p;
+    for (int k = 0; k < 8; ++k) x = p - s * fieldAt(x);
+    return x;
+}
+
 void main()
 {
-    v_position = a_position;
+    vec3 position = moved(a_position);
+    v_position = position;
     v_normal = a_normal;
     v_uvt = a_uvt;
     v_medial = a_medial;
-    gl_Position = u_view_projection * vec4(a_position, 1.0);
+    gl_Position = u_view_projection * vec4(position, 1.0);
 }
