@@ -2,11 +2,14 @@
 // the header of its .glsl file (or inline source), so a new look needs no C++.
 #include "nodes/shader/fragment.h"
 
+#include <sstream>
+
 #include "runtime/glsl/fragment_cache.h"
 #include "runtime/glsl/fragment_value.h"
 #include "runtime/glsl/program_builder.h"
 #include "runtime/engine/node_context.h"
 #include "runtime/engine/value_type.h"
+#include "runtime/model/volume.h"
 
 namespace mgr {
 namespace {
@@ -86,9 +89,37 @@ std::vector<std::filesystem::path> libraries(const NodeSpec& node, const Scene& 
     return files;
 }
 
+std::string grid(const Geometry& g)
+{
+    std::ostringstream out;
+    out << g.size.x << " x " << g.size.y << " x " << g.size.z << " at " << g.spacing.x << " x " << g.spacing.y << " x " << g.spacing.z
+        << " mm from (" << g.origin.x << ", " << g.origin.y << ", " << g.origin.z << ")";
+    return out.str();
+}
+
+// The header's same_grid inputs: one voxel grid, or an error at the second one's line.
+void checkSameGrid(NodeContext& c, const FragmentValue& f)
+{
+    const Volume* first = nullptr;
+    std::string firstName;
+    for (const auto& name : f.def->sameGrid) {
+        const auto* v = dynamic_cast<const Volume*>(f.inputs.at(name).data.get());
+        if (!v) continue;
+        if (!first) {
+            first = v;
+            firstName = name;
+        } else if (!first->geometry.sameGrid(v->geometry)) {
+            throw c.error("inputs." + name, "'" + c.text("inputs." + name) + "' is not on the grid of '" + c.text("inputs." + firstName) +
+                                                "' (" + grid(v->geometry) + " against " + grid(first->geometry) + "); " + f.def->name +
+                                                " needs them on one grid: resample one onto the other");
+        }
+    }
+}
+
 Outputs evaluate(NodeContext& c)
 {
     const auto f = buildFragment(c.scene(), c.node(), [&](const std::string& key) { return c.input(key); });
+    checkSameGrid(c, *f);
     Outputs out;
     for (const auto& o : f->def->outputs) out[o.name] = f;  // every output port is the same value
     return out;

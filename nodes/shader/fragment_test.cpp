@@ -85,6 +85,8 @@ TEST_CASE("nodes/shader.fragment: malformed headers are errors at their line, ne
         {"outputs: &o {color: {type: vec4}, again: *o}", "an alias refers to a mapping or list that contains it"},
         {"inputs: " + std::string(100, '[') + std::string(100, ']'), "nested deeper than 64 levels"},
         {"stage: [classify", "malformed header"},
+        {"same_grid: [color]", "'same_grid' names 'color', which is no data input"},
+        {"same_grid: here", "'same_grid' is a list of data inputs"},
     };
     for (const auto& c : cases) {
         const std::string& line = c.first;

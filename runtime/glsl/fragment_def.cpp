@@ -112,6 +112,14 @@ void readHeader(FragmentDef& d, const YAML::Node& header, const fs::path& file, 
         for (const auto& r : header["requires"]) d.libraries.push_back(r.Scalar());
     auto port = [&](const std::string& n, const YAML::Node& node, int line) { return readPort(n, node, file, line); };
     d.inputs = readOrdered<FragmentPort>(header, "inputs", file, yamlLine, port);
+    if (header["same_grid"]) {
+        if (!header["same_grid"].IsSequence()) fail(file, d.headerLine, "'same_grid' is a list of data inputs");
+        for (const auto& n : header["same_grid"]) {
+            const FragmentPort* in = n.IsScalar() ? d.input(n.Scalar()) : nullptr;
+            if (!in || !in->isData()) fail(file, d.headerLine, "'same_grid' names '" + (n.IsScalar() ? n.Scalar() : "?") + "', which is no data input");
+            d.sameGrid.push_back(n.Scalar());
+        }
+    }
     d.outputs = readOrdered<FragmentPort>(header, "outputs", file, yamlLine, port);
     d.params = readOrdered<FragmentParam>(header, "params", file, yamlLine,
                                           [&](const std::string& n, const YAML::Node& node, int line) {

@@ -44,6 +44,7 @@ struct FragmentDef {
     std::vector<FragmentParam> params;
     std::vector<FragmentPort> outputs;
     std::vector<std::string> libraries;  // header "requires": shaders/lib/<name>.glsl files the function calls into
+    std::vector<std::string> sameGrid;   // header "same_grid": data inputs that must share one voxel grid
 
     std::filesystem::path file;
     std::string body;   // everything after the header
