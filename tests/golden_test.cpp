@@ -49,7 +49,9 @@ TEST_CASE("golden: every scene renders as its golden image, and none is blank")
             if (file.rfind(name + "-t", 0) == 0 && other.path().extension() == ".png")
                 goldens.push_back({other.path(), std::stod(other.path().stem().string().substr(name.size() + 2))});
         }
-        for (const auto& [file, time] : goldens) {
+        for (const auto& golden_at : goldens) {
+            const fs::path& file = golden_at.first;
+            const double time = golden_at.second;  // CAPTURE is a lambda: clang 14 cannot capture a structured binding
             CAPTURE(time);
             FrameRequest request = outputRequest(scene->scene);
             request.size = {128, 128};

@@ -80,6 +80,7 @@ int main(int argc, char** argv)
     bench->add_option("--size", benchOptions.size, "Image size WxH (default: the scene's output.size)");
     bench->add_option("--view", benchOptions.view, "The compositor (default: output.view, else the last)");
     bench->add_option("--save", benchOptions.save, "Also write the first frame to this PNG or EXR");
+    bench->add_option("--time", benchOptions.time, "The animation time of every frame, in [0, 1] (default: going 0 to 1 along the orbit)");
     bench->add_flag("--json", benchOptions.json, "One JSON line instead of text");
     addSceneOptions(bench, options);
 

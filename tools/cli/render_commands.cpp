@@ -171,6 +171,8 @@ int benchCommand(const SceneOptions& sceneOptions, const BenchOptions& options)
     FrameRequest base = outputRequest(s->scene);
     if (!options.size.empty()) base.size = parseSize(options.size);
     if (options.frames < 1) throw commandLineError("--frames", "needs at least 1 frame");
+    if (options.time > 1) throw commandLineError("--time", "expected a time in [0, 1]");
+    if (options.time >= 0) base.time = options.time;
     const auto t1 = Clock::now();
     s->evaluator->evaluate(s->scene, s->graph, {splitReference(view).first});
     const auto source = std::dynamic_pointer_cast<const FrameSource>(s->evaluator->value(view));
@@ -182,6 +184,7 @@ int benchCommand(const SceneOptions& sceneOptions, const BenchOptions& options)
     for (int f = 0; f < options.frames; ++f) {
         FrameRequest r = base;
         r.camera.azimuth = base.camera.azimuth + 360.0 * f / options.frames;
+        if (options.time < 0) r.time = static_cast<double>(f) / options.frames;  // dynamic: a new time every frame
         source->render(r);  // reads the pixels back: the GPU work is done when it returns
     }
     const double total = ms(t4, Clock::now());

@@ -24,6 +24,7 @@ struct BenchOptions {
     std::string view;
     bool json = false;
     std::string save;  // write frame 0 here, for quality comparisons
+    double time = -1;  // --time T for every frame; below 0: going 0 -> 1 with the orbit (a dynamic scene)
 };
 // Evaluates the scene (timed), then renders an orbit of `frames` frames and reports fps.
 int benchCommand(const SceneOptions& scene, const BenchOptions& options);
