@@ -1,6 +1,8 @@
 // compositor.raycast: front-to-back ray casting with GLSL generated from its fragments.
 #include <algorithm>
+#include <cmath>
 #include <map>
+#include <optional>
 
 #include "nodes/compositor/clipping.h"
 #include "nodes/compositor/compositor.h"
@@ -12,6 +14,7 @@
 #include "runtime/render/program_state.h"
 #include "runtime/base/text.h"
 #include "runtime/model/plane.h"
+#include "runtime/model/volume.h"
 
 namespace mgr {
 namespace {
@@ -32,6 +35,7 @@ public:
     Clipping clipping;
     int maxPeels = 0;                                // the program's MGR_SURFACES (0: no surfaces)
     bool skipEmpty = false;                          // empty-space skipping was asked for and is safe
+    double reach = 0;                                // mm a warp moves samples at most (times in [0, 1])
     mutable std::shared_ptr<gl::Texture> occupancy;  // per brick, built at the first full frame
     mutable std::shared_ptr<gl::Texture> coarse;     // per block of kCoarse^3 bricks: any brick occupied
     glm::ivec3 bricks{1};
@@ -70,7 +74,8 @@ void RaycastRenderer::setFrameUniforms(const FrameRequest& request) const
     program.set("u_seed", static_cast<unsigned>(settings.seed));
     program.set("u_termination", settings.termination);
     program.set("u_background", request.background);
-    program.set("u_skip_empty", occupancy ? 1 : 0);
+    // A warp's reach holds for times in [0, 1]; beyond, the grid may miss what it moved.
+    program.set("u_skip_empty", occupancy && (reach == 0 || std::abs(request.time) <= 1.0) ? 1 : 0);
     program.set("u_occupancy", 0);
     program.set("u_brick_scale", box->size / static_cast<float>(kBrick));
     program.set("u_bricks", glm::vec3(bricks));
@@ -113,10 +118,37 @@ void collect(const std::shared_ptr<const FragmentValue>& f, std::vector<const Fr
         if (b.fragment) collect(b.fragment, out);
 }
 
-// Opacity computed from the view, or samples moved by a warp, make a static grid unsafe.
+// The most the position sink's warps move a sample, mm, for times in [0, 1]: the sum of each
+// warp's declared reach (its header's `reach`) along the chain of position inputs. Nothing
+// when a warp there declares none; 0 without warps.
+std::optional<double> warpReach(const ProgramRequest& r)
+{
+    const auto sink = r.sinks.find("position");
+    if (sink == r.sinks.end()) return 0.0;
+    double total = 0;
+    for (const FragmentValue* f = sink->second.fragment.get(); f;) {
+        const FragmentDef& d = *f->def;
+        const auto* field = d.reachField.empty() ? nullptr : dynamic_cast<const Field*>(f->inputs.at(d.reachField).data.get());
+        if (!field) return std::nullopt;
+        total += std::abs(f->params.at(d.reachAmount).get<double>()) * field->largest();
+        const FragmentValue* next = nullptr;
+        for (const auto& in : d.inputs) {
+            if (in.builtin != "position") continue;
+            const FragmentBinding& b = f->inputs.at(in.name);
+            if (!b.builtin.empty()) continue;  // the ray's own point: the chain ends
+            if (!b.fragment) return std::nullopt;
+            next = b.fragment.get();
+        }
+        f = next;
+    }
+    return total;
+}
+
+// Opacity computed from the view, or samples moved by a warp of unknown reach, make a static
+// grid unsafe.
 bool occupancySafe(const ProgramRequest& r)
 {
-    if (r.sinks.count("position") || r.sinks.count("accumulated") || !r.sinks.count("color")) return false;
+    if (!warpReach(r) || r.sinks.count("accumulated") || !r.sinks.count("color")) return false;
     std::vector<const FragmentValue*> all;
     for (const auto& [name, s] : r.sinks) collect(s.fragment, all);
     for (const FragmentValue* f : all)
@@ -141,16 +173,38 @@ std::shared_ptr<gl::Texture> coarsen(const std::vector<std::uint8_t>& keep, glm:
     return texture;
 }
 
-std::vector<std::uint8_t> buildOccupancy(const compositor::Drawn& drawn, glm::ivec3 bricks)
+// Grows the kept bricks by `radius` bricks along each axis (a box, one axis at a time).
+void dilate(std::vector<std::uint8_t>& keep, glm::ivec3 bricks, int radius)
+{
+    for (int axis = 0; axis < 3 && radius > 0; ++axis) {
+        const std::vector<std::uint8_t> before = keep;
+        for (int k = 0; k < bricks.z; ++k)
+            for (int j = 0; j < bricks.y; ++j)
+                for (int i = 0; i < bricks.x; ++i) {
+                    if (!before[static_cast<size_t>((k * bricks.y + j) * bricks.x + i)]) continue;
+                    for (int d = -radius; d <= radius; ++d) {
+                        glm::ivec3 n{i, j, k};
+                        n[axis] = std::clamp(n[axis] + d, 0, bricks[axis] - 1);
+                        keep[static_cast<size_t>((n.z * bricks.y + n.y) * bricks.x + n.x)] = 255;
+                    }
+                }
+    }
+}
+
+// Per brick, whether any sample in it may be visible. Under a warp of known reach the grid is
+// the unwarped volume's, grown by the reach: a sample takes its value from at most that far.
+std::vector<std::uint8_t> buildOccupancy(const compositor::Drawn& drawn, glm::ivec3 bricks, double reach)
 {
     const auto tmpl = compositor::compositorTemplate("occupancy");
     ProgramRequest r = drawn.made->request;
+    r.sinks.erase("position");
     r.compositorTemplate = tmpl.get();
     const GeneratedProgram generated = generateProgram(r);
     const auto program = compileProgram(*drawn.gpu, generated, r, compositor::vertexFile("fullscreen"));
     // One draw per layer of bricks: a layer is at most (4096 / kBrick)^2 pixels for any volume.
     gl::Framebuffer target(gl::FramebufferDesc{{bricks.x, bricks.y}, GL_R32F, false});
-    bindFragments(*program, generated, drawn.data, 2, 0.0f);  // the grid is built only without warps
+    // Its own samplers: without the position sink, fewer fragments than the frame's program has.
+    bindFragments(*program, generated, uploadData(*drawn.gpu, generated), 2, 0.0f);
     program->set("u_index_to_world", drawn.box->indexToWorld);
     program->set("u_size", glm::ivec3(drawn.box->size));
     program->set("u_bricks", bricks);
@@ -177,13 +231,16 @@ std::vector<std::uint8_t> buildOccupancy(const compositor::Drawn& drawn, glm::iv
                             keep[static_cast<size_t>((n.z * bricks.y + n.y) * bricks.x + n.x)] = 255;
                         }
             }
+    const glm::dvec3 spacing = drawn.geometry.spacing;
+    const double brickMm = kBrick * std::min({spacing.x, spacing.y, spacing.z});
+    dilate(keep, bricks, static_cast<int>(std::ceil(reach / brickMm)));
     return keep;
 }
 
 void RaycastRenderer::buildSkipping() const
 {
     gl::ScopedNode scope(drawn.nodeId);
-    const std::vector<std::uint8_t> keep = buildOccupancy(drawn, bricks);
+    const std::vector<std::uint8_t> keep = buildOccupancy(drawn, bricks, reach);
     occupancy = std::make_shared<gl::Texture>(gl::TextureDesc{GL_TEXTURE_3D, GL_R8, bricks, GL_NEAREST, GL_CLAMP_TO_EDGE});
     occupancy->upload({GL_RED, GL_UNSIGNED_BYTE, keep.data()});
     coarse = coarsen(keep, bricks);
@@ -224,6 +281,7 @@ Outputs evaluate(NodeContext& c)
     // The occupancy grid is built at the first full frame, so that an edit shows at once in the
     // viewer's draft frames; `mgr render` builds it before its first picture all the same.
     r->skipEmpty = c.text("empty_space") == "auto" && occupancySafe(r->drawn.made->request);
+    r->reach = warpReach(r->drawn.made->request).value_or(0.0);
     return {{"frame", r}};
 }
 

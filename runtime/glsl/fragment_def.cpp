@@ -125,6 +125,15 @@ void readHeader(FragmentDef& d, const YAML::Node& header, const fs::path& file, 
                                           [&](const std::string& n, const YAML::Node& node, int line) {
                                               return readParam(n, node, file, line);
                                           });
+    if (const YAML::Node reach = header["reach"]) {
+        if (!reach.IsMap() || !reach["field"] || !reach["amount"]) fail(file, d.headerLine, "'reach' is {field: INPUT, amount: PARAM}");
+        d.reachField = reach["field"].Scalar();
+        d.reachAmount = reach["amount"].Scalar();
+        const FragmentPort* in = d.input(d.reachField);
+        const FragmentParam* amount = d.param(d.reachAmount);
+        if (d.stage != Stage::Warp || !in || in->type != "field" || !amount || amount->type != "float")
+            fail(file, d.headerLine, "'reach' belongs to a warp fragment and names its field input and a float param");
+    }
 }
 
 }  // namespace

@@ -45,6 +45,10 @@ struct FragmentDef {
     std::vector<FragmentPort> outputs;
     std::vector<std::string> libraries;  // header "requires": shaders/lib/<name>.glsl files the function calls into
     std::vector<std::string> sameGrid;   // header "same_grid": data inputs that must share one voxel grid
+    // Header "reach: {field: F, amount: A}" of a warp: it moves a sample at most |A| times the
+    // largest displacement of its field input F (for times in [0, 1]), beyond what its
+    // position input moved. Lets a ray caster keep empty-space skipping under the warp.
+    std::string reachField, reachAmount;
 
     std::filesystem::path file;
     std::string body;   // everything after the header

@@ -3,6 +3,7 @@ name: warp_pull
 doc: "Pulls each sample along a displacement field (the seed's Program 15): the sample at X is taken at X + amount * time * H(X), so content moves by -amount * time * H. Chain fields by wiring one warp_pull's `warped` into the next one's `position` (X1 = X + t H0(X), X2 = X1 + t H1(X1)). Outside the field's grid H is 0: the sample stays where it is."
 stage: warp
 requires: [volume]
+reach: {field: field, amount: amount}  # moves a sample at most |amount| x the field's largest displacement
 inputs:
   field: {type: field, doc: "The displacement field (image.field), world mm."}
   position: {type: vec3, builtin: position, doc: "Where the sample would be taken, world mm: the ray's point, or the previous warp's output."}

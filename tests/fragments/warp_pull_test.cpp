@@ -241,3 +241,28 @@ TEST_CASE("fragments/warp_pull: a dose sampled at the unwarped point stays fixed
     for (size_t p = 0; p < a.size(); ++p) moved = std::max(moved, std::abs(a[p] - moving[p]));
     CHECK(moved > 0.3);
 }
+
+TEST_CASE("fragments/warp_pull: the ray caster keeps empty-space skipping under a warp, and the picture is the same")
+{
+    const std::string dir = (shaderDir() / "fragments").string();
+    const std::string scene = "mgr: 1\nnodes:\n"
+                              "  pelvis: {type: image.phantom, kind: pelvis, pelvis: {bladder_fill: 0.2, fill_to: 1.0}, displacement: {convention: pull}}\n"
+                              "  filling: {type: image.field, volume: pelvis.displacement}\n"
+                              "  pull: {type: shader.fragment, file: " + dir + "/warp_pull.glsl, inputs: {field: filling}}\n"
+                              "  v: {type: shader.fragment, file: " + dir + "/sample.glsl, inputs: {volume: pelvis.intensity}}\n"
+                              "  w: {type: shader.fragment, file: " + dir + "/window.glsl, inputs: {value: v.value}, params: {center: 40, width: 80}}\n"
+                              "  g: {type: shader.fragment, file: " + dir + "/grayscale.glsl, inputs: {level: w.windowed}, params: {opacity: 0.3}}\n"
+                              "  skipping: {type: compositor.raycast, volume: pelvis.intensity, color: g.color, position: pull.warped}\n"
+                              "  every: {type: compositor.raycast, volume: pelvis.intensity, color: g.color, position: pull.warped, empty_space: 'off'}\n";
+    auto f = loadYaml(scene);
+    const auto skipping = f->evaluateAs<FrameSource>("skipping");
+    CHECK(skipping->describe().find("empty-space skipping") != std::string::npos);
+    CHECK(f->evaluateAs<FrameSource>("every")->describe().find("empty-space skipping") == std::string::npos);
+    for (double t : {0.0, 0.5, 1.0}) {
+        CAPTURE(t);
+        const Frame a = renderAt(*f, "skipping", t), b = renderAt(*f, "every", t);
+        CHECK(imageStats(a).spread > 0.05);
+        MESSAGE("t " << t << ": largest difference " << largestDifference(a, b));
+        CHECK(largestDifference(a, b) < 1e-6);  // without the grown grid: 0.02 at t = 1
+    }
+}
