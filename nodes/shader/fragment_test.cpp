@@ -87,6 +87,8 @@ TEST_CASE("nodes/shader.fragment: malformed headers are errors at their line, ne
         {"stage: [classify", "malformed header"},
         {"same_grid: [color]", "'same_grid' names 'color', which is no data input"},
         {"same_grid: here", "'same_grid' is a list of data inputs"},
+        {"reach: {field: f, amount: a}", "'reach' belongs to a warp fragment and names its field input and a float param"},
+        {"reach: 3", "'reach' is {field: INPUT, amount: PARAM}"},
     };
     for (const auto& c : cases) {
         const std::string& line = c.first;
