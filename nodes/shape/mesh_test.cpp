@@ -436,6 +436,9 @@ TEST_CASE("nodes/shape.mesh: garbage and truncated files are errors, not crashes
         {"type.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty floproperty x\nend_header\n0\n"},
         {"shortlist.ply", "ply\nformat ascii 1.0\nelement face 1\nproperty list uchar indices\nend_header\n0\n"},
         {"noindex.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf /1 2 3\n"},
+        // Found by fuzzing in CI: OpenMesh pushed vertex handles without bound on a word that is no number.
+        {"words.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                      "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1\n 1.0E+00-1.0E+00\n3 0 1 2\n"},
         {"twovertex.obj", "v 0 0 0\nv 1 0 0\nf 1 2\n"},
     };
     for (const auto& [name, text] : files) {
@@ -456,6 +459,7 @@ TEST_CASE("nodes/shape.mesh: garbage and truncated files are errors, not crashes
     CHECK_THROWS_WITH_AS(readMesh(dir / "shortface.off"), doctest::Contains(":7: expected a face 'N i1 ... iN'"), IoError);
     CHECK_THROWS_WITH_AS(readMesh(dir / "binary.off"), doctest::Contains("binary OFF is not read"), IoError);
     CHECK_THROWS_WITH_AS(readMesh(dir / "version.ply"), doctest::Contains(":2: expected one 'format"), IoError);
+    CHECK_THROWS_WITH_AS(readMesh(dir / "words.ply"), doctest::Contains(":13: '1.0E+00-1.0E+00' is not a number"), IoError);
     CHECK_THROWS_WITH_AS(readMesh(dir / "type.ply"), doctest::Contains(":4: expected 'property TYPE NAME'"), IoError);
     CHECK_THROWS_WITH_AS(readMesh(dir / "noindex.obj"), doctest::Contains(":4: a face vertex must be V, V/T, V//N or V/T/N"), IoError);
     CHECK_THROWS_WITH_AS(readMesh(dir / "twovertex.obj"), doctest::Contains(":3: a face needs three or more vertices"), IoError);

@@ -120,7 +120,7 @@ DeclaredCounts plyCounts(std::istream& in, const fs::path& path)
     DeclaredCounts counts;
     auto fail = [&](int n, const std::string& what) { return IoError(quoted(path) + ":" + std::to_string(n) + ": " + what); };
     std::string line;
-    bool format = false, element = false, ended = false;
+    bool format = false, element = false, ended = false, ascii = false;
     int n = 0;
     for (; !ended && n < 1000 && std::getline(in, line); ++n) {
         if (!line.empty() && line.back() == '\r') line.pop_back();
@@ -137,6 +137,7 @@ DeclaredCounts plyCounts(std::istream& in, const fs::path& path)
                 (version != "1.0" && version != "1"))
                 throw fail(n + 1, "expected one 'format ascii|binary_little_endian|binary_big_endian 1.0'");
             format = true;
+            ascii = kind == "ascii";
         } else if (keyword == "element") {
             std::string name;
             long long count = -1;
@@ -155,6 +156,17 @@ DeclaredCounts plyCounts(std::istream& in, const fs::path& path)
         }
     }
     if (!format || !ended) throw fail(n, "the header needs a 'format' line and ends with 'end_header'");
+    // OpenMesh's ASCII reader loops, pushing vertex handles without bound, on a word that is
+    // not a number (found by fuzzing): every word of an ASCII body must be one.
+    for (++n; ascii && std::getline(in, line); ++n) {
+        std::istringstream words(line);
+        for (std::string word; words >> word;) {
+            char* end = nullptr;
+            std::strtod(word.c_str(), &end);
+            if (end != word.c_str() + word.size())
+                throw fail(n, "'" + word.substr(0, 20) + "' is not a number (an ASCII PLY body holds numbers only)");
+        }
+    }
     return counts;
 }
 
