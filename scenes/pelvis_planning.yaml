@@ -4,7 +4,9 @@ doc: >
   Programs 15 and 27): the bladder fills from a quarter to full as time goes from 0 to 1,
   pulled along the phantom's own displacement field, while the prostate dose stays where the
   plan put it (sampled at the unwarped point). Left: the ray-cast pelvis; right: a sagittal
-  slice through the bladder and prostate with isodose lines at 20, 50, 70 and 76 Gy. Sweep it with
+  slice through the bladder and prostate with isodose lines at 20, 50, 70 and 76 Gy. The
+  phantom's transform is the rigid-error control (--set pelvis.transform.translate=[0,0,8]
+  moves the patient 8 mm up against the plan). Sweep it with
   `mgr render scenes/pelvis_planning.yaml --time 0:1:0.05 -o sweep.mp4`.
 nodes:
   pelvis:
@@ -12,6 +14,9 @@ nodes:
     kind: pelvis
     pelvis: {bladder_fill: 0.25, fill_to: 1.0}
     displacement: {convention: pull}
+    # The rigid-error control: a set-up error moves the patient (CT, organs, filling); the
+    # dose and its isodose lines stay where the plan put them.
+    transform: {translate: [0, 0, 0], rotate: [0, 0, 0]}
   filling: {type: image.field, volume: pelvis.displacement}
   pull: {type: shader.fragment, file: ../shaders/fragments/warp_pull.glsl, inputs: {field: filling}}
 

@@ -51,6 +51,16 @@ std::shared_ptr<Image2D> u2xMap(const std::vector<const MedialModel*>& shapes, i
     return map;
 }
 
+// The world points of a u2x map (xyz of RGBA float) carried by a rigid motion with a centre.
+void movePoints(Image2D& map, const RigidMotion& motion)
+{
+    auto* p = reinterpret_cast<float*>(map.data.data());
+    for (std::size_t i = 0; i < map.data.size() / (4 * sizeof(float)); ++i) {
+        const glm::dvec3 moved = motion.apply(glm::dvec3(p[4 * i], p[4 * i + 1], p[4 * i + 2]), glm::dvec3(0.0));
+        for (int k = 0; k < 3; ++k) p[4 * i + k] = static_cast<float>(moved[k]);
+    }
+}
+
 // A shape none of whose inside lies on the grid is an error (an atlas placed by a broken
 // transform, a reference of another patient); one partly off it is a warning.
 void requireInside(const NodeContext& c, const std::vector<const MedialModel*>& shapes, const Labels& objects,
@@ -113,10 +123,20 @@ Outputs evaluate(NodeContext& c)
     objects->range.assign(1, ValueRange{0, static_cast<double>(shapes.size())});
     for (const auto& o : catalog->table) objects->table.entries.push_back({o.id, o.name, o.color, std::nullopt});
     requireInside(c, shapes, *objects, geometry);
+    auto u2xMedial = u2xMap(shapes, catalog->u2xSize, false);
+    auto u2xBoundary = u2xMap(shapes, catalog->u2xSize, true);
+    if (const auto motion = c.transform()) {
+        RigidMotion shared = *motion;
+        shared.center = motion->center.value_or(geometry.indexToWorld(glm::dvec3(geometry.size - 1) / 2.0));
+        moveRigidly(*x2u, shared);
+        moveRigidly(*objects, shared);
+        movePoints(*u2xMedial, shared);
+        movePoints(*u2xBoundary, shared);
+    }
     catalog->x2u = x2u;
     catalog->objects = objects;
-    catalog->u2xMedial = u2xMap(shapes, catalog->u2xSize, false);
-    catalog->u2xBoundary = u2xMap(shapes, catalog->u2xSize, true);
+    catalog->u2xMedial = u2xMedial;
+    catalog->u2xBoundary = u2xBoundary;
     return {{"catalog", catalog}, {"x2u", x2u}, {"objects", objects},
             {"u2x_medial", catalog->u2xMedial}, {"u2x_boundary", catalog->u2xBoundary}};
 }

@@ -19,7 +19,9 @@ const std::string kScene =
     "  arc: {type: image.phantom, kind: tube, size: [96, 32, 64], spacing: [2, 2, 2]}\n"
     "  tube: {type: shape.medial, fit: {labels: arc.labels, kind: tube, grid: [14, 1], spokes: 16}}\n"
     "  slab_catalog: {type: catalog.scene, shapes: [slab], reference: ell.labels}\n"
-    "  tube_catalog: {type: catalog.scene, shapes: [tube], reference: arc.labels}\n";
+    "  tube_catalog: {type: catalog.scene, shapes: [tube], reference: arc.labels}\n"
+    "  moved_catalog: {type: catalog.scene, shapes: [slab], reference: ell.labels,"
+    " transform: {rotate: [5, -10, 25], translate: [3, -2, 1]}}\n";
 
 struct Built {
     std::unique_ptr<SceneFixture> scene = loadYaml(kScene);
@@ -226,4 +228,31 @@ TEST_CASE("nodes/catalog.scene: a shape listed twice, or off the reference grid,
     CHECK(e.nodeId() == "cat");
     CHECK(e.field() == "shapes");
     CHECK(e.message().find("lies outside the grid") != std::string::npos);
+}
+
+TEST_CASE("nodes/catalog.scene: a transform carries x2u, the objects and u2x together, without fitting again")
+{
+    auto& b = built();
+    auto moved = b.scene->evaluateAs<Catalog>("moved_catalog");
+    const Geometry& g = b.slab->x2u->geometry;
+    const RigidMotion motion{{3, -2, 1}, {5, -10, 25}, std::nullopt};
+    const glm::dvec3 centre = g.indexToWorld(glm::dvec3(g.size - 1) / 2.0);
+    CHECK(moved->objects->geometry.sameGrid(moved->x2u->geometry));
+    std::size_t inside = 0;
+    double worst = 0;
+    for (int k = 2; k < g.size.z; k += 3)
+        for (int j = 1; j < g.size.y; j += 3)
+            for (int i = 0; i < g.size.x; i += 3) {
+                const glm::dvec3 x = g.indexToWorld({i, j, k});
+                const Catalog::Sample s0 = b.slab->at(x), s1 = moved->at(motion.apply(x, centre));
+                CHECK(s1.object == s0.object);
+                if (s0.object == 0) continue;
+                ++inside;
+                CHECK(std::abs(s1.u - s0.u) < 1e-3f);
+                CHECK(std::abs(s1.t - s0.t) < 1e-3f);
+                const glm::dvec3 back(b.slab->toWorld(s0.object, s0.u, s0.v, s0.t));
+                worst = std::max(worst, glm::length(glm::dvec3(moved->toWorld(s1.object, s1.u, s1.v, s1.t)) - motion.apply(back, centre)));
+            }
+    CHECK(inside > 100);
+    CHECK(worst < 1e-3);
 }

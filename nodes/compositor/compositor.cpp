@@ -88,6 +88,7 @@ Drawn draw(NodeContext& c, const std::string& templateName, const std::string& v
     d.data = uploadData(*d.gpu, d.made->generated);
     d.box = d.gpu->uploadAs<GpuVolume>(c.input("volume"));
     d.geometry = c.inputAs<Volume>("volume").geometry;
+    d.frame = c.inputAs<Volume>("volume").framing();
     gl::checkErrors("node '" + c.id() + "'");
     return d;
 }

@@ -43,6 +43,7 @@ struct Drawn {
     BoundData data;
     std::shared_ptr<const GpuVolume> box;  // the primary volume
     Geometry geometry;
+    Geometry frame;  // what the view frames: the grid before a rigid error (Volume::framing)
     std::string nodeId;
 
     // The fragments' uniforms, the time and the data, from texture unit `firstUnit` on.

@@ -47,7 +47,7 @@ public:
         return "ray caster, " + std::to_string(drawn.made->generated.fragments.size()) + " fragments" +
                (skipEmpty ? ", empty-space skipping" : "") + (surfaces.empty() ? "" : ", " + surfaces.describe());
     }
-    Bounds bounds() const override { return boundsOf(drawn.geometry); }
+    Bounds bounds() const override { return boundsOf(drawn.frame); }
     bool deferred() const override { return skipEmpty && !occupancy; }
     Frame render(const FrameRequest& request) const override;
 

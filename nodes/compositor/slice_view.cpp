@@ -119,9 +119,9 @@ Outputs evaluate(NodeContext& c)
     checkParams(c);
     auto v = std::make_shared<SliceView>();
     v->drawn = compositor::draw(c, kTemplate, "fullscreen");
-    v->plane = planeOf(c, v->drawn.geometry);
+    v->plane = planeOf(c, v->drawn.frame);
     v->axes = viewAxes(v->plane);
-    const std::vector<glm::dvec3> corners = planeInBox(v->plane, v->drawn.geometry);
+    const std::vector<glm::dvec3> corners = planeInBox(v->plane, v->drawn.frame);
     if (corners.size() < 3)
         throw c.error(c.has("plane") ? "plane" : "location", "the slice does not cross the box of '" + c.text("volume") + "'");
     glm::dvec2 lo(1e300), hi(-1e300);

@@ -33,7 +33,7 @@ public:
         return std::to_string(planes) + (mode == Mode::Axis ? " axis-aligned" : " view-aligned") + " planes" +
                (surfaces.empty() ? "" : ", " + surfaces.describe());
     }
-    Bounds bounds() const override { return boundsOf(drawn.geometry); }
+    Bounds bounds() const override { return boundsOf(drawn.frame); }
     Frame render(const FrameRequest& request) const override;
 
 private:

@@ -33,14 +33,10 @@ void fromDestinations(const Volume& file, Field& field, double scale)
 // A rigid motion moves the grid and turns the vectors with it.
 void moveRigidly(const NodeContext& c, Field& field)
 {
-    if (!c.has("transform")) return;
-    const glm::dvec3 rotate = c.vec3("transform.rotate");
-    field.geometry = rigidlyMoved(field.geometry, c.vec3("transform.translate"), rotate);
-    const glm::dmat3 r = rigidRotation(rotate);
-    for (size_t i = 0; i < field.voxelCount(); ++i) {
-        const glm::dvec3 d = r * glm::dvec3(field.at(i, 0), field.at(i, 1), field.at(i, 2));
-        for (int k = 0; k < 3; ++k) field.set(i, k, d[k]);
-    }
+    const auto motion = c.transform();
+    if (!motion) return;
+    moveRigidly(field, *motion);
+    turnVectors(field, motion->rotation());
 }
 
 // The field's source: `file`, or `volume` (another node's vector volume, e.g. a phantom's).

@@ -72,6 +72,7 @@ Outputs evaluate(NodeContext& c)
         throw c.error("file", e.what());
     }
     makeIntegral(c, *labels);
+    if (const auto motion = c.transform()) moveRigidly(*labels, *motion);
     labels->window.reset();
     labels->table = loadTable(c, labels.get());
     return {{"labels", labels}};

@@ -73,3 +73,23 @@ TEST_CASE("nodes/image.labels: a lut without a table colours the values present,
     CHECK(atlas->table.nameOf(2) == "label 2");
     CHECK(atlas->table.nameOf(9) == "label 9");
 }
+
+TEST_CASE("nodes/image.labels: a transform moves the grid about the given center; the values stay")
+{
+    TempDir dir;
+    Geometry g;
+    g.size = {4, 3, 2};
+    writeVolumeFile(dir / "l.nrrd", g, ScalarType::U8, [](int i, int j, int) { return i + 4 * j; });
+    writeText(dir / "s.yaml", "mgr: 1\nnodes:\n"
+                              "  a: {type: image.labels, file: l.nrrd, transform: {rotate: [0, 0, 90], translate: [10, 0, 0], center: [0, 0, 0]}}\n"
+                              "  b: {type: image.labels, file: l.nrrd, transform: {translate: [0, -2, 5]}}\n");
+    auto f = loadFile(dir / "s.yaml");
+    auto a = f->evaluateAs<Labels>("a");
+    auto b = f->evaluateAs<Labels>("b");
+    // Voxel (1, 0, 0) sat at world (1, 0, 0): turned to (0, 1, 0), then moved 10 mm along x.
+    CHECK(glm::length(a->geometry.indexToWorld({1, 0, 0}) - glm::dvec3(10, 1, 0)) < 1e-9);
+    CHECK(glm::length(a->geometry.indexToWorld({0, 2, 0}) - glm::dvec3(8, 0, 0)) < 1e-9);
+    CHECK(a->at(a->index(1, 2, 0)) == 9);
+    CHECK(glm::length(b->geometry.origin - glm::dvec3(0, -2, 5)) < 1e-9);
+    CHECK(b->geometry.direction == g.direction);
+}

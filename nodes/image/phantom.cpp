@@ -666,8 +666,18 @@ Outputs evaluate(NodeContext& c)
     intensity->computeRange();
     labels->table = plan.phantom.table;
     labels->computeRange();
-    return {{"intensity", intensity}, {"labels", labels}, {"dose", makeDose(plan)},
-            {"displacement", makeDisplacement(plan)}};
+    auto displacement = makeDisplacement(plan);
+    // The patient's rigid error moves the anatomy; the dose stays where the plan put it.
+    if (const auto motion = c.transform()) {
+        const glm::dvec3 centre = plan.grid.indexToWorld(glm::dvec3(plan.grid.size - 1) / 2.0);
+        RigidMotion shared = *motion;
+        shared.center = motion->center.value_or(centre);
+        moveRigidly(*intensity, shared);
+        moveRigidly(*labels, shared);
+        moveRigidly(*displacement, shared);
+        turnVectors(*displacement, shared.rotation());
+    }
+    return {{"intensity", intensity}, {"labels", labels}, {"dose", makeDose(plan)}, {"displacement", displacement}};
 }
 
 const NodeRegistration registration{NodeTypeDef{

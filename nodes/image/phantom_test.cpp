@@ -394,3 +394,39 @@ TEST_CASE("nodes/image.phantom: the demo scene evaluates")
     auto labels = f->evaluateAs<Labels>("pelvis.labels");
     CHECK(labels->histogram().size() == 6);  // background and five organs
 }
+
+TEST_CASE("nodes/image.phantom: a transform moves intensity, labels and displacement together; the dose stays")
+{
+    const std::string grid = "kind: ellipsoid, size: [40, 32, 28], spacing: [2, 2, 2], ellipsoid: {radii: [30, 20, 15]}";
+    auto f = mgr::test::loadYaml("mgr: 1\nnodes:\n  still: {type: image.phantom, " + grid +
+                                 "}\n  moved: {type: image.phantom, " + grid +
+                                 ", transform: {rotate: [0, 0, 30], translate: [5, -3, 2]}}\n");
+    auto ct0 = f->evaluateAs<Volume>("still.intensity"), ct1 = f->evaluateAs<Volume>("moved.intensity");
+    auto l0 = f->evaluateAs<Labels>("still.labels"), l1 = f->evaluateAs<Labels>("moved.labels");
+    auto d0 = f->evaluateAs<Volume>("still.displacement"), d1 = f->evaluateAs<Volume>("moved.displacement");
+    auto dose0 = f->evaluateAs<Volume>("still.dose"), dose1 = f->evaluateAs<Volume>("moved.dose");
+
+    const RigidMotion motion{{5, -3, 2}, {0, 0, 30}, std::nullopt};
+    const glm::dvec3 centre = ct0->geometry.indexToWorld(glm::dvec3(ct0->geometry.size - 1) / 2.0);
+    const LabelStats before = statsOf(*l0, 1), after = statsOf(*l1, 1);
+    REQUIRE(before.count > 1000);
+    CHECK(after.count == before.count);
+    CHECK(glm::length(after.centroid - motion.apply(before.centroid, centre)) < 1e-6);
+    CHECK(glm::length(l1->geometry.indexToWorld({3, 4, 5}) - motion.apply(l0->geometry.indexToWorld({3, 4, 5}), centre)) < 1e-9);
+    CHECK(ct1->geometry.sameGrid(l1->geometry));
+    CHECK(ct1->at(ct1->index(20, 16, 14)) == ct0->at(ct0->index(20, 16, 14)));
+
+    // The field moves with the anatomy (about the same centre) and its vectors turn with it.
+    CHECK(glm::length(d1->geometry.indexToWorld({0, 0, 0}) - motion.apply(d0->geometry.indexToWorld({0, 0, 0}), centre)) < 1e-9);
+    double largest = 0, worst = 0;
+    for (std::size_t i = 0; i < d0->voxelCount(); ++i) {
+        const glm::dvec3 v0(d0->at(i, 0), d0->at(i, 1), d0->at(i, 2)), v1(d1->at(i, 0), d1->at(i, 1), d1->at(i, 2));
+        largest = std::max(largest, glm::length(v0));
+        worst = std::max(worst, glm::length(v1 - motion.rotation() * v0));
+    }
+    CHECK(largest > 1.0);
+    CHECK(worst < 1e-4);
+
+    CHECK(dose1->geometry.sameGrid(dose0->geometry));
+    CHECK(dose1->range[0].max == dose0->range[0].max);
+}

@@ -26,7 +26,7 @@ void applyOverrides(const NodeContext& c, Volume& v)
 {
     if (c.has("window")) v.window = Window{c.number("window.center"), c.number("window.width")};
     if (c.has("units")) v.units = c.text("units");
-    if (c.has("transform")) v.geometry = rigidlyMoved(v.geometry, c.vec3("transform.translate"), c.vec3("transform.rotate"));
+    if (const auto motion = c.transform()) moveRigidly(v, *motion);
 }
 
 void check(NodeContext& c)

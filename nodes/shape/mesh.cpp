@@ -41,12 +41,14 @@ std::shared_ptr<Mesh> surfaceOfLabel(const NodeContext& c)
 Outputs evaluate(NodeContext& c)
 {
     check(c);
-    if (c.has("labels")) return {{"mesh", surfaceOfLabel(c)}};
+    std::shared_ptr<Mesh> mesh;
     try {
-        return {{"mesh", std::make_shared<Mesh>(readMesh(c.file("file")))}};
+        mesh = c.has("labels") ? surfaceOfLabel(c) : std::make_shared<Mesh>(readMesh(c.file("file")));
     } catch (const IoError& e) {
         throw c.error("file", e.what());
     }
+    if (const auto motion = c.transform()) mesh->moveRigidly(*motion);
+    return {{"mesh", mesh}};
 }
 
 const NodeRegistration registration{NodeTypeDef{

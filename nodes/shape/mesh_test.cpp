@@ -576,3 +576,25 @@ TEST_CASE("nodes/shape.mesh: scene errors at the right line")
         CHECK(e.message() == "no voxel of 'seg' has the value 5 (present: 2)");
     }
 }
+
+TEST_CASE("nodes/shape.mesh: a transform moves the vertices about the box centre or a given center, and turns the normals")
+{
+    TempDir dir;
+    writeText(dir / "tet.off", "OFF\n4 4 6\n0 0 0\n2 0 0\n0 2 0\n0 0 2\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n");
+    writeText(dir / "s.yaml", "mgr: 1\nnodes:\n"
+                              "  still: {type: shape.mesh, file: tet.off}\n"
+                              "  own: {type: shape.mesh, file: tet.off, transform: {rotate: [0, 0, 90]}}\n"
+                              "  given: {type: shape.mesh, file: tet.off, transform: {rotate: [0, 0, 90], translate: [0, 0, 5], center: [10, 0, 0]}}\n");
+    auto f = loadFile(dir / "s.yaml");
+    auto still = f->evaluateAs<Mesh>("still"), own = f->evaluateAs<Mesh>("own"), given = f->evaluateAs<Mesh>("given");
+    // About the box centre (1, 1, 1): (2, 0, 0) turns to (2, 2, 0).
+    CHECK(glm::length(own->positions[1] - glm::vec3(2, 2, 0)) < 1e-5f);
+    CHECK(glm::length((own->boundsMin() + own->boundsMax()) * 0.5f - glm::vec3(1, 1, 1)) < 1e-5f);
+    // About (10, 0, 0), then up 5: the origin goes to (10, -10, 5).
+    CHECK(glm::length(given->positions[0] - glm::vec3(10, -10, 5)) < 1e-4f);
+    for (std::size_t i = 0; i < still->normals.size(); ++i) {
+        const glm::vec3 n = still->normals[i];
+        CHECK(glm::length(given->normals[i] - glm::vec3(-n.y, n.x, n.z)) < 1e-5f);
+    }
+    CHECK(enclosedVolume(*given) == doctest::Approx(enclosedVolume(*still)));
+}

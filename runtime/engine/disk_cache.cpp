@@ -16,7 +16,7 @@ namespace fs = std::filesystem;
 namespace {
 // Bumped whenever the layout below changes; old files are then ignored. A value type's own
 // record carries no version: a change to one is a change of this magic.
-constexpr char kMagic[] = "MGRCACHE4\n";
+constexpr char kMagic[] = "MGRCACHE5\n";
 }  // namespace
 
 fs::path defaultCacheDir()

@@ -1,6 +1,7 @@
 #include "runtime/engine/node_context.h"
 
 #include "runtime/base/text.h"
+#include "runtime/model/volume.h"
 
 namespace mgr {
 
@@ -33,6 +34,14 @@ glm::dvec3 NodeContext::vec3(const std::string& path) const
 {
     const Json& v = param(path);
     return {v.at(0).get<double>(), v.at(1).get<double>(), v.at(2).get<double>()};
+}
+
+std::optional<RigidMotion> NodeContext::transform() const
+{
+    if (!has("transform")) return std::nullopt;
+    RigidMotion motion{vec3("transform.translate"), vec3("transform.rotate"), std::nullopt};
+    if (has("transform.center")) motion.center = vec3("transform.center");
+    return motion;
 }
 
 glm::ivec3 NodeContext::ivec3(const std::string& path) const

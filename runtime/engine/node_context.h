@@ -7,6 +7,7 @@
 #include <functional>
 #include <memory>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,7 @@
 namespace mgr {
 
 class GpuContext;  // runtime/render/gpu_context.h
+struct RigidMotion;  // runtime/model/volume.h
 // The GL context for nodes that need one: made or found when first asked for.
 using GpuProvider = std::function<std::shared_ptr<GpuContext>()>;
 
@@ -39,6 +41,8 @@ public:
     std::string text(const std::string& path) const;
     glm::dvec3 vec3(const std::string& path) const;
     glm::ivec3 ivec3(const std::string& path) const;
+    // The node's `transform` (schemas/common.schema.json), if the scene gives one.
+    std::optional<RigidMotion> transform() const;
 
     // A file parameter resolved against the scene's folder (absolute paths stay as they are).
     std::filesystem::path file(const std::string& path) const;

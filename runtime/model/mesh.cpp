@@ -61,4 +61,13 @@ double Mesh::area() const
     return a;
 }
 
+void Mesh::moveRigidly(const RigidMotion& motion)
+{
+    const glm::dvec3 centre = 0.5 * (glm::dvec3(boundsMin()) + glm::dvec3(boundsMax()));
+    const glm::mat3 r(motion.rotation());
+    for (auto& p : positions) p = glm::vec3(motion.apply(p, centre));
+    for (auto& m : medial) m = glm::vec3(motion.apply(m, centre));
+    for (auto& n : normals) n = r * n;
+}
+
 }  // namespace mgr

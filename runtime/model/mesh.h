@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "runtime/engine/port.h"
+#include "runtime/model/volume.h"
 
 namespace mgr {
 
@@ -30,6 +31,8 @@ public:
     glm::vec3 boundsMin() const;
     glm::vec3 boundsMax() const;
     double area() const;
+    // Positions, medial points and normals carried by the motion (own centre: the box's).
+    void moveRigidly(const RigidMotion& motion);
 };
 
 }  // namespace mgr

@@ -98,14 +98,34 @@ glm::dmat3 rigidRotation(const glm::dvec3& rotateDegrees)
            glm::dmat3(glm::rotate(glm::dmat4(1.0), r.x, {1, 0, 0}));
 }
 
-Geometry rigidlyMoved(const Geometry& g, const glm::dvec3& translate, const glm::dvec3& rotateDegrees)
+glm::dmat3 RigidMotion::rotation() const { return rigidRotation(rotateDegrees); }
+
+glm::dvec3 RigidMotion::apply(const glm::dvec3& p, const glm::dvec3& ownCentre) const
 {
-    const glm::dmat3 rotation = rigidRotation(rotateDegrees);
-    const glm::dvec3 centre = g.indexToWorld(glm::dvec3(g.size - 1) / 2.0);
+    const glm::dvec3 pivot = center.value_or(ownCentre);
+    return rotation() * (p - pivot) + pivot + translate;
+}
+
+Geometry rigidlyMoved(const Geometry& g, const RigidMotion& motion)
+{
     Geometry moved = g;
-    moved.direction = rotation * g.direction;
-    moved.origin = rotation * (g.origin - centre) + centre + translate;
+    moved.direction = motion.rotation() * g.direction;
+    moved.origin = motion.apply(g.origin, g.indexToWorld(glm::dvec3(g.size - 1) / 2.0));
     return moved;
+}
+
+void moveRigidly(Volume& v, const RigidMotion& motion)
+{
+    if (!v.unmoved) v.unmoved = v.geometry;
+    v.geometry = rigidlyMoved(v.geometry, motion);
+}
+
+void turnVectors(Volume& vectors, const glm::dmat3& r)
+{
+    for (std::size_t i = 0; i < vectors.voxelCount(); ++i) {
+        const glm::dvec3 d = r * glm::dvec3(vectors.at(i, 0), vectors.at(i, 1), vectors.at(i, 2));
+        for (int k = 0; k < 3; ++k) vectors.set(i, k, d[k]);
+    }
 }
 
 glm::dvec3 Geometry::indexToWorld(const glm::dvec3& index) const { return origin + direction * (spacing * index); }

@@ -70,9 +70,26 @@ struct Bounds {
 };
 Bounds boundsOf(const Geometry& g);
 
-// Rotates (degrees about world x, then y, then z) about the grid's centre, then translates (mm).
-Geometry rigidlyMoved(const Geometry& g, const glm::dvec3& translate, const glm::dvec3& rotateDegrees);
+// A scene's `transform` (the seed's rigid error): rotate (degrees about world x, then y, then z)
+// about `center`, then translate (mm). Without a center, each node turns about its own centre
+// (a grid's, a mesh's box); nodes meant to move together are given the same one.
+struct RigidMotion {
+    glm::dvec3 translate{0.0};
+    glm::dvec3 rotateDegrees{0.0};
+    std::optional<glm::dvec3> center;
+
+    glm::dmat3 rotation() const;
+    // Where the motion takes world point p, turning about `center`, else about ownCentre.
+    glm::dvec3 apply(const glm::dvec3& p, const glm::dvec3& ownCentre) const;
+};
 glm::dmat3 rigidRotation(const glm::dvec3& rotateDegrees);  // about x, then y, then z
+// The grid carried by the motion (its own centre: the middle voxel's).
+Geometry rigidlyMoved(const Geometry& g, const RigidMotion& motion);
+// Turns every voxel's 3-vector (a displacement field's) by r.
+class Volume;
+void turnVectors(Volume& vectors, const glm::dmat3& r);
+// Moves the volume's grid, keeping the grid it had first as `unmoved`.
+void moveRigidly(Volume& v, const RigidMotion& motion);
 
 struct Window {
     double center = 0.0;
@@ -117,6 +134,10 @@ public:
     std::vector<ValueRange> range;  // per component, filled by computeRange()
     std::string units;             // "HU" for CT, "Gy" for dose, "mm" for displacements
     std::optional<Window> window;
+    // The grid before a rigid motion (the scene's `transform`, a rigid error): views frame it,
+    // so that the error moves the anatomy in the picture, not the camera with it.
+    std::optional<Geometry> unmoved;
+    const Geometry& framing() const { return unmoved ? *unmoved : geometry; }
 
     // A zero-filled volume; checks the size limit first.
     static Volume allocate(const Geometry& geometry, ScalarType scalar, int components = 1);

@@ -200,13 +200,32 @@ void GpuVolume::bind(const gl::Program& p, const std::string& sampler, const std
     p.set(info + ".range", range);
 }
 
+namespace {
+
+void putGeometry(std::ostream& out, const Geometry& g)
+{
+    codec::put(out, g.size);
+    codec::put(out, g.origin);
+    codec::put(out, g.spacing);
+    codec::put(out, g.direction);
+}
+
+Geometry getGeometry(std::istream& in)
+{
+    Geometry g;
+    g.size = codec::get<glm::ivec3>(in);
+    g.origin = codec::get<glm::dvec3>(in);
+    g.spacing = codec::get<glm::dvec3>(in);
+    g.direction = codec::get<glm::dmat3>(in);
+    return g;
+}
+
+}  // namespace
+
 void writeVolumeRecord(std::ostream& out, const Volume& v)
 {
     using namespace codec;
-    put(out, v.geometry.size);
-    put(out, v.geometry.origin);
-    put(out, v.geometry.spacing);
-    put(out, v.geometry.direction);
+    putGeometry(out, v.geometry);
     put<std::int32_t>(out, v.components);
     put<std::uint8_t>(out, static_cast<std::uint8_t>(v.scalar));
     putString(out, v.units);
@@ -214,16 +233,15 @@ void writeVolumeRecord(std::ostream& out, const Volume& v)
     if (v.window) put(out, *v.window);
     put<std::uint32_t>(out, static_cast<std::uint32_t>(v.range.size()));
     for (const auto& r : v.range) put(out, r);
+    put<std::uint8_t>(out, v.unmoved ? 1 : 0);
+    if (v.unmoved) putGeometry(out, *v.unmoved);
     putBytes(out, v.data.data(), v.data.size());
 }
 
 void readVolumeRecord(std::istream& in, Volume& v)
 {
     using namespace codec;
-    v.geometry.size = get<glm::ivec3>(in);
-    v.geometry.origin = get<glm::dvec3>(in);
-    v.geometry.spacing = get<glm::dvec3>(in);
-    v.geometry.direction = get<glm::dmat3>(in);
+    v.geometry = getGeometry(in);
     v.components = get<std::int32_t>(in);
     v.scalar = static_cast<ScalarType>(get<std::uint8_t>(in));
     if (v.components < 1 || v.components > 4 || static_cast<int>(v.scalar) > static_cast<int>(ScalarType::F64))
@@ -234,6 +252,7 @@ void readVolumeRecord(std::istream& in, Volume& v)
     if (ranges > 4) throw IoError("corrupt cache file");
     v.range.resize(ranges);
     for (auto& r : v.range) r = get<ValueRange>(in);
+    if (get<std::uint8_t>(in)) v.unmoved = getGeometry(in);
     const auto bytes = get<std::uint64_t>(in);
     checkVolumeSize(v.geometry.size, v.components, v.scalar, "cache file");
     if (bytes != v.voxelCount() * static_cast<std::size_t>(v.components) * scalarSize(v.scalar))

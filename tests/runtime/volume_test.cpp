@@ -73,12 +73,32 @@ TEST_CASE("runtime/volume: a rigid motion turns the grid about its centre, then 
     g.spacing = {1, 2, 3};
     g.origin = {-5, -20, 0};
     const glm::dvec3 centre = g.indexToWorld(glm::dvec3(g.size - 1) / 2.0);
-    const Geometry turned = rigidlyMoved(g, {0, 0, 0}, {0, 0, 90});
+    const Geometry turned = rigidlyMoved(g, RigidMotion{{0, 0, 0}, {0, 0, 90}, std::nullopt});
     CHECK(glm::length(turned.indexToWorld(glm::dvec3(g.size - 1) / 2.0) - centre) < 1e-9);
     // +x of the index grid now runs along world +y.
     const glm::dvec3 along = turned.indexToWorld({1, 0, 0}) - turned.indexToWorld({0, 0, 0});
     CHECK(glm::length(along - glm::dvec3(0, 1, 0)) < 1e-9);
-    const Geometry moved = rigidlyMoved(g, {3, -4, 5}, {0, 0, 0});
+    const Geometry moved = rigidlyMoved(g, RigidMotion{{3, -4, 5}, {0, 0, 0}, std::nullopt});
     CHECK(glm::length(moved.origin - (g.origin + glm::dvec3(3, -4, 5))) < 1e-9);
     CHECK(moved.direction == g.direction);
+}
+
+TEST_CASE("runtime/volume: with a center, grids of different extent turn together about it")
+{
+    Geometry small, large;
+    small.size = {5, 5, 5};
+    small.origin = {10, 0, 0};
+    large.size = {40, 30, 20};
+    large.spacing = {0.5, 1, 2};
+    large.origin = {-7, 3, -11};
+    const RigidMotion motion{{1, 2, 3}, {10, -20, 30}, glm::dvec3(4, 5, 6)};
+    const Geometry a = rigidlyMoved(small, motion), b = rigidlyMoved(large, motion);
+    // A world point given by either grid's index lands where the motion takes it.
+    for (const glm::dvec3 index : {glm::dvec3(0, 0, 0), glm::dvec3(4, 1, 3)}) {
+        CHECK(glm::length(a.indexToWorld(index) - motion.apply(small.indexToWorld(index), {})) < 1e-9);
+        CHECK(glm::length(b.indexToWorld(index) - motion.apply(large.indexToWorld(index), {})) < 1e-9);
+    }
+    // The pivot stays put; another point keeps its distance to it.
+    CHECK(glm::length(motion.apply({4, 5, 6}, {}) - glm::dvec3(5, 7, 9)) < 1e-9);
+    CHECK(glm::length(motion.apply({0, 0, 0}, {}) - glm::dvec3(5, 7, 9)) == doctest::Approx(glm::length(glm::dvec3(4, 5, 6))));
 }

@@ -106,7 +106,10 @@ bool transformWidget(const Control& c, Json& value)
         changed = true;
     }
     ImGui::PopID();
-    if (changed) value = {{"translate", toJson(t, 3)}, {"rotate", toJson(r, 3)}};
+    if (changed) {  // the rest (a center) stays as written
+        value["translate"] = toJson(t, 3);
+        value["rotate"] = toJson(r, 3);
+    }
     return changed;
 }
 
