@@ -23,6 +23,13 @@ fs::path resourceDir()
 fs::path schemaDir() { return resourceDir() / "schemas"; }
 fs::path nodesDir() { return resourceDir() / "nodes"; }
 
+std::string quoted(const fs::path& path)
+{
+    std::error_code ec;
+    const fs::path shown = fs::proximate(path, ec);
+    return "'" + (ec || shown.string().rfind("..", 0) == 0 ? path : shown).string() + "'";
+}
+
 std::string readFile(const fs::path& file)
 {
     checkRegularFile(file, kMaxTextFileBytes);

@@ -12,6 +12,9 @@ std::filesystem::path resourceDir();
 std::filesystem::path schemaDir();  // <home>/schemas: scene-level schemas
 std::filesystem::path nodesDir();   // <home>/nodes: node families, each with its schemas
 
+// 'path' for messages: relative to the working folder when it lies below it, as typed.
+std::string quoted(const std::filesystem::path& path);
+
 // The whole file; throws IoError naming it.
 std::string readFile(const std::filesystem::path& file);
 

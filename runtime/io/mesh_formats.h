@@ -5,12 +5,12 @@
 #include <string>
 #include <vector>
 
+#include "runtime/base/paths.h"
 #include "runtime/io/mesh_io.h"
 
 namespace mgr::mesh_io {
 
 // mesh_io.cpp: shared by the format families.
-std::string quoted(const std::filesystem::path& path);  // 'path', for messages
 void fillMissingNormals(Mesh& m);  // the file's normals where usable, else face averages
 void addFan(const std::vector<std::uint32_t>& polygon, std::vector<glm::uvec3>& triangles);  // 0-based, degenerates dropped
 

@@ -15,7 +15,6 @@ namespace fs = std::filesystem;
 
 namespace mesh_io {
 
-std::string quoted(const fs::path& path) { return "'" + path.string() + "'"; }
 
 // Per-vertex normals from the file where they are usable, face averages where a vertex has
 // none (zero length: OpenMesh's duplicated non-manifold vertices, zero spokes).
@@ -49,7 +48,6 @@ void addFan(const std::vector<std::uint32_t>& polygon, std::vector<glm::uvec3>& 
 }  // namespace mesh_io
 
 // Each format family lives in its own file (mesh_formats.h); this one dispatches by extension.
-using mesh_io::quoted;
 using mesh_io::readByu;
 using mesh_io::readGltf;
 using mesh_io::readOff;

@@ -67,13 +67,6 @@ void registerFactories()
     });
 }
 
-// Paths in messages are relative to the working folder when they lie below it, as typed.
-std::string quoted(const fs::path& path)
-{
-    std::error_code ec;
-    const fs::path shown = fs::proximate(path, ec);
-    return "'" + (ec || shown.string().rfind("..", 0) == 0 ? path : shown).string() + "'";
-}
 
 // The format a file claims by its name, for a message when no reader accepts it.
 std::string claimedFormat(const fs::path& path)
@@ -150,6 +143,18 @@ std::optional<double> firstNumber(const std::string& text)
     return v;
 }
 
+// RT dose: stored integers times DoseGridScaling (3004,000E), in DoseUnits (3004,0002): GY, or
+// RELATIVE to a reference the file does not carry (often the prescription).
+void readDoseMetadata(const itk::MetaDataDictionary& dict, VolumeInfo& info)
+{
+    info.doseScaling = firstNumber(metaString(dict, "3004|000e"));
+    const std::string units = metaString(dict, "3004|0002");
+    if (units == "GY") info.units = "Gy";
+    else if (units == "RELATIVE") info.units = "relative";
+    else if (units.empty()) throw IoError("an RT dose without DoseUnits (3004,0002): GY or RELATIVE?");
+    else throw IoError("an RT dose in units '" + units + "' (DoseUnits, 3004,0002): MGR reads GY and RELATIVE");
+}
+
 void readMetadata(const itk::MetaDataDictionary& dict, VolumeInfo& info)
 {
     auto center = firstNumber(metaString(dict, "window_center"));
@@ -160,7 +165,7 @@ void readMetadata(const itk::MetaDataDictionary& dict, VolumeInfo& info)
     }
     if (center && width && *width > 0) info.window = Window{*center, *width};
     info.units = metaString(dict, "units");
-    if (metaString(dict, "0008|0060") == "RTDOSE") info.doseScaling = firstNumber(metaString(dict, "3004|000e"));
+    if (metaString(dict, "0008|0060") == "RTDOSE") readDoseMetadata(dict, info);
     if (info.units.empty() && metaString(dict, "0008|0060") == "CT") info.units = "HU";
 }
 
@@ -190,7 +195,11 @@ VolumeInfo infoFromIo(itk::ImageIOBase& io, const fs::path& path)
         const auto d = io.GetDirection(axis);
         for (unsigned row = 0; row < 3; ++row) info.geometry.direction[axis][row] = row < d.size() ? d[row] + 0.0 : 0.0;
     }
-    readMetadata(io.GetMetaDataDictionary(), info);
+    try {
+        readMetadata(io.GetMetaDataDictionary(), info);
+    } catch (const IoError& e) {
+        throw IoError(quoted(path) + ": " + e.what());
+    }
     return info;
 }
 
@@ -484,7 +493,7 @@ VolumeInfo readInfoDirect(const fs::path& path);
 Volume readVolumeDirect(const fs::path& path);
 void applyNiftiOrientation(const fs::path& path, VolumeInfo& info);
 
-// RT dose stores integers and a scale: give the renderer Gy as float32.
+// RT dose stores integers and a scale: give the renderer float32 in the dose's units.
 void applyDoseScaling(Volume& v, double scaling)
 {
     Volume gy = Volume::allocate(v.geometry, ScalarType::F32, v.components);
@@ -492,7 +501,6 @@ void applyDoseScaling(Volume& v, double scaling)
         for (int c = 0; c < v.components; ++c) gy.set(i, c, v.at(i, c) * scaling);
     v.data = std::move(gy.data);
     v.scalar = ScalarType::F32;
-    v.units = "Gy";
 }
 
 }  // namespace

@@ -1,5 +1,8 @@
 #include <doctest/doctest.h>
 
+#include <dcmtk/dcmdata/dcdeftag.h>
+#include <dcmtk/dcmdata/dcfilefo.h>
+
 #include <cstring>
 #include <fstream>
 
@@ -203,9 +206,9 @@ TEST_CASE("runtime/io: real DICOM from pydicom's test files")
     CHECK(ct.range[0].min > -1100);
     CHECK(ct.range[0].max < 3100);
 
-    const Volume dose = readVolume(files / "rtdose.dcm");  // multi-frame, scaled to Gy
+    const Volume dose = readVolume(files / "rtdose.dcm");  // multi-frame, scaled, DoseUnits RELATIVE
     CHECK(dose.geometry.size == glm::ivec3(10, 10, 15));
-    CHECK(dose.units == "Gy");
+    CHECK(dose.units == "relative");
     CHECK(dose.scalar == ScalarType::F32);
     CHECK(dose.range[0].max == doctest::Approx(1.254).epsilon(1e-3));
 
@@ -226,4 +229,29 @@ TEST_CASE("runtime/io: ch2better.nii.gz is 301 x 370 x 316 at 0.5 mm with NIfTI'
     CHECK(info.geometry.direction[0][0] == doctest::Approx(-1));
     CHECK(info.geometry.direction[1][1] == doctest::Approx(-1));
     CHECK(info.geometry.direction[2][2] == doctest::Approx(1));
+}
+
+TEST_CASE("runtime/io: RT dose units: GY is Gy, RELATIVE stays relative, missing or unknown units are errors")
+{
+    if (!haveSampleData()) {
+        MESSAGE("skipped: run tools/fetch-data.sh");
+        return;
+    }
+    const fs::path source = fs::path(MGR_DATA_DIR) / "dicom" / "test_files" / "rtdose.dcm";
+    TempDir dir;
+    auto withUnits = [&](const char* units) {
+        DcmFileFormat file;
+        REQUIRE(file.loadFile(source.c_str()).good());
+        if (units) file.getDataset()->putAndInsertString(DCM_DoseUnits, units);
+        else file.getDataset()->findAndDeleteElement(DCM_DoseUnits);
+        const fs::path out = dir / (std::string(units ? units : "none") + ".dcm");
+        REQUIRE(file.saveFile(out.c_str()).good());
+        return out;
+    };
+    const Volume gy = readVolume(withUnits("GY"));
+    CHECK(gy.units == "Gy");
+    CHECK(gy.range[0].max == doctest::Approx(1.254).epsilon(1e-3));  // DoseGridScaling applies to both
+    CHECK(readVolumeInfo(withUnits("RELATIVE")).units == "relative");
+    CHECK_THROWS_WITH_AS(readVolumeInfo(withUnits("CGY")), doctest::Contains("units 'CGY'"), IoError);
+    CHECK_THROWS_WITH_AS(readVolumeInfo(withUnits(nullptr)), doctest::Contains("without DoseUnits (3004,0002)"), IoError);
 }
