@@ -23,6 +23,10 @@ add_test(NAME cli.bad_scene_corpus
 add_test(NAME cli.validate_scenes
   COMMAND sh -c "$<TARGET_FILE:mgr> validate scenes/*.yaml"
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+# A real registration: elastix's field pulls the empty-bladder pelvis towards the full one.
+add_test(NAME cli.registration_elastix
+  COMMAND ${CMAKE_SOURCE_DIR}/tools/register-pelvis.sh ${CMAKE_BINARY_DIR}/registration $<TARGET_FILE:mgr> --check
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 # A real window (GLFW on Xvfb) draws what the headless context draws.
 add_test(NAME cli.render_window
   COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/window_test.sh $<TARGET_FILE:mgr>

@@ -12,7 +12,7 @@ packages=(
   libopenmesh-dev libtinygltf-dev
   doctest-dev libcli11-dev libimgui-dev
   glslang-tools xvfb xauth
-  ffmpeg
+  ffmpeg elastix
   clang libclang-rt-14-dev
   python3 python3-numpy
   ca-certificates
