@@ -1,4 +1,8 @@
 // image.field: a displacement field from a vector file, as world mm on its own grid.
+#include <algorithm>
+#include <iomanip>
+#include <sstream>
+
 #include "runtime/engine/node_context.h"
 #include "runtime/io/volume_io.h"
 #include "runtime/model/volume.h"
@@ -85,7 +89,14 @@ Outputs evaluate(NodeContext& c)
     if (c.text("convention") == "destination_voxels") fromDestinations(file, *field, scale);
     else fromDisplacements(file, *field, scale);
     moveRigidly(c, *field);
-    field->halfFloat = c.text("precision") == "float16";
+    if (c.text("precision") == "float16") field->storage = Field::Storage::Float16;
+    if (c.text("precision") == "uint8" && !field->quantizeToBytes()) {
+        const glm::dvec3 spacing = field->geometry.spacing;
+        std::ostringstream text;
+        text << std::setprecision(3) << "displacements reach " << field->largest() << " mm, past the 8-bit range of 8 voxels ("
+             << 8.0 * std::min({spacing.x, spacing.y, spacing.z}) << " mm): use float16 or float32";
+        throw c.error("precision", text.str());
+    }
     field->computeRange();
     return {{"field", field}};
 }

@@ -1,5 +1,6 @@
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <functional>
 
 #include "runtime/io/volume_io.h"
@@ -76,7 +77,7 @@ TEST_CASE("nodes/image.field: a rigid transform moves the grid and turns the vec
     const glm::dvec3 d = vectorAt(*h, 0, 0, 0);
     CHECK(d.x == doctest::Approx(0).epsilon(1e-6));
     CHECK(d.y == doctest::Approx(1));
-    CHECK(h->halfFloat);
+    CHECK(h->storage == Field::Storage::Float16);
 }
 
 TEST_CASE("nodes/image.field: a scalar volume where a field is expected is an error at the file line")
@@ -90,4 +91,38 @@ TEST_CASE("nodes/image.field: a scalar volume where a field is expected is an er
     CHECK(e.field() == "file");
     CHECK(e.line() == 5);
     CHECK(e.message().find("has 1 component per voxel; a displacement field has 3 (a vector file, not a scalar volume)") != std::string::npos);
+}
+
+TEST_CASE("nodes/image.field: uint8 stores the seed's bytes: steps of 1/16 voxel over +-8 voxels, zero exact, more refused")
+{
+    TempDir dir;
+    // 2 mm voxels (the finest axis): steps of 0.125 mm, up to 16 mm.
+    Geometry g;
+    g.size = {6, 5, 4};
+    g.spacing = {2, 3, 2};
+    auto smooth = [](int i, int j, int k) { return glm::dvec3(3.7 * std::sin(i * 0.9), -15.2 + j * 0.01, 0.3 * k - 0.05); };
+    Volume v = Volume::allocate(g, ScalarType::F32, 3);
+    for (int k = 0; k < 4; ++k)
+        for (int j = 0; j < 5; ++j)
+            for (int i = 0; i < 6; ++i)
+                for (int c = 0; c < 3; ++c) v.set(v.index(i, j, k), c, smooth(i, j, k)[c]);
+    writeVolume(v, dir / "h.nrrd");
+    v.set(0, 0, 16.5);  // past 8 voxels
+    writeVolume(v, dir / "far.nrrd");
+    writeText(dir / "s.yaml", "mgr: 1\nnodes:\n  h: {type: image.field, file: h.nrrd, precision: uint8}\n"
+                              "  far: {type: image.field, file: far.nrrd,\n         precision: uint8}\n");
+    auto f = loadFile(dir / "s.yaml");
+    const auto h = f->evaluateAs<Field>("h");
+    CHECK(h->storage == Field::Storage::Byte);
+    CHECK(h->byteStep == doctest::Approx(2.0 / 16));
+    double worst = 0;
+    for (int k = 0; k < 4; ++k)
+        for (int j = 0; j < 5; ++j)
+            for (int i = 0; i < 6; ++i) worst = std::max(worst, glm::length(vectorAt(*h, i, j, k) - smooth(i, j, k)) / std::sqrt(3.0));
+    CHECK(worst <= 2.0 / 32 + 1e-9);  // half a step: 1/32 voxel
+    CHECK(worst > 0.0);                 // and it did round
+    CHECK(vectorAt(*h, 0, 0, 0).x == 0.0);  // zero is a byte of its own (128)
+    CHECK_THROWS_WITH_AS(f->evaluate("far"), doctest::Contains("s.yaml:5:"), SceneError);
+    CHECK_THROWS_WITH_AS(f->evaluate("far"), doctest::Contains("displacements reach 16.5 mm, past the 8-bit range of 8 voxels (16 mm)"),
+                         SceneError);
 }

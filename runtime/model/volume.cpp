@@ -372,11 +372,31 @@ double Field::largest() const
     return most;
 }
 
+bool Field::quantizeToBytes()
+{
+    const double step = 8.0 * std::min({geometry.spacing.x, geometry.spacing.y, geometry.spacing.z}) / 128.0;
+    for (std::size_t i = 0; i < voxelCount(); ++i)
+        for (int c = 0; c < 3; ++c)
+            if (std::abs(at(i, c)) > 128.0 * step) return false;
+    storage = Storage::Byte;
+    byteStep = step;
+    for (std::size_t i = 0; i < voxelCount(); ++i)
+        for (int c = 0; c < 3; ++c) set(i, c, (static_cast<double>(byteAt(i, c)) - 128.0) * step);
+    return true;
+}
+
+std::uint8_t Field::byteAt(std::size_t voxel, int component) const
+{
+    return static_cast<std::uint8_t>(std::clamp(std::lround(at(voxel, component) / byteStep) + 128, 0l, 255l));
+}
+
 std::string Field::describe() const
 {
     std::ostringstream out;
     out << "displacement field " << geometry.size.x << " x " << geometry.size.y << " x " << geometry.size.z << ", largest "
-        << std::fixed << std::setprecision(2) << largest() << " mm" << (halfFloat ? ", half float" : "");
+        << std::fixed << std::setprecision(2) << largest() << " mm";
+    if (storage == Storage::Float16) out << ", half float";
+    if (storage == Storage::Byte) out << ", 8-bit in steps of " << std::setprecision(4) << byteStep << " mm";
     return out.str();
 }
 

@@ -198,7 +198,15 @@ public:
 // write; warp fragments read it (docs/deformation.md).
 class Field : public Volume {
 public:
-    bool halfFloat = false;  // on the GPU as RGB16F (the seed's half-float) rather than RGB32F
+    // On the GPU as RGB32F, RGB16F (the seed's half-float), or RGB8 with a scaling constant
+    // (the seed's unsigned bytes: steps of 1/16 voxel over +-8 voxels), to test its precision.
+    enum class Storage { Float32, Float16, Byte } storage = Storage::Float32;
+    double byteStep = 0.0;  // Byte: mm per step; value = (byte - 128) * byteStep
+
+    // +-8 voxels of the finest axis in 256 steps: the displacements rounded to them (CPU and
+    // GPU then read the same values). False, and nothing changed, where one lies outside.
+    bool quantizeToBytes();
+    std::uint8_t byteAt(std::size_t voxel, int component) const;
 
     static constexpr PortType kType{"field"};
     PortType type() const override { return kType; }

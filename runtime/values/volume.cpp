@@ -110,15 +110,26 @@ const std::vector<std::string> kVolumeFiles{".nrrd", ".nhdr", ".nii", ".nii.gz",
 
 void exportVolume(const PortValue& v, const std::filesystem::path& file) { writeVolume(static_cast<const Volume&>(v), file); }
 
-// A field's three float components, as RGB32F (or RGB16F) whatever its file held.
+// A field's three components, as RGB32F, RGB16F or RGB8 (with a scale and offset) whatever its file held.
 std::shared_ptr<const GpuData> uploadField(const PortValue& value)
 {
     const auto& field = static_cast<const Field&>(value);
     auto gpu = std::make_shared<GpuVolume>();
-    const std::vector<float> data = asFloats(field);
-    gpu->texture = gl::Texture(gl::TextureDesc{GL_TEXTURE_3D, field.halfFloat ? GLenum(GL_RGB16F) : GLenum(GL_RGB32F),
-                                               field.geometry.size, GL_LINEAR, GL_CLAMP_TO_EDGE});
-    gpu->texture.upload({GL_RGB, GL_FLOAT, data.data()});
+    if (field.storage == Field::Storage::Byte) {
+        std::vector<std::uint8_t> bytes(field.voxelCount() * 3);
+        for (std::size_t i = 0; i < bytes.size(); ++i) bytes[i] = field.byteAt(i / 3, static_cast<int>(i % 3));
+        gpu->texture = gl::Texture(gl::TextureDesc{GL_TEXTURE_3D, GL_RGB8, field.geometry.size, GL_LINEAR, GL_CLAMP_TO_EDGE});
+        gpu->texture.upload({GL_RGB, GL_UNSIGNED_BYTE, bytes.data()});
+        // A texel t = byte / 255 means (byte - 128) * step mm.
+        gpu->scale = static_cast<float>(255.0 * field.byteStep);
+        gpu->offset = static_cast<float>(-128.0 * field.byteStep);
+    } else {
+        const std::vector<float> data = asFloats(field);
+        const bool half = field.storage == Field::Storage::Float16;
+        gpu->texture = gl::Texture(gl::TextureDesc{GL_TEXTURE_3D, half ? GLenum(GL_RGB16F) : GLenum(GL_RGB32F), field.geometry.size,
+                                                   GL_LINEAR, GL_CLAMP_TO_EDGE});
+        gpu->texture.upload({GL_RGB, GL_FLOAT, data.data()});
+    }
     gpu->worldToTex = glm::mat4(worldToTexture(field.geometry));
     gpu->indexToWorld = glm::mat4(indexToWorld(field.geometry));
     gpu->size = glm::vec3(field.geometry.size);
@@ -171,12 +182,16 @@ const ValueTypeRegistration fieldType{ValueTypeDef{
     .codec = ValueCodec{[](std::ostream& out, const PortValue& v) {
                             const auto& field = static_cast<const Field&>(v);
                             writeVolumeRecord(out, field);
-                            codec::put<std::uint8_t>(out, field.halfFloat ? 1 : 0);
+                            codec::put<std::uint8_t>(out, static_cast<std::uint8_t>(field.storage));
+                            codec::put<double>(out, field.byteStep);
                         },
                         [](std::istream& in) -> PortValuePtr {
                             auto v = std::make_shared<Field>();
                             readVolumeRecord(in, *v);
-                            v->halfFloat = codec::get<std::uint8_t>(in) != 0;
+                            const auto storage = codec::get<std::uint8_t>(in);
+                            if (storage > static_cast<std::uint8_t>(Field::Storage::Byte)) throw IoError("corrupt cache file");
+                            v->storage = static_cast<Field::Storage>(storage);
+                            v->byteStep = codec::get<double>(in);
                             if (v->components != 3 || v->scalar != ScalarType::F32) throw IoError("corrupt cache file");
                             return v;
                         }},

@@ -31,7 +31,7 @@ out vec3 v_medial;
 vec3 fieldAt(vec3 x)
 {
     vec3 t = (u_field_info.world_to_tex * vec4(x, 1.0)).xyz;
-    return all(greaterThanEqual(t, vec3(0.0))) && all(lessThanEqual(t, vec3(1.0))) ? textureLod(u_field, t, 0.0).rgb : vec3(0.0);
+    return all(greaterThanEqual(t, vec3(0.0))) && all(lessThanEqual(t, vec3(1.0))) ? textureLod(u_field, t, 0.0).rgb * u_field_info.scale + u_field_info.offset : vec3(0.0);
 }
 
 // The volume pulls (warp_pull): what lies at p shows at the x with x + s H(x) = p. A vertex

@@ -87,7 +87,7 @@ Geometry pelvisGeometry()
 // `plain` and `warped` axial views at z = -40 through the pelvis in a soft-tissue window;
 // `warped` pulls along the fields (chained in order). `dose` views tint the prostate's dose,
 // sampled where the anatomy is or where the unwarped point is.
-std::string warpScene(const std::vector<fs::path>& fields)
+std::string warpScene(const std::vector<fs::path>& fields, const std::string& precision = "float32")
 {
     std::string s = "mgr: 1\nnodes:\n"
                     "  pelvis: {type: image.phantom, kind: pelvis}\n"
@@ -98,7 +98,7 @@ std::string warpScene(const std::vector<fs::path>& fields)
     std::string previous;
     for (size_t k = 0; k < fields.size(); ++k) {
         const std::string n = std::to_string(k);
-        s += "  field" + n + ": {type: image.field, file: " + fields[k].string() + "}\n";
+        s += "  field" + n + ": {type: image.field, file: " + fields[k].string() + ", precision: " + precision + "}\n";
         s += "  pull" + n + ": {type: shader.fragment, file: " + fragmentFile("warp_pull") + ", inputs: {field: field" + n +
              (previous.empty() ? "" : ", position: " + previous + ".warped") + "}}\n";
         previous = "pull" + n;
@@ -193,6 +193,41 @@ TEST_CASE("fragments/warp_pull: a constant field shifts content by -t d; a smoot
     const auto field = smooth->evaluateAs<Field>("field0");
     const auto h = [&](const glm::dvec3& x) { return glm::dvec3(field->sampleLinear(x, 0), field->sampleLinear(x, 1), field->sampleLinear(x, 2)); };
     CHECK(compareWithCpu(*smooth, 1.0, [&](const glm::dvec3& x) { return x + h(x); }) > 100);
+
+    // The seed's 8-bit field: the GPU decodes its bytes to the values the CPU rounded them to,
+    // and those stay within 1/32 voxel of the float field's.
+    auto bytes = loadYaml(warpScene({dir / "smooth.nrrd"}, "uint8"));
+    const auto quantized = bytes->evaluateAs<Field>("field0");
+    REQUIRE(quantized->storage == Field::Storage::Byte);
+    const auto hq = [&](const glm::dvec3& x) {
+        return glm::dvec3(quantized->sampleLinear(x, 0), quantized->sampleLinear(x, 1), quantized->sampleLinear(x, 2));
+    };
+    // llvmpipe filters 8-bit texels at 8-bit precision (the seed's "interpolated at low
+    // precision"): up to 1/16 voxel more, which shows only on steep edges.
+    const auto ct = bytes->evaluateAs<Volume>("pelvis.intensity");
+    const auto view = bytes->evaluateAs<FrameSource>("warped");
+    const Frame frame = renderAt(*bytes, "warped", 1.0);
+    int compared = 0, close = 0;
+    double most = 0;
+    for (int y = 2; y < frame.size.y; y += 5)
+        for (int x = 1; x < frame.size.x; x += 5) {
+            const glm::dvec3 world = *view->worldAt({x + 0.5, y + 0.5}, frame.size);
+            const glm::dvec3 source = world + hq(world);
+            if (!ct->containsIndex(ct->geometry.worldToIndex(world)) || !ct->containsIndex(ct->geometry.worldToIndex(source))) continue;
+            const double cpu = windowed(ct->sampleLinear(source)), gpu = frame.rgba[4 * static_cast<size_t>(y * frame.size.x + x)];
+            ++compared;
+            close += std::abs(gpu - cpu) <= 0.01 * std::max(cpu, 0.01);
+            most = std::max(most, std::abs(gpu - cpu));
+        }
+    CHECK(compared > 100);
+    CHECK(close >= 0.95 * compared);
+    CHECK(most < 0.05);
+    double worst = 0;
+    for (double x = -150; x <= 150; x += 7.3)
+        for (double y = -100; y <= 100; y += 9.1) worst = std::max(worst, glm::length(hq({x, y, -40}) - h({x, y, -40})));
+    const double voxel = std::min({g.spacing.x, g.spacing.y, g.spacing.z});
+    CHECK(worst <= std::sqrt(3.0) * voxel / 32 + 1e-6);
+    CHECK(worst > 0.0);
 }
 
 TEST_CASE("fragments/warp_pull: chained fields step one after the other")
