@@ -27,6 +27,12 @@ struct Settings {
     int seed = 1, maxSteps = 16384;
 };
 
+// A warp on the position sink's chain: its field and the |amount| it scales it by.
+struct WarpStep {
+    const Field* field = nullptr;
+    double amount = 0;
+};
+
 // Everything needed to draw, made once at evaluation; a frame only sets the camera.
 class RaycastRenderer : public FrameSource {
 public:
@@ -35,7 +41,7 @@ public:
     Clipping clipping;
     int maxPeels = 0;                                // the program's MGR_SURFACES (0: no surfaces)
     bool skipEmpty = false;                          // empty-space skipping was asked for and is safe
-    double reach = 0;                                // mm a warp moves samples at most (times in [0, 1])
+    std::vector<WarpStep> warps;                     // the position sink's warps, each of known reach
     mutable std::shared_ptr<gl::Texture> occupancy;  // per brick, built at the first full frame
     mutable std::shared_ptr<gl::Texture> coarse;     // per block of kCoarse^3 bricks: any brick occupied
     glm::ivec3 bricks{1};
@@ -75,7 +81,7 @@ void RaycastRenderer::setFrameUniforms(const FrameRequest& request) const
     program.set("u_termination", settings.termination);
     program.set("u_background", request.background);
     // A warp's reach holds for times in [0, 1]; beyond, the grid may miss what it moved.
-    program.set("u_skip_empty", occupancy && (reach == 0 || std::abs(request.time) <= 1.0) ? 1 : 0);
+    program.set("u_skip_empty", occupancy && (warps.empty() || std::abs(request.time) <= 1.0) ? 1 : 0);
     program.set("u_occupancy", 0);
     program.set("u_brick_scale", box->size / static_cast<float>(kBrick));
     program.set("u_bricks", glm::vec3(bricks));
@@ -118,19 +124,19 @@ void collect(const std::shared_ptr<const FragmentValue>& f, std::vector<const Fr
         if (b.fragment) collect(b.fragment, out);
 }
 
-// The most the position sink's warps move a sample, mm, for times in [0, 1]: the sum of each
-// warp's declared reach (its header's `reach`) along the chain of position inputs. Nothing
-// when a warp there declares none; 0 without warps.
-std::optional<double> warpReach(const ProgramRequest& r)
+// The position sink's warps, from the ray's point on, each with the field and amount its
+// header's `reach` names: it moves a sample at most |amount| x |H| for times in [0, 1].
+// Nothing when a warp there declares no reach; empty without warps.
+std::optional<std::vector<WarpStep>> warpChain(const ProgramRequest& r)
 {
+    std::vector<WarpStep> chain;
     const auto sink = r.sinks.find("position");
-    if (sink == r.sinks.end()) return 0.0;
-    double total = 0;
+    if (sink == r.sinks.end()) return chain;
     for (const FragmentValue* f = sink->second.fragment.get(); f;) {
         const FragmentDef& d = *f->def;
         const auto* field = d.reachField.empty() ? nullptr : dynamic_cast<const Field*>(f->inputs.at(d.reachField).data.get());
         if (!field) return std::nullopt;
-        total += std::abs(f->params.at(d.reachAmount).get<double>()) * field->largest();
+        chain.insert(chain.begin(), WarpStep{field, std::abs(f->params.at(d.reachAmount).get<double>())});
         const FragmentValue* next = nullptr;
         for (const auto& in : d.inputs) {
             if (in.builtin != "position") continue;
@@ -141,14 +147,14 @@ std::optional<double> warpReach(const ProgramRequest& r)
         }
         f = next;
     }
-    return total;
+    return chain;
 }
 
 // Opacity computed from the view, or samples moved by a warp of unknown reach, make a static
 // grid unsafe.
 bool occupancySafe(const ProgramRequest& r)
 {
-    if (!warpReach(r) || r.sinks.count("accumulated") || !r.sinks.count("color")) return false;
+    if (!warpChain(r) || r.sinks.count("accumulated") || !r.sinks.count("color")) return false;
     std::vector<const FragmentValue*> all;
     for (const auto& [name, s] : r.sinks) collect(s.fragment, all);
     for (const FragmentValue* f : all)
@@ -173,27 +179,102 @@ std::shared_ptr<gl::Texture> coarsen(const std::vector<std::uint8_t>& keep, glm:
     return texture;
 }
 
-// Grows the kept bricks by `radius` bricks along each axis (a box, one axis at a time).
-void dilate(std::vector<std::uint8_t>& keep, glm::ivec3 bricks, int radius)
+std::size_t brickIndex(glm::ivec3 n, glm::ivec3 bricks) { return static_cast<std::size_t>((n.z * bricks.y + n.y) * bricks.x + n.x); }
+
+// Each brick's value becomes the largest within `radius` bricks along each axis (a box).
+void maxFilter(std::vector<float>& values, glm::ivec3 bricks, int radius)
 {
     for (int axis = 0; axis < 3 && radius > 0; ++axis) {
-        const std::vector<std::uint8_t> before = keep;
+        const std::vector<float> before = values;
         for (int k = 0; k < bricks.z; ++k)
             for (int j = 0; j < bricks.y; ++j)
                 for (int i = 0; i < bricks.x; ++i) {
-                    if (!before[static_cast<size_t>((k * bricks.y + j) * bricks.x + i)]) continue;
-                    for (int d = -radius; d <= radius; ++d) {
-                        glm::ivec3 n{i, j, k};
-                        n[axis] = std::clamp(n[axis] + d, 0, bricks[axis] - 1);
-                        keep[static_cast<size_t>((n.z * bricks.y + n.y) * bricks.x + n.x)] = 255;
-                    }
+                    glm::ivec3 n{i, j, k};
+                    const int at = n[axis];
+                    float most = 0.0f;
+                    for (n[axis] = std::max(0, at - radius); n[axis] <= std::min(bricks[axis] - 1, at + radius); ++n[axis])
+                        most = std::max(most, before[brickIndex(n, bricks)]);
+                    values[brickIndex({i, j, k}, bricks)] = most;
                 }
     }
 }
 
-// Per brick, whether any sample in it may be visible. Under a warp of known reach the grid is
-// the unwarped volume's, grown by the reach: a sample takes its value from at most that far.
-std::vector<std::uint8_t> buildOccupancy(const compositor::Drawn& drawn, glm::ivec3 bricks, double reach)
+// Per brick of the volume's grid, the largest |H| a sample in it may read: each field voxel
+// counts in every brick its trilinear support (one field voxel around it) touches.
+std::vector<float> fieldMagnitudes(const Field& field, const Geometry& volume, glm::ivec3 bricks)
+{
+    std::vector<float> most(static_cast<std::size_t>(bricks.x * bricks.y * bricks.z), 0.0f);
+    const Geometry& g = field.geometry;
+    const double support = glm::length(g.spacing);  // mm: a field voxel's reach, corner to corner
+    const double voxel = std::min({volume.spacing.x, volume.spacing.y, volume.spacing.z});
+    const int pad = static_cast<int>(std::ceil(support / voxel));
+    for (int k = 0; k < g.size.z; ++k)
+        for (int j = 0; j < g.size.y; ++j)
+            for (int i = 0; i < g.size.x; ++i) {
+                const std::size_t n = field.index(i, j, k);
+                const float m = static_cast<float>(glm::length(glm::dvec3(field.at(n, 0), field.at(n, 1), field.at(n, 2))));
+                if (m == 0.0f) continue;
+                const glm::ivec3 centre = glm::ivec3(glm::floor(volume.worldToIndex(g.indexToWorld({i, j, k})) + 0.5));
+                const glm::ivec3 lo = glm::clamp((centre - pad) / kBrick, glm::ivec3(0), bricks - 1);
+                const glm::ivec3 hi = glm::clamp((centre + pad) / kBrick, glm::ivec3(-1), bricks - 1);
+                for (int c = lo.z; c <= hi.z; ++c)
+                    for (int b = lo.y; b <= hi.y; ++b)
+                        for (int a = lo.x; a <= hi.x; ++a) {
+                            float& at = most[brickIndex({a, b, c}, bricks)];
+                            at = std::max(at, m);
+                        }
+            }
+    return most;
+}
+
+// Per brick, the mm the warp chain may move its samples: X_{k+1} = X_k + t a_k H_k(X_k), so
+// step k reads H_k up to the steps before it away, and the reaches add up.
+std::vector<float> brickReach(const std::vector<WarpStep>& warps, const Geometry& volume, glm::ivec3 bricks, double brickMm)
+{
+    std::vector<float> reach(static_cast<std::size_t>(bricks.x * bricks.y * bricks.z), 0.0f);
+    double before = 0;  // the most the earlier steps move anything
+    for (const WarpStep& w : warps) {
+        std::vector<float> m = fieldMagnitudes(*w.field, volume, bricks);
+        maxFilter(m, bricks, static_cast<int>(std::ceil(before / brickMm)));
+        for (std::size_t b = 0; b < reach.size(); ++b) reach[b] += static_cast<float>(w.amount) * m[b];
+        before += w.amount * w.field->largest();
+    }
+    return reach;
+}
+
+// Keeps every brick with an occupied one within its own reach (a box of bricks), by a 3D
+// prefix sum of the occupied bricks.
+void growByReach(std::vector<std::uint8_t>& keep, glm::ivec3 bricks, const std::vector<float>& reach, double brickMm)
+{
+    const glm::ivec3 p = bricks + 1;
+    std::vector<std::uint32_t> sum(static_cast<std::size_t>(p.x) * p.y * p.z, 0);
+    auto s = [&](int i, int j, int k) -> std::uint32_t& { return sum[(static_cast<std::size_t>(k) * p.y + j) * p.x + i]; };
+    for (int k = 0; k < bricks.z; ++k)
+        for (int j = 0; j < bricks.y; ++j)
+            for (int i = 0; i < bricks.x; ++i)
+                s(i + 1, j + 1, k + 1) = (keep[brickIndex({i, j, k}, bricks)] ? 1u : 0u) + s(i, j + 1, k + 1) + s(i + 1, j, k + 1) +
+                                         s(i + 1, j + 1, k) - s(i, j, k + 1) - s(i, j + 1, k) - s(i + 1, j, k) + s(i, j, k);
+    auto occupied = [&](glm::ivec3 lo, glm::ivec3 hi) {  // any kept brick in [lo, hi]
+        const glm::ivec3 a = lo, b = hi + 1;
+        const std::int64_t n = std::int64_t(s(b.x, b.y, b.z)) - s(a.x, b.y, b.z) - s(b.x, a.y, b.z) - s(b.x, b.y, a.z) + s(a.x, a.y, b.z) +
+                               s(a.x, b.y, a.z) + s(b.x, a.y, a.z) - s(a.x, a.y, a.z);
+        return n > 0;
+    };
+    for (int k = 0; k < bricks.z; ++k)
+        for (int j = 0; j < bricks.y; ++j)
+            for (int i = 0; i < bricks.x; ++i) {
+                const std::size_t b = brickIndex({i, j, k}, bricks);
+                const int r = static_cast<int>(std::ceil(reach[b] / brickMm));
+                if (keep[b] || r == 0) continue;
+                const glm::ivec3 n{i, j, k};
+                if (occupied(glm::max(n - r, glm::ivec3(0)), glm::min(n + r, bricks - 1))) keep[b] = 255;
+            }
+}
+
+// Per brick, whether any sample in it may be visible. Under warps of known reach the grid is
+// the unwarped volume's, each brick grown by its own reach: a sample there takes its value
+// from at most that far, and far from a deformation skipping stays as tight as without one.
+std::vector<std::uint8_t> buildOccupancy(const compositor::Drawn& drawn, glm::ivec3 bricks, const std::vector<WarpStep>& warps)
 {
     const auto tmpl = compositor::compositorTemplate("occupancy");
     ProgramRequest r = drawn.made->request;
@@ -228,19 +309,20 @@ std::vector<std::uint8_t> buildOccupancy(const compositor::Drawn& drawn, glm::iv
                     for (int dj = -1; dj <= 1; ++dj)
                         for (int di = -1; di <= 1; ++di) {
                             const glm::ivec3 n = glm::clamp(glm::ivec3(i + di, j + dj, k + dk), glm::ivec3(0), bricks - 1);
-                            keep[static_cast<size_t>((n.z * bricks.y + n.y) * bricks.x + n.x)] = 255;
+                            keep[brickIndex(n, bricks)] = 255;
                         }
             }
+    if (warps.empty()) return keep;
     const glm::dvec3 spacing = drawn.geometry.spacing;
     const double brickMm = kBrick * std::min({spacing.x, spacing.y, spacing.z});
-    dilate(keep, bricks, static_cast<int>(std::ceil(reach / brickMm)));
+    growByReach(keep, bricks, brickReach(warps, drawn.geometry, bricks, brickMm), brickMm);
     return keep;
 }
 
 void RaycastRenderer::buildSkipping() const
 {
     gl::ScopedNode scope(drawn.nodeId);
-    const std::vector<std::uint8_t> keep = buildOccupancy(drawn, bricks, reach);
+    const std::vector<std::uint8_t> keep = buildOccupancy(drawn, bricks, warps);
     occupancy = std::make_shared<gl::Texture>(gl::TextureDesc{GL_TEXTURE_3D, GL_R8, bricks, GL_NEAREST, GL_CLAMP_TO_EDGE});
     occupancy->upload({GL_RED, GL_UNSIGNED_BYTE, keep.data()});
     coarse = coarsen(keep, bricks);
@@ -281,7 +363,7 @@ Outputs evaluate(NodeContext& c)
     // The occupancy grid is built at the first full frame, so that an edit shows at once in the
     // viewer's draft frames; `mgr render` builds it before its first picture all the same.
     r->skipEmpty = c.text("empty_space") == "auto" && occupancySafe(r->drawn.made->request);
-    r->reach = warpReach(r->drawn.made->request).value_or(0.0);
+    r->warps = warpChain(r->drawn.made->request).value_or(std::vector<WarpStep>{});
     return {{"frame", r}};
 }
 

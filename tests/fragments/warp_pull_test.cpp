@@ -288,7 +288,12 @@ TEST_CASE("fragments/warp_pull: the ray caster keeps empty-space skipping under 
                               "  w: {type: shader.fragment, file: " + dir + "/window.glsl, inputs: {value: v.value}, params: {center: 40, width: 80}}\n"
                               "  g: {type: shader.fragment, file: " + dir + "/grayscale.glsl, inputs: {level: w.windowed}, params: {opacity: 0.3}}\n"
                               "  skipping: {type: compositor.raycast, volume: pelvis.intensity, color: g.color, position: pull.warped}\n"
-                              "  every: {type: compositor.raycast, volume: pelvis.intensity, color: g.color, position: pull.warped, empty_space: 'off'}\n";
+                              "  every: {type: compositor.raycast, volume: pelvis.intensity, color: g.color, position: pull.warped, empty_space: 'off'}\n"
+                              // Chained halves: the second step reads its field where the first has moved the sample.
+                              "  half_a: {type: shader.fragment, file: " + dir + "/warp_pull.glsl, inputs: {field: filling}, params: {amount: 1.0}}\n"
+                              "  half_b: {type: shader.fragment, file: " + dir + "/warp_pull.glsl, inputs: {field: filling, position: half_a.warped}, params: {amount: 1.0}}\n"
+                              "  chain_skipping: {type: compositor.raycast, volume: pelvis.intensity, color: g.color, position: half_b.warped}\n"
+                              "  chain_every: {type: compositor.raycast, volume: pelvis.intensity, color: g.color, position: half_b.warped, empty_space: 'off'}\n";
     auto f = loadYaml(scene);
     const auto skipping = f->evaluateAs<FrameSource>("skipping");
     CHECK(skipping->describe().find("empty-space skipping") != std::string::npos);
@@ -299,5 +304,7 @@ TEST_CASE("fragments/warp_pull: the ray caster keeps empty-space skipping under 
         CHECK(imageStats(a).spread > 0.05);
         MESSAGE("t " << t << ": largest difference " << largestDifference(a, b));
         CHECK(largestDifference(a, b) < 1e-6);  // without the grown grid: 0.02 at t = 1
+        CHECK(largestDifference(renderAt(*f, "chain_skipping", t), renderAt(*f, "chain_every", t)) < 1e-6);
     }
+    CHECK(f->evaluateAs<FrameSource>("chain_skipping")->describe().find("empty-space skipping") != std::string::npos);
 }
