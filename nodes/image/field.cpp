@@ -1,5 +1,6 @@
 // image.field: a displacement field from a vector file, as world mm on its own grid.
 #include <algorithm>
+#include <cmath>
 #include <iomanip>
 #include <sstream>
 
@@ -92,8 +93,11 @@ Outputs evaluate(NodeContext& c)
     if (c.text("precision") == "float16") field->storage = Field::Storage::Float16;
     if (c.text("precision") == "uint8" && !field->quantizeToBytes()) {
         const glm::dvec3 spacing = field->geometry.spacing;
+        double most = 0;
+        for (std::size_t i = 0; i < field->voxelCount(); ++i)
+            for (int k = 0; k < 3; ++k) most = std::max(most, std::abs(field->at(i, k)));
         std::ostringstream text;
-        text << std::setprecision(3) << "displacements reach " << field->largest() << " mm, past the 8-bit range of 8 voxels ("
+        text << std::setprecision(3) << "a displacement component reaches " << most << " mm, past the 8-bit range of 8 voxels ("
              << 8.0 * std::min({spacing.x, spacing.y, spacing.z}) << " mm): use float16 or float32";
         throw c.error("precision", text.str());
     }

@@ -123,6 +123,6 @@ TEST_CASE("nodes/image.field: uint8 stores the seed's bytes: steps of 1/16 voxel
     CHECK(worst > 0.0);                 // and it did round
     CHECK(vectorAt(*h, 0, 0, 0).x == 0.0);  // zero is a byte of its own (128)
     CHECK_THROWS_WITH_AS(f->evaluate("far"), doctest::Contains("s.yaml:5:"), SceneError);
-    CHECK_THROWS_WITH_AS(f->evaluate("far"), doctest::Contains("displacements reach 16.5 mm, past the 8-bit range of 8 voxels (16 mm)"),
+    CHECK_THROWS_WITH_AS(f->evaluate("far"), doctest::Contains("a displacement component reaches 16.5 mm, past the 8-bit range of 8 voxels (16 mm)"),
                          SceneError);
 }

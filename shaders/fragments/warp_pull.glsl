@@ -16,7 +16,9 @@ outputs:
 void mgr_warp_pull(sampler3D field, MgrVolume field_info, vec3 position, float time, float amount, out vec3 warped)
 {
     vec3 tex = mgr_volume_tex(field_info, position);
-    // scale and offset decode an 8-bit field (1 and 0 for float ones)
-    vec3 h = mgr_volume_inside_at(tex) ? textureLod(field, tex, 0.0).rgb * field_info.scale + field_info.offset : vec3(0.0);
-    warped = position + amount * time * h;
+    // A branch, not a select: a group of samples outside the field's box (or at time 0) skips
+    // the fetch. scale and offset decode an 8-bit field (1 and 0 for float ones).
+    warped = position;
+    if (amount * time != 0.0 && mgr_volume_inside_at(tex))
+        warped += amount * time * (textureLod(field, tex, 0.0).rgb * field_info.scale + field_info.offset);
 }
