@@ -127,7 +127,7 @@ Outputs evaluate(NodeContext& c)
     auto u2xBoundary = u2xMap(shapes, catalog->u2xSize, true);
     if (const auto motion = c.transform()) {
         RigidMotion shared = *motion;
-        shared.center = motion->center.value_or(geometry.indexToWorld(glm::dvec3(geometry.size - 1) / 2.0));
+        shared.center = motion->center.value_or(geometry.centre());
         moveRigidly(*x2u, shared);
         moveRigidly(*objects, shared);
         movePoints(*u2xMedial, shared);

@@ -669,9 +669,8 @@ Outputs evaluate(NodeContext& c)
     auto displacement = makeDisplacement(plan);
     // The patient's rigid error moves the anatomy; the dose stays where the plan put it.
     if (const auto motion = c.transform()) {
-        const glm::dvec3 centre = plan.grid.indexToWorld(glm::dvec3(plan.grid.size - 1) / 2.0);
         RigidMotion shared = *motion;
-        shared.center = motion->center.value_or(centre);
+        shared.center = motion->center.value_or(plan.grid.centre());
         moveRigidly(*intensity, shared);
         moveRigidly(*labels, shared);
         moveRigidly(*displacement, shared);

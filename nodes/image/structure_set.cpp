@@ -55,9 +55,8 @@ std::vector<Contour> movedContours(const NodeContext& c, const RtRoi& roi, const
 {
     std::vector<Contour> contours = roi.contours;
     if (const auto motion = c.transform()) {
-        const glm::dvec3 centre = grid.indexToWorld(glm::dvec3(grid.size - 1) / 2.0);
         for (auto& contour : contours)
-            for (auto& p : contour) p = motion->apply(p, centre);
+            for (auto& p : contour) p = motion->apply(p, grid.centre());
     }
     return contours;
 }

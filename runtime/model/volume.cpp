@@ -110,7 +110,7 @@ Geometry rigidlyMoved(const Geometry& g, const RigidMotion& motion)
 {
     Geometry moved = g;
     moved.direction = motion.rotation() * g.direction;
-    moved.origin = motion.apply(g.origin, g.indexToWorld(glm::dvec3(g.size - 1) / 2.0));
+    moved.origin = motion.apply(g.origin, g.centre());
     return moved;
 }
 

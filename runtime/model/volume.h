@@ -52,6 +52,7 @@ struct Geometry {
     std::size_t voxelCount() const;
     glm::dvec3 indexToWorld(const glm::dvec3& index) const;
     glm::dvec3 worldToIndex(const glm::dvec3& world) const;
+    glm::dvec3 centre() const { return indexToWorld(glm::dvec3(size - 1) / 2.0); }  // the middle voxel's, world mm
     bool sameGrid(const Geometry& other, double tolerance = 1e-6) const;
 };
 
