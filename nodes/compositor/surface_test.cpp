@@ -1,6 +1,9 @@
 #include <doctest/doctest.h>
 
+#include <algorithm>
+
 #include "runtime/glsl/program_builder.h"
+#include "runtime/io/mesh_io.h"
 #include "tests/support/gl_harness.h"
 
 using namespace mgr;
@@ -202,6 +205,41 @@ TEST_CASE("nodes/compositor.surface: a closed surface cut by a clip is capped at
     r.camera.azimuth = 90;
     const size_t mid = 32 * 64 + 32;
     const Frame capped = renderView(*f, "capped", r), whole = renderView(*f, "whole", r);
-    CHECK(capped.depth[mid] == doctest::Approx(whole.depth[mid]).epsilon(1e-4));
+    CHECK(capped.depth[mid] == doctest::Approx(whole.depth[mid]).epsilon(5e-6));  // the inside would be 5e-5 deeper
     CHECK(capped.rgba[4 * mid] > 0.9f);  // the cap is the ball's red, lit
+}
+
+TEST_CASE("nodes/compositor.surface: an open surface is capped once close_holes closes it, and not before")
+{
+    // The ball of the test above with its bottom (z < -6) cut away: a bowl, open below, written
+    // to a file. Cut at x = 3 and seen from +x, the centre pixel is the cap only when closed.
+    auto source = loadYaml("mgr: 1\nnodes:\n" + ball("ball", "[0, 0, 0]", 10, kRed, 1.0));
+    Mesh bowl = *source->evaluateAs<Mesh>("ball_mesh");
+    std::vector<glm::uvec3> kept;
+    for (const auto& t : bowl.triangles)
+        if (std::min({bowl.positions[t.x].z, bowl.positions[t.y].z, bowl.positions[t.z].z}) > -6.0f) kept.push_back(t);
+    REQUIRE(kept.size() < bowl.triangles.size());
+    bowl.triangles = kept;
+    TempDir dir;
+    writeMesh(bowl, dir / "bowl.ply");
+    const std::string paint = "  paint: {type: shader.fragment, file: " + fragmentFile("surface_color") + ", params: {rgba: " + kRed + "}}\n";
+    auto f = loadYaml("mgr: 1\nnodes:\n" + ball("back", "[-7, 0, 0]", 10, kBlue, 1.0) + paint +
+                      "  cut: {type: shape.plane, point: [3, 0, 0], normal: [1, 0, 0]}\n"
+                      "  open_mesh: {type: shape.mesh, file: " + (dir / "bowl.ply").string() + "}\n"
+                      "  shut_mesh: {type: shape.mesh, file: " + (dir / "bowl.ply").string() + ", close_holes: true}\n"
+                      "  open: {type: shader.surface, mesh: open_mesh, color: paint.color}\n"
+                      "  shut: {type: shader.surface, mesh: shut_mesh, color: paint.color}\n"
+                      "  open_view: {type: compositor.surface, surfaces: [open], clip: [cut]}\n"
+                      "  shut_view: {type: compositor.surface, surfaces: [shut], clip: [cut]}\n"
+                      "  whole: {type: compositor.surface, surfaces: [back]}\n");
+    FrameRequest r;
+    r.size = {64, 64};
+    r.camera.target = glm::dvec3(0.0);
+    r.camera.distance = 150.0;
+    r.camera.azimuth = 90;
+    const size_t mid = 32 * 64 + 32;
+    const Frame shut = renderView(*f, "shut_view", r), open = renderView(*f, "open_view", r), whole = renderView(*f, "whole", r);
+    // Window depths 150 mm away: the cut (x = 3) is at 0.99986, the bowl's inside (x = -10) at 0.99992.
+    CHECK(shut.depth[mid] == doctest::Approx(whole.depth[mid]).epsilon(5e-6));
+    CHECK(open.depth[mid] > whole.depth[mid] + 2e-5f);  // the bowl's inside, behind the cut
 }

@@ -38,6 +38,17 @@ std::shared_ptr<Mesh> surfaceOfLabel(const NodeContext& c)
     return std::make_shared<Mesh>(std::move(*surface));
 }
 
+// The mesh with its holes closed (wound consistently first, so that each lid agrees with its rim).
+void closeMesh(const NodeContext& c, Mesh& mesh)
+{
+    if (isClosed(mesh)) return;
+    orientTriangles(mesh);
+    closeHoles(mesh);
+    if (!isClosed(mesh))
+        throw c.error("close_holes", "'" + c.text(c.has("file") ? "file" : "labels") +
+                                         "' cannot be closed: some edges are shared by three or more triangles, or its boundary does not form loops");
+}
+
 Outputs evaluate(NodeContext& c)
 {
     check(c);
@@ -47,6 +58,7 @@ Outputs evaluate(NodeContext& c)
     } catch (const IoError& e) {
         throw c.error("file", e.what());
     }
+    if (c.flag("close_holes")) closeMesh(c, *mesh);
     if (const auto motion = c.transform()) mesh->moveRigidly(*motion);
     return {{"mesh", mesh}};
 }

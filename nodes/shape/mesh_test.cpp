@@ -598,3 +598,84 @@ TEST_CASE("nodes/shape.mesh: a transform moves the vertices about the box centre
     }
     CHECK(enclosedVolume(*given) == doctest::Approx(enclosedVolume(*still)));
 }
+
+namespace {
+// The octahedron without the faces around vertex `apex`: one hole, a square rim.
+Mesh openOctahedron(std::uint32_t apex)
+{
+    Mesh m = octahedron();
+    std::vector<glm::uvec3> kept;
+    for (const auto& t : m.triangles)
+        if (t.x != apex && t.y != apex && t.z != apex) kept.push_back(t);
+    m.triangles = kept;
+    return m;
+}
+}  // namespace
+
+TEST_CASE("nodes/shape.mesh: closeHoles lids each hole, wound with its rim, with the rim's mean attributes")
+{
+    Mesh m = openOctahedron(4);  // the top four faces gone
+    REQUIRE_FALSE(isClosed(m));
+    CHECK(closeHoles(m) == 1);
+    CHECK(isClosed(m));
+    REQUIRE(m.positions.size() == 7);
+    CHECK(glm::length(m.positions[6]) < 1e-6f);       // the square rim's centroid
+    CHECK(m.normals[6].z == doctest::Approx(1.0f));   // the lid faces up, away from the rest
+    CHECK(glm::length(m.uvt[6] - glm::vec3(0.5f, 0.5f, 1.0f)) < 1e-6f);
+    CHECK(glm::length(m.medial[6]) < 1e-6f);
+    CHECK(orientTriangles(m) == 0);    // the lid agrees with its rim, and the solid faces out
+    CHECK(enclosedVolume(m) > 0);
+
+    // A closed mesh is left alone; a fin on one edge (three triangles) cannot be closed.
+    Mesh closed = octahedron();
+    CHECK(closeHoles(closed) == 0);
+    CHECK(closed.triangles.size() == 8);
+    Mesh fin = octahedron();
+    fin.positions.push_back({3, 3, 0});
+    fin.normals.push_back({0, 0, 1});
+    fin.uvt.push_back({0, 0, 0});
+    fin.medial.push_back({0, 0, 0});
+    fin.triangles.push_back({0, 2, 6});  // on edge (0, 2), which two faces share already
+    closeHoles(fin);
+    CHECK_FALSE(isClosed(fin));
+}
+
+TEST_CASE("nodes/shape.mesh: close_holes closes a file's open surface; an unclosable one is an error at its line")
+{
+    TempDir dir;
+    // A tube: a cylinder of 16 sides without its ends, two holes.
+    Mesh tube;
+    const int sides = 16;
+    for (int k = 0; k < sides; ++k) {
+        const float a = 2.0f * 3.14159265f * static_cast<float>(k) / sides;
+        tube.positions.push_back({5.0f * std::cos(a), 5.0f * std::sin(a), -10.0f});
+        tube.positions.push_back({5.0f * std::cos(a), 5.0f * std::sin(a), 10.0f});
+    }
+    for (std::uint32_t k = 0; k < sides; ++k) {
+        const std::uint32_t a = 2 * k, b = 2 * ((k + 1) % sides);
+        tube.triangles.push_back({a, b, b + 1});
+        tube.triangles.push_back({a, b + 1, a + 1});
+    }
+    tube.computeNormals();
+    writeMesh(tube, dir / "tube.ply");
+    writeText(dir / "s.yaml", "mgr: 1\nnodes:\n  open: {type: shape.mesh, file: tube.ply}\n"
+                              "  shut: {type: shape.mesh, file: tube.ply, close_holes: true}\n");
+    auto f = loadFile(dir / "s.yaml");
+    CHECK_FALSE(isClosed(*f->evaluateAs<Mesh>("open")));
+    const auto shut = f->evaluateAs<Mesh>("shut");
+    CHECK(isClosed(*shut));
+    CHECK(shut->triangles.size() == tube.triangles.size() + 2 * sides);
+    CHECK(enclosedVolume(*shut) == doctest::Approx(20.0 * 0.5 * sides * 25.0 * std::sin(2.0 * 3.14159265 / sides)).epsilon(1e-3));
+
+    // The seed's cube without its face 3 7 8 4 (open), with a fin on edge 1-2, which two faces
+    // share already: three triangles on one edge. (BYU is read by MGR itself, which keeps the
+    // fin; OpenMesh's readers drop such faces.)
+    writeText(dir / "fin.byu", "1 9 6 23 0\n1 6\n"
+                               "1 1 1\n1 1 -1\n1 -1 1\n1 -1 -1\n-1 1 1\n-1 1 -1\n-1 -1 1\n-1 -1 -1\n3 3 0\n"
+                               "1 3 4 -2 5 7 8 -6 1 5 6 -2\n1 5 7 -3 2 6 8 -4\n1 2 -9\n");
+    writeText(dir / "bad.yaml", "mgr: 1\nnodes:\n  shut:\n    type: shape.mesh\n    file: fin.byu\n    close_holes: true\n");
+    const SceneError e = expectSceneErrorInFile(dir / "bad.yaml");
+    CHECK(e.nodeId() == "shut");
+    CHECK(e.line() == 6);
+    CHECK(e.message().find("cannot be closed") != std::string::npos);
+}

@@ -39,4 +39,10 @@ std::size_t orientTriangles(Mesh& mesh);
 // Whether every edge is shared by exactly two triangles (a closed, edge-manifold surface).
 bool isClosed(const Mesh& mesh);
 
+// Closes each hole of a consistently wound mesh: every loop of edges used by one triangle only
+// is fanned from a new vertex at the loop's centroid (normal: the fan's, turned away from the
+// mesh's box centre; (u, v, t) and medial position: the loop's means). Returns the holes closed.
+// A boundary that does not form loops (a non-manifold edge) is left open: check isClosed.
+std::size_t closeHoles(Mesh& mesh);
+
 }  // namespace mgr

@@ -1,8 +1,10 @@
-// Triangle topology: consistent winding (orientTriangles) and closedness (isClosed), from sorted half-edges.
+// Triangle topology: consistent winding (orientTriangles), closedness (isClosed) and closing
+// holes (closeHoles), from sorted half-edges.
 #include "runtime/io/mesh_io.h"
 
 #include <algorithm>
 #include <cstdint>
+#include <map>
 #include <utility>
 #include <vector>
 
@@ -130,6 +132,86 @@ std::size_t orientTriangles(Mesh& mesh)
         }
     }
     return flipped;
+}
+
+namespace {
+// The edges used by one triangle only, directed as that triangle traverses them.
+std::multimap<std::uint32_t, std::uint32_t> boundaryEdges(const Mesh& mesh)
+{
+    std::multimap<std::uint32_t, std::uint32_t> next;  // from vertex -> to vertex
+    const auto edges = halfEdges(mesh);
+    for (std::size_t i = 0; i < edges.size();) {
+        std::size_t j = i;
+        while (j < edges.size() && edges[j].key == edges[i].key) ++j;
+        if (j - i == 1) {
+            const auto lo = static_cast<std::uint32_t>(edges[i].key >> 32), hi = static_cast<std::uint32_t>(edges[i].key);
+            if (edges[i].forward) next.emplace(lo, hi);
+            else next.emplace(hi, lo);
+        }
+        i = j;
+    }
+    return next;
+}
+
+// One loop of boundary edges from `start`, taking each edge out of `next`; empty where the
+// walk comes to a vertex with no edge left before it is back (the boundary is not a loop).
+std::vector<std::uint32_t> takeLoop(std::multimap<std::uint32_t, std::uint32_t>& next, std::uint32_t start)
+{
+    std::vector<std::uint32_t> loop{start};
+    std::uint32_t at = start;
+    const std::size_t edges = next.size();
+    for (std::size_t taken = 0; taken < edges; ++taken) {
+        const auto it = next.find(at);
+        if (it == next.end()) return {};
+        at = it->second;
+        next.erase(it);
+        if (at == start) return loop;
+        loop.push_back(at);
+    }
+    return {};
+}
+
+template <class T> T meanOver(const std::vector<T>& values, const std::vector<std::uint32_t>& loop)
+{
+    T sum(0.0f);
+    for (std::uint32_t v : loop) sum += values[v];
+    return sum / static_cast<float>(loop.size());
+}
+
+// Fans the loop from a new vertex at its centroid, wound against the boundary's triangles (so
+// that the two agree along each edge); its attributes are the loop's means.
+void fanLoop(Mesh& mesh, const std::vector<std::uint32_t>& loop, const glm::vec3& meshCentre)
+{
+    const auto centre = static_cast<std::uint32_t>(mesh.positions.size());
+    const glm::vec3 c = meanOver(mesh.positions, loop);
+    glm::vec3 normal(0.0f);
+    for (std::size_t k = 0; k < loop.size(); ++k) {
+        const std::uint32_t a = loop[k], b = loop[(k + 1) % loop.size()];
+        mesh.triangles.push_back({b, a, centre});
+        normal += glm::cross(mesh.positions[a] - mesh.positions[b], c - mesh.positions[b]);
+    }
+    mesh.positions.push_back(c);
+    const float n = glm::length(normal);
+    normal = n > 0.0f ? normal / n : glm::vec3(0.0f, 0.0f, 1.0f);
+    if (glm::dot(normal, c - meshCentre) < 0.0f) normal = -normal;  // a lid faces away from the rest
+    if (!mesh.normals.empty()) mesh.normals.push_back(normal);
+    if (!mesh.uvt.empty()) mesh.uvt.push_back(meanOver(mesh.uvt, loop));
+    if (!mesh.medial.empty()) mesh.medial.push_back(meanOver(mesh.medial, loop));
+}
+}  // namespace
+
+std::size_t closeHoles(Mesh& mesh)
+{
+    auto next = boundaryEdges(mesh);
+    const glm::vec3 meshCentre = 0.5f * (mesh.boundsMin() + mesh.boundsMax());
+    std::size_t closed = 0;
+    while (!next.empty()) {
+        const std::vector<std::uint32_t> loop = takeLoop(next, next.begin()->first);
+        if (loop.size() < 3) continue;  // two triangles folded onto one edge pair, or no loop
+        fanLoop(mesh, loop, meshCentre);
+        ++closed;
+    }
+    return closed;
 }
 
 }  // namespace mgr

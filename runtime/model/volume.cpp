@@ -229,8 +229,9 @@ void Volume::set(std::size_t voxel, int component, double value)
 bool Volume::containsIndex(const glm::dvec3& index) const
 {
     // Voxel centres are at integer indices; half a voxel beyond them still belongs to the grid.
+    // Written so that a NaN index is outside.
     for (int c = 0; c < 3; ++c)
-        if (index[c] < -0.5 || index[c] > geometry.size[c] - 0.5) return false;
+        if (!(index[c] >= -0.5 && index[c] <= geometry.size[c] - 0.5)) return false;
     return true;
 }
 

@@ -1,5 +1,9 @@
 #include <doctest/doctest.h>
 
+#include <cmath>
+
+#include <glm/glm.hpp>
+
 #include "runtime/glsl/program_builder.h"
 #include "runtime/model/catalog.h"
 #include "tests/support/gl_harness.h"
@@ -52,6 +56,52 @@ TEST_CASE("fragments/catalog_window: exactly the (u, v) range of the object goes
     auto every = [](const std::vector<glm::dvec3>& v) { return std::max<size_t>(1, v.size() / 40); };
     for (size_t n = 0; n < in.size(); n += every(in)) CHECK(alpha(in[n]) == 0.0f);
     for (size_t n = 0; n < out.size(); n += every(out)) CHECK(alpha(out[n]) == doctest::Approx(0.8f));
+}
+
+TEST_CASE("fragments/catalog_window: samples just behind a window's u or v face get that face's normal as their cap normal")
+{
+    auto f = loadYaml(kScene);
+    const auto catalog = f->evaluateAs<Catalog>("cat");
+    const auto x2u = f->evaluate("cat.x2u");
+    const glm::vec2 u{0.3f, 0.6f}, v{0.2f, 0.7f};
+    // A ray from `back` (inside the window) to `x` (past its face): the cap reaches back to it.
+    auto run = [&](const glm::vec3& back, const glm::vec3& x, float cap, const std::string& output) {
+        const Json params = {{"object", 1}, {"u", {u.x, u.y}}, {"v", {v.x, v.y}}, {"t", {0.0, 1.0}}, {"cap", cap}};
+        ProbeCase c;
+        c.inputs["color"] = glm::vec4(0.2f, 0.4f, 0.6f, 1.0f);
+        c.inputs["x2u"] = x2u;
+        c.position = x;
+        c.direction = glm::normalize(x - back);
+        return runFragment("catalog_window", params, c, output);
+    };
+    for (float t : {0.3f, 0.6f}) {
+        CAPTURE(t);
+        for (float vv : {0.3f, 0.45f, 0.6f}) {
+            CAPTURE(vv);
+            // Out of the window through its u = 0.6 face, along the object.
+            const glm::vec3 back = catalog->toWorld(1, u.y - 0.05f, vv, t), x = catalog->toWorld(1, u.y + 0.03f, vv, t);
+            const glm::vec3 along = glm::normalize(x - back);
+            const float reach = glm::length(x - back);
+            CHECK(run(back, x, reach, "windowed").a == doctest::Approx(1.0f));  // kept: capped, not cut
+            const glm::vec3 n(run(back, x, reach, "cap_normal"));
+            CHECK(glm::length(n) == doctest::Approx(1.0f).epsilon(0.01));
+            CHECK(std::abs(glm::dot(n, along)) > 0.85f);
+            // The same sample with a cap too short to reach the window: no cap.
+            CHECK(glm::length(glm::vec3(run(back, x, 0.2f * reach, "cap_normal"))) == 0.0f);
+        }
+        for (float uu : {0.4f, 0.5f}) {
+            CAPTURE(uu);
+            // Out through its v = 0.7 face, around the object.
+            const glm::vec3 back = catalog->toWorld(1, uu, v.y - 0.06f, t), x = catalog->toWorld(1, uu, v.y + 0.04f, t);
+            const glm::vec3 around = glm::normalize(x - back);
+            const glm::vec3 n(run(back, x, glm::length(x - back), "cap_normal"));
+            CHECK(glm::length(n) == doctest::Approx(1.0f).epsilon(0.01));
+            CHECK(std::abs(glm::dot(n, around)) > 0.85f);
+        }
+    }
+    // A ray that never crossed the window: no cap.
+    const glm::vec3 a = catalog->toWorld(1, 0.8f, 0.9f, 0.5f), b = catalog->toWorld(1, 0.9f, 0.9f, 0.5f);
+    CHECK(glm::length(glm::vec3(run(a, b, glm::length(b - a), "cap_normal"))) == 0.0f);
 }
 
 TEST_CASE("fragments/catalog_window: a range outside [0, 1] is an error at its line")

@@ -1,5 +1,7 @@
 #include <doctest/doctest.h>
 
+#include <limits>
+
 #include <cmath>
 
 #include "runtime/engine/scene_error.h"
@@ -34,6 +36,10 @@ TEST_CASE("runtime/volume: trilinear sampling interpolates between voxel centres
     CHECK(v.sampleLinear({3.0, 3.0, 5.0}) == doctest::Approx(1.5 + 15 + 250));
     CHECK(v.sampleNearest({2.9, 0, 0}) == doctest::Approx(1.0));
     CHECK(std::isnan(v.sampleLinear({-1.5, 0, 0})));  // beyond the half-voxel border
+    // A NaN position is outside the grid, not an index computed from it.
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    CHECK_FALSE(v.containsIndex({nan, 0.0, 0.0}));
+    CHECK(std::isnan(v.sampleNearest({0.0, nan, 0.0})));
     CHECK(v.range[0].max == doctest::Approx(333));
 }
 
