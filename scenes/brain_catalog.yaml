@@ -36,7 +36,8 @@ nodes:
   # The window: the objects solid in their (u, v, t) colours, lit by the T1's gradient, with
   # the window's faces lit flat as caps.
   t1: {type: image.volume, file: ../data/mricron/ch2better.nii.gz}
-  t1_gradient: {type: shader.fragment, file: ../shaders/fragments/gradient.glsl, inputs: {volume: t1}}
+  t1_gradient_volume: {type: image.gradient, source: t1}
+  t1_gradient: {type: shader.fragment, file: ../shaders/fragments/sample_vector.glsl, inputs: {volume: t1_gradient_volume}}
   solid:
     type: shader.fragment
     file: ../shaders/fragments/catalog_uvt.glsl
@@ -50,7 +51,7 @@ nodes:
   lit:
     type: shader.fragment
     file: ../shaders/fragments/phong.glsl
-    inputs: {color: cut.windowed, gradient: t1_gradient.gradient, cut_normal: cut.cap_normal}
+    inputs: {color: cut.windowed, gradient: t1_gradient.value, cut_normal: cut.cap_normal}
     params: {min_gradient: 15}
   window:
     type: compositor.raycast

@@ -18,6 +18,13 @@ struct Tolerance {
     double ssim = 0.97;
     double meanError = 0.015;
 };
+// A golden image: the file, and the time and view it shows.
+struct Golden {
+    fs::path file;
+    double time = 0;
+    std::string view;
+};
+
 const std::map<std::string, Tolerance> kTolerances{{"ct_head", {0.96, 0.02}}};
 
 bool needsData(const fs::path& scene)
@@ -42,26 +49,29 @@ TEST_CASE("golden: every scene renders as its golden image, and none is blank")
         auto scene = loadFile(entry.path());
         const fs::path golden = fs::path(MGR_TEST_DIR) / "golden" / (name + ".png");
         REQUIRE_MESSAGE(fs::exists(golden), "no golden image: look at the render, then run tools/update-golden.sh");
-        // NAME.png at the scene's time; NAME-tT.png, where there is one, at time T.
-        std::vector<std::pair<fs::path, double>> goldens{{golden, outputRequest(scene->scene).time}};
+        // NAME.png: the output view at the scene's time; NAME-tT.png, where there is one, at
+        // time T; NAME-vVIEW.png, the view VIEW.
+        std::vector<Golden> goldens{{golden, outputRequest(scene->scene).time, outputView(scene->scene)}};
         for (const auto& other : fs::directory_iterator(golden.parent_path())) {
-            const std::string file = other.path().filename().string();
-            if (file.rfind(name + "-t", 0) == 0 && other.path().extension() == ".png")
-                goldens.push_back({other.path(), std::stod(other.path().stem().string().substr(name.size() + 2))});
+            const std::string stem = other.path().stem().string();
+            if (other.path().extension() != ".png" || stem.rfind(name + "-", 0) != 0 || stem.size() < name.size() + 3) continue;
+            const char kind = stem[name.size() + 1];
+            const std::string rest = stem.substr(name.size() + 2);
+            if (kind == 't') goldens.push_back({other.path(), std::stod(rest), outputView(scene->scene)});
+            if (kind == 'v') goldens.push_back({other.path(), outputRequest(scene->scene).time, rest});
         }
-        for (const auto& golden_at : goldens) {
-            const fs::path& file = golden_at.first;
-            const double time = golden_at.second;  // CAPTURE is a lambda: clang 14 cannot capture a structured binding
-            CAPTURE(time);
+        for (const Golden& g : goldens) {
+            const std::string file = g.file.filename().string();
+            CAPTURE(file);
             FrameRequest request = outputRequest(scene->scene);
             request.size = {128, 128};
-            request.time = time;
-            const Frame frame = renderView(*scene, outputView(scene->scene), request);
+            request.time = g.time;
+            const Frame frame = renderView(*scene, g.view, request);
             const ImageStats stats = imageStats(frame);
             CHECK_MESSAGE(stats.spread > 0.02, "the picture is (nearly) constant");
             CHECK_MESSAGE(stats.covered > 0.05, "the picture is (nearly) all background");
             const Tolerance t = kTolerances.count(name) ? kTolerances.at(name) : Tolerance{};
-            const ImageDifference d = compareFrames(frame, readFrame(file));
+            const ImageDifference d = compareFrames(frame, readFrame(g.file));
             CAPTURE(d.ssim);
             CAPTURE(d.meanError);
             CHECK(d.ssim >= t.ssim);

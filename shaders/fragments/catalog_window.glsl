@@ -1,7 +1,7 @@
 /*--- mgr-fragment
 name: catalog_window
-doc: "A window cut into one object by its own coordinates, like the seed's u in [0.3, 0.6], v in [0.5, 0.7] cut into an organ's wall: samples of catalog object `object` whose (u, v, t) lie inside the ranges become transparent; every other sample keeps its colour. Ranges are [low, high]; v's may wrap (low > high: across the seam at 0 / 1). The window's faces are capped: a sample of the object within `cap` mm behind a face (the point `cap` mm toward the eye is in the window) gets that face's normal as `cap_normal`, which phong and gooch take as their cut_normal to light the face flat."
-stage: classify
+doc: "A window cut into one object by its own coordinates, like the seed's u in [0.3, 0.6], v in [0.5, 0.7] cut into an organ's wall: samples of catalog object `object` whose (u, v, t) lie inside the ranges become transparent; every other sample keeps its colour. Ranges are [low, high]; v's may wrap (low > high: across the seam at 0 / 1). The window's faces are capped: a sample of the object within `cap` mm behind a face (the point `cap` mm toward the eye is in the window) gets that face's normal as `cap_normal`, which phong and gooch take as their cut_normal to light the face flat. A shade fragment, so that its `direction` (for the caps) leaves empty-space skipping on: put it before the lighting."
+stage: shade
 requires: [volume, window]
 inputs:
   color: {type: vec4}
@@ -28,22 +28,16 @@ void mgr_catalog_window(vec4 color, sampler3D x2u, MgrVolume x2u_info, vec3 posi
     bool removed = id == object && mgr_window_holds(uvt, nearestT, u, v, t);
     windowed = removed ? vec4(color.rgb, 0.0) : color;
     cap_normal = cut_normal;
-    if (removed || id != object || cap <= 0.0) return;
-    int backId;
-    float backT;
-    vec3 back = mgr_catalog_uvt(x2u, x2u_info, position - cap * direction, backId, backT);
-    if (backId != object || !mgr_window_holds(back, backT, u, v, t)) return;
-    // Behind a face: the face of the coordinate the sample is furthest outside, in mm.
-    vec3 grad[3];
-    mgr_window_gradients(x2u, x2u_info, position, grad);
-    vec3 excess = mgr_window_excess(uvt, nearestT, u, v, t);
-    float best = -1.0;
-    for (int c = 0; c < 3; ++c) {
-        float m = length(grad[c]);
-        float mm = m > 0.0 ? excess[c] / m : 0.0;
-        if (excess[c] > 0.0 && m > 0.0 && mm > best) {
-            best = mm;
-            cap_normal = grad[c] / m;
+    // Branches, not early returns: llvmpipe may then skip the lookups for a group of samples
+    // none of which is behind a window's face.
+    if (!removed && id == object && cap > 0.0) {
+        int backId;
+        float backT;
+        vec3 back = mgr_catalog_uvt(x2u, x2u_info, position - cap * direction, backId, backT);
+        if (backId == object && mgr_window_holds(back, backT, u, v, t)) {
+            // Behind a face: the face of the coordinate the sample is furthest outside, in mm.
+            vec3 n = mgr_window_face_normal(x2u, x2u_info, position, mgr_window_excess(uvt, nearestT, u, v, t));
+            if (dot(n, n) > 0.0) cap_normal = n;
         }
     }
 }

@@ -104,6 +104,51 @@ TEST_CASE("fragments/catalog_window: samples just behind a window's u or v face 
     CHECK(glm::length(glm::vec3(run(a, b, glm::length(b - a), "cap_normal"))) == 0.0f);
 }
 
+TEST_CASE("fragments/catalog_window: in the ray caster a window's floor is lit as a cap, and only the window's pixels change")
+{
+    // The tube, solid and uniform (phong leaves its flat inside unshaded), seen from the front
+    // with the outer half of its wall cut away over u in [0.3, 0.7], all around: a core at t = 0.5.
+    const std::string dir = (shaderDir() / "fragments").string();
+    auto scene = [&](double cap) {
+        return kScene + "  colour: {type: shader.fragment, file: " + dir + "/catalog_uvt.glsl, inputs: {x2u: cat.x2u}, params: {opacity: 1}}\n"
+               "  cut: {type: shader.fragment, file: " + dir + "/catalog_window.glsl, inputs: {color: colour.color, x2u: cat.x2u},"
+               " params: {u: [0.3, 0.7], v: [0.0, 1.0], t: [0.5, 1.0], cap: " + std::to_string(cap) + "}}\n"
+               "  grad: {type: shader.fragment, file: " + dir + "/gradient.glsl, inputs: {volume: arc.intensity}}\n"
+               "  lit: {type: shader.fragment, file: " + dir + "/phong.glsl,"
+               " inputs: {color: cut.windowed, gradient: grad.gradient, cut_normal: cut.cap_normal}, params: {min_gradient: 50}}\n"
+               "  view: {type: compositor.raycast, volume: arc.intensity, color: lit.shaded, step: 0.5}\n";
+    };
+    auto uncut = kScene + "  colour: {type: shader.fragment, file: " + dir + "/catalog_uvt.glsl, inputs: {x2u: cat.x2u}, params: {opacity: 1}}\n"
+                 "  grad: {type: shader.fragment, file: " + dir + "/gradient.glsl, inputs: {volume: arc.intensity}}\n"
+                 "  lit: {type: shader.fragment, file: " + dir + "/phong.glsl, inputs: {color: colour.color, gradient: grad.gradient}, params: {min_gradient: 50}}\n"
+                 "  view: {type: compositor.raycast, volume: arc.intensity, color: lit.shaded, step: 0.5}\n";
+    FrameRequest r;
+    r.size = {96, 96};
+    r.background = {0, 0, 0, 1};
+    r.camera.elevation = 0;
+    r.camera.distance = 450;
+    auto capped = loadYaml(scene(2.0)), flat = loadYaml(scene(0.0)), whole = loadYaml(uncut);
+    const Frame a = renderView(*capped, "view", r), b = renderView(*flat, "view", r), w = renderView(*whole, "view", r);
+    int changed = 0, changedOutsideWindow = 0, windowPixels = 0;
+    for (size_t p = 0; p < a.rgba.size() / 4; ++p) {
+        float dCap = 0, dWindow = 0;
+        for (int c = 0; c < 3; ++c) {
+            dCap = std::max(dCap, std::abs(a.rgba[4 * p + c] - b.rgba[4 * p + c]));
+            dWindow = std::max(dWindow, std::abs(b.rgba[4 * p + c] - w.rgba[4 * p + c]));
+        }
+        const bool inWindow = dWindow > 0.02f;  // the window changed what this pixel shows
+        windowPixels += inWindow;
+        changed += dCap > 0.05f;
+        changedOutsideWindow += dCap > 0.05f && !inWindow;
+    }
+    CAPTURE(windowPixels);
+    CAPTURE(changed);
+    CAPTURE(changedOutsideWindow);
+    CHECK(windowPixels > 300);  // 548 here
+    CHECK(changed > windowPixels / 4);          // the floor is shaded now
+    CHECK(changedOutsideWindow < changed / 20); // and nothing else changed
+}
+
 TEST_CASE("fragments/catalog_window: a range outside [0, 1] is an error at its line")
 {
     const std::string dir = (shaderDir() / "fragments").string();
