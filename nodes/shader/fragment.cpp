@@ -50,6 +50,7 @@ Json paramSchema(const FragmentParam& p)
     if (p.type == "float") s["type"] = "number";
     else if (p.type == "int") s["type"] = "integer";
     else if (p.type == "bool") s["type"] = "boolean";
+    else if (p.type == "transform") s = textureTransformSchema();
     else {
         const int n = p.type.back() - '0';  // vec2..vec4, color3, color4
         Json item = {{"type", "number"}};

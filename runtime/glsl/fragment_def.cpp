@@ -8,6 +8,7 @@
 #include "runtime/engine/scene_error.h"
 #include "runtime/engine/yaml_json.h"
 #include "runtime/engine/value_type.h"
+#include "runtime/model/volume.h"
 #include "runtime/base/paths.h"
 #include "runtime/base/text.h"
 
@@ -67,7 +68,7 @@ FragmentParam readParam(const std::string& name, const YAML::Node& n, const fs::
     FragmentParam p;
     p.name = name;
     p.type = scalar(n, "type");
-    static const std::vector<std::string> types{"float", "int", "bool", "vec2", "vec3", "vec4", "color3", "color4"};
+    static const std::vector<std::string> types{"float", "int", "bool", "vec2", "vec3", "vec4", "color3", "color4", "transform"};
     if (std::find(types.begin(), types.end(), p.type) == types.end())
         fail(file, line, "param '" + name + "': type '" + p.type + "' is not one of " + join(types, ", "));
     if (!n["default"]) fail(file, line, "param '" + name + "' needs a default");
@@ -170,10 +171,50 @@ std::string samplerFor(const std::string& dataType) { return gpuBindingOf(dataTy
 
 std::string infoStructFor(const std::string& dataType) { return gpuBindingOf(dataType)->infoStruct; }
 
+glm::mat4 textureTransform(const Json& value)
+{
+    auto vec3Of = [](const Json& v, double fill) {
+        if (v.is_number()) return glm::dvec3(v.get<double>());
+        glm::dvec3 out(fill);
+        for (size_t i = 0; i < 3 && v.is_array() && i < v.size(); ++i) out[static_cast<int>(i)] = v[i].get<double>();
+        return out;
+    };
+    if (value.contains("matrix")) {
+        glm::mat4 m(1.0f);
+        for (int row = 0; row < 4; ++row)
+            for (int col = 0; col < 4; ++col) m[col][row] = value["matrix"][static_cast<size_t>(row)][static_cast<size_t>(col)].get<float>();
+        return m;
+    }
+    const glm::dvec3 scale = value.contains("scale") ? vec3Of(value["scale"], 1.0) : glm::dvec3(1.0);
+    const glm::dmat3 r = value.contains("rotate") ? rigidRotation(vec3Of(value["rotate"], 0.0)) : glm::dmat3(1.0);
+    const glm::dvec3 t = value.contains("translate") ? vec3Of(value["translate"], 0.0) : glm::dvec3(0.0);
+    glm::dmat4 m(r * glm::dmat3(scale.x, 0, 0, 0, scale.y, 0, 0, 0, scale.z));
+    m[3] = glm::dvec4(t, 1.0);
+    return glm::mat4(m);
+}
+
+Json textureTransformSchema()
+{
+    const Json number3 = {{"type", "array"}, {"items", {{"type", "number"}}}, {"minItems", 3}, {"maxItems", 3}};
+    const Json row = {{"type", "array"}, {"items", {{"type", "number"}}}, {"minItems", 4}, {"maxItems", 4}};
+    const Json similarity = {{"type", "object"},
+                             {"additionalProperties", false},
+                             {"properties",
+                              {{"scale", {{"oneOf", Json::array({{{"type", "number"}, {"exclusiveMinimum", 0}}, number3})}}},
+                               {"rotate", number3},
+                               {"translate", number3}}}};
+    const Json matrix = {{"type", "object"},
+                         {"additionalProperties", false},
+                         {"required", {"matrix"}},
+                         {"properties", {{"matrix", {{"type", "array"}, {"items", row}, {"minItems", 4}, {"maxItems", 4}}}}}};
+    return {{"oneOf", Json::array({matrix, similarity})}};
+}
+
 std::string FragmentParam::glslType() const
 {
     if (type == "color3") return "vec3";
     if (type == "color4") return "vec4";
+    if (type == "transform") return "mat4";
     return type;
 }
 

@@ -2,6 +2,8 @@
 // A shader fragment as its .glsl file declares it: the YAML header between
 // "/*--- mgr-fragment" and "---*/" (stage, inputs, params, outputs) and the function after it.
 #include <filesystem>
+
+#include <glm/glm.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -27,13 +29,21 @@ struct FragmentPort {
 
 struct FragmentParam {
     std::string name;
-    std::string type;  // float, int, bool, vec2, vec3, vec4, color3, color4
+    std::string type;  // float, int, bool, vec2, vec3, vec4, color3, color4, transform (a mat4: textureTransform)
     Json defaultValue;
     std::optional<double> min, max;
     std::string ui;  // a hint for the viewer: slider, log, color, ...
     std::string doc;
-    std::string glslType() const;  // color3 -> vec3, color4 -> vec4
+    std::string glslType() const;  // color3 -> vec3, color4 -> vec4, transform -> mat4
 };
+
+// A `transform` parameter's matrix: {matrix: [[4 numbers] x 4]} (rows, the last [0, 0, 0, 1] for
+// an affine map), or a similarity {scale: s or [sx, sy, sz], rotate: [rx, ry, rz] degrees (about
+// x, then y, then z), translate: [tx, ty, tz]}: x -> translate + R (scale * x). Missing parts
+// are the identity's.
+glm::mat4 textureTransform(const Json& value);
+// The JSON Schema of a `transform` parameter's value.
+Json textureTransformSchema();
 
 struct FragmentDef {
     std::string name;  // the function is mgr_<name>

@@ -21,6 +21,7 @@ void setUniform(const gl::Program& p, const UniformSetting& u)
     else if (u.type == "vec2") p.set(u.name, glm::vec2(vecOf(u.value)));
     else if (u.type == "vec3") p.set(u.name, glm::vec3(vecOf(u.value)));
     else if (u.type == "vec4") p.set(u.name, vecOf(u.value));
+    else if (u.type == "mat4") p.set(u.name, textureTransform(u.value));
 }
 }  // namespace
 
