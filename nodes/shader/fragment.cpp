@@ -44,13 +44,14 @@ std::vector<PortType> accepted(const FragmentPort& p)
     return {FragmentValue::kType};
 }
 
-Json paramSchema(const FragmentParam& p)
+// `common`: the path of common.schema.json's $defs from where the schema lives.
+Json paramSchema(const FragmentParam& p, const std::string& common)
 {
     Json s;
     if (p.type == "float") s["type"] = "number";
     else if (p.type == "int") s["type"] = "integer";
     else if (p.type == "bool") s["type"] = "boolean";
-    else if (p.type == "transform") s = textureTransformSchema();
+    else if (p.type == "transform") s = {{"$ref", common + "texture_transform"}};
     else {
         const int n = p.type.back() - '0';  // vec2..vec4, color3, color4
         Json item = {{"type", "number"}};
@@ -158,7 +159,7 @@ Json fragmentSchema(const FragmentDef& def, bool forFile)
     }
     inputs["required"] = required;
     Json params = {{"type", "object"}, {"additionalProperties", false}, {"properties", Json::object()}};
-    for (const auto& p : def.params) params["properties"][p.name] = paramSchema(p);
+    for (const auto& p : def.params) params["properties"][p.name] = paramSchema(p, common);
     Json file = {{"$ref", common + "file"}};
     if (forFile) file = {{"type", "string"}, {"pattern", "fragments/" + def.name + "\\.glsl$"}};
     Json s = {{"$schema", "http://json-schema.org/draft-07/schema#"},

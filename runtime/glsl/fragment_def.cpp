@@ -193,23 +193,6 @@ glm::mat4 textureTransform(const Json& value)
     return glm::mat4(m);
 }
 
-Json textureTransformSchema()
-{
-    const Json number3 = {{"type", "array"}, {"items", {{"type", "number"}}}, {"minItems", 3}, {"maxItems", 3}};
-    const Json row = {{"type", "array"}, {"items", {{"type", "number"}}}, {"minItems", 4}, {"maxItems", 4}};
-    const Json similarity = {{"type", "object"},
-                             {"additionalProperties", false},
-                             {"properties",
-                              {{"scale", {{"oneOf", Json::array({{{"type", "number"}, {"exclusiveMinimum", 0}}, number3})}}},
-                               {"rotate", number3},
-                               {"translate", number3}}}};
-    const Json matrix = {{"type", "object"},
-                         {"additionalProperties", false},
-                         {"required", {"matrix"}},
-                         {"properties", {{"matrix", {{"type", "array"}, {"items", row}, {"minItems", 4}, {"maxItems", 4}}}}}};
-    return {{"oneOf", Json::array({matrix, similarity})}};
-}
-
 std::string FragmentParam::glslType() const
 {
     if (type == "color3") return "vec3";

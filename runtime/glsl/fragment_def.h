@@ -42,8 +42,7 @@ struct FragmentParam {
 // x, then y, then z), translate: [tx, ty, tz]}: x -> translate + R (scale * x). Missing parts
 // are the identity's.
 glm::mat4 textureTransform(const Json& value);
-// The JSON Schema of a `transform` parameter's value.
-Json textureTransformSchema();
+// (A `transform` parameter's schema is schemas/common.schema.json's texture_transform.)
 
 struct FragmentDef {
     std::string name;  // the function is mgr_<name>

@@ -76,20 +76,32 @@ vec3 mgr_catalog_uvt(sampler3D x2u, MgrVolume info, vec3 world, out int object, 
     return mgr_catalog_unsplit(textureLod(x2u, t, 0.0).rgb);
 }
 
-// The catalog's split texture coordinates at a world position (the seed's Eqn. 6, read as
-// q = 2 - 2v on the bottom): p = u, q = 2v (top) or 2 - 2v (bottom), s = 0.5 + t/2 (top) or
-// 0.5 - t/2 (bottom), trilinear in the x2u map's own (u, q, s) -- so a texture read through
-// them does not interpolate across the medial sheet or the seam; `object` and `nearest_t` as
-// mgr_catalog_uvt gives them.
-vec3 mgr_catalog_split(sampler3D x2u, MgrVolume info, vec3 world, out int object, out float nearest_t)
+// The object and its own t at the catalog voxel nearest to a world position (one fetch; 0 and
+// 3 outside the map), as mgr_catalog_uvt decides inside or outside.
+void mgr_catalog_nearest(sampler3D x2u, MgrVolume info, vec3 world, out int object, out float nearest_t)
 {
     vec3 t = mgr_volume_tex(info, world);
     object = 0;
     nearest_t = 3.0;
-    if (!mgr_volume_inside_at(t)) return vec3(0.0);
+    if (!mgr_volume_inside_at(t)) return;
     vec4 nearest = texelFetch(x2u, ivec3(clamp(floor(t * info.size), vec3(0.0), info.size - 1.0)), 0);
     object = int(round(nearest.a * 65535.0));
     nearest_t = object > 0 ? mgr_catalog_unsplit(nearest.rgb).z : 3.0;
-    vec3 uqs = textureLod(x2u, t, 0.0).rgb;  // s stored as 0.5 +- t/4 (t up to 2: the collar)
+}
+
+// The catalog's split texture coordinates at a world position (the seed's Eqn. 6, read as
+// q = 2 - 2v on the bottom): p = u, q = 2v (top) or 2 - 2v (bottom), s = 0.5 + t/2 (top) or
+// 0.5 - t/2 (bottom), trilinear in the x2u map's own (u, q, s) -- so a texture read through
+// them does not interpolate across the medial sheet or the seam (one fetch).
+vec3 mgr_catalog_split_at(sampler3D x2u, MgrVolume info, vec3 world)
+{
+    vec3 uqs = textureLod(x2u, mgr_volume_tex(info, world), 0.0).rgb;  // s stored as 0.5 +- t/4 (t up to 2: the collar)
     return vec3(uqs.x, uqs.y, 2.0 * uqs.z - 0.5);
+}
+
+// Both: the split coordinates, with `object` and `nearest_t` as mgr_catalog_nearest gives them.
+vec3 mgr_catalog_split(sampler3D x2u, MgrVolume info, vec3 world, out int object, out float nearest_t)
+{
+    mgr_catalog_nearest(x2u, info, world, object, nearest_t);
+    return object > 0 ? mgr_catalog_split_at(x2u, info, world) : vec3(0.0);
 }

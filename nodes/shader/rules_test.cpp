@@ -1,0 +1,144 @@
+#include <doctest/doctest.h>
+
+#include "runtime/glsl/program_builder.h"
+#include "runtime/model/catalog.h"
+#include "runtime/model/texture.h"
+#include "tests/support/gl_harness.h"
+
+using namespace mgr;
+using namespace mgr::test;
+
+namespace {
+std::string fragmentFile(const std::string& name) { return (shaderDir() / "fragments" / (name + ".glsl")).string(); }
+
+// The bent tube phantom catalogued, an opaque blue base, and a coronal slice through the arc.
+const std::string kScene =
+    "mgr: 1\nnodes:\n"
+    "  arc: {type: image.phantom, kind: tube}\n"
+    "  tube: {type: shape.medial, fit: {labels: arc.labels, kind: tube, grid: [14, 1], spokes: 16}}\n"
+    "  cat: {type: catalog.scene, shapes: [tube], reference: arc.labels}\n"
+    "  base: {type: shader.fragment, source: \"/*--- mgr-fragment\\nname: blue\\nstage: classify\\noutputs:\\n  color: {type: vec4}\\n---*/\\n"
+    "void mgr_blue(out vec4 color) { color = vec4(0.0, 0.0, 1.0, 1.0); }\\n\"}\n";
+
+std::string sliceOf(const std::string& color)
+{
+    return "  view: {type: compositor.slice_view, volume: arc.intensity, orientation: coronal, color: " + color + "}\n";
+}
+
+glm::vec4 pixel(const Frame& f, int x, int y)
+{
+    const size_t at = 4 * static_cast<size_t>(y * f.size.x + x);
+    return {f.rgba[at], f.rgba[at + 1], f.rgba[at + 2], f.rgba[at + 3]};
+}
+}  // namespace
+
+TEST_CASE("nodes/shader.rules: the first rule whose region holds gives the colour; the base everywhere else")
+{
+    // Red inside catalog object 1 (t <= 1); green on label 1 (the tube's voxels) where the
+    // object rule does not hold; the base (blue) elsewhere.
+    auto f = loadYaml(kScene +
+                      "  look:\n    type: shader.rules\n    base: base.color\n    x2u: cat.x2u\n    labels: arc.labels\n"
+                      "    rules:\n      - {object: 1, color: [1, 0, 0, 1]}\n      - {label: 1, color: [0, 1, 0, 1]}\n" +
+                      sliceOf("look.color"));
+    const auto catalog = f->evaluateAs<Catalog>("cat");
+    const auto labels = f->evaluateAs<Labels>("arc.labels");
+    const auto source = f->evaluateAs<FrameSource>("view");
+    FrameRequest r;
+    r.size = {96, 96};
+    const Frame frame = source->render(r);
+    int counts[3] = {0, 0, 0};  // object, label, base
+    for (int y = 1; y < r.size.y; y += 2)
+        for (int x = 1; x < r.size.x; x += 2) {
+            const glm::dvec3 world = *source->worldAt({x + 0.5, y + 0.5}, r.size);
+            const Catalog::Sample s = catalog->at(world);
+            const int label = static_cast<int>(labels->sampleNearest(world));
+            const glm::vec4 c = pixel(frame, x, y);
+            CAPTURE(x);
+            CAPTURE(y);
+            // Away from the object's and the label's edges (the GPU interpolates, the CPU takes the nearest voxel).
+            const bool object = s.object == 1 && s.t < 0.8f, other = s.object == 0 && label == 0;
+            if (object) {
+                CHECK(c.r > 0.9f);
+                ++counts[0];
+            }
+            if (other) {
+                CHECK(c.b > 0.9f);
+                ++counts[2];
+            }
+        }
+    CHECK(counts[0] > 20);
+    CHECK(counts[2] > 200);
+    // The other order: the label rule first, so the object is green.
+    auto swapped = loadYaml(kScene +
+                            "  look:\n    type: shader.rules\n    base: base.color\n    x2u: cat.x2u\n    labels: arc.labels\n"
+                            "    rules:\n      - {label: 1, color: [0, 1, 0, 1]}\n      - {object: 1, color: [1, 0, 0, 1]}\n" +
+                            sliceOf("look.color"));
+    const auto other = swapped->evaluateAs<FrameSource>("view");
+    const Frame second = other->render(r);
+    int green = 0;
+    for (int y = 1; y < r.size.y; y += 2)
+        for (int x = 1; x < r.size.x; x += 2) {
+            const glm::dvec3 world = *other->worldAt({x + 0.5, y + 0.5}, r.size);
+            const Catalog::Sample s = catalog->at(world);
+            if (s.object != 1 || s.t > 0.8f) continue;
+            CHECK(pixel(second, x, y).g > 0.9f);
+            ++green;
+        }
+    CHECK(green == counts[0]);
+}
+
+TEST_CASE("nodes/shader.rules: a model-mapped texture follows the object's coordinates, a world one the world's")
+{
+    // A texture whose red is p (clamped ramp): model-mapped it reads u; world-mapped with
+    // scale 0.01 it reads x / 100.
+    TempDir dir;
+    Geometry g;
+    g.size = {32, 2, 2};
+    writeVolumeFile(dir / "ramp.nrrd", g, ScalarType::U8, [](int i, int, int) { return (i + 0.5) / 32.0 * 255.0; });
+    const std::string ramp = "  ramp: {type: texture.file, file: " + (dir / "ramp.nrrd").string() + ", wrap: clamp}\n";
+    auto model = loadYaml(kScene + ramp + "  look: {type: shader.rules, base: base.color, x2u: cat.x2u, rules: [{object: 1, texture: ramp, mapping: model}]}\n" +
+                          sliceOf("look.color"));
+    auto world = loadYaml(kScene + ramp + "  look: {type: shader.rules, base: base.color, x2u: cat.x2u,"
+                                          " rules: [{object: 1, texture: ramp, transform: {scale: 0.01, translate: [0.5, 0, 0]}}]}\n" +
+                          sliceOf("look.color"));
+    const auto catalog = model->evaluateAs<Catalog>("cat");
+    FrameRequest r;
+    r.size = {96, 96};
+    const auto ms = model->evaluateAs<FrameSource>("view"), ws = world->evaluateAs<FrameSource>("view");
+    const Frame mf = ms->render(r), wf = ws->render(r);
+    int compared = 0;
+    for (int y = 1; y < r.size.y; y += 2)
+        for (int x = 1; x < r.size.x; x += 2) {
+            const glm::dvec3 at = *ms->worldAt({x + 0.5, y + 0.5}, r.size);
+            const Catalog::Sample s = catalog->at(at);
+            if (s.object != 1 || s.t > 0.7f) continue;
+            CAPTURE(x);
+            CAPTURE(y);
+            CHECK(pixel(mf, x, y).r == doctest::Approx(s.u).epsilon(0.08));
+            CHECK(pixel(wf, x, y).r == doctest::Approx(std::clamp(0.5 + 0.01 * at.x, 1.0 / 64, 63.0 / 64)).epsilon(0.03));
+            ++compared;
+        }
+    CHECK(compared > 20);
+}
+
+TEST_CASE("nodes/shader.rules: rules that cannot hold are errors at their lines")
+{
+    const std::string head = kScene + "  fib: {type: texture.procedural, size: 8}\n  look:\n    type: shader.rules\n    base: base.color\n";
+    // A rule on an object without the catalog's x2u.
+    SceneError e = expectSceneError(head + "    rules:\n      - {object: 1, texture: fib}\n" + sliceOf("look.color"));
+    CHECK(e.nodeId() == "look");
+    CHECK(e.line() == 12);
+    // Model mapping on a label.
+    e = expectSceneError(head + "    labels: arc.labels\n    rules:\n      - {label: 1, texture: fib, mapping: model}\n" + sliceOf("look.color"));
+    CHECK(e.line() == 13);
+    CHECK(e.message().find("model mapping") != std::string::npos);
+    // Neither a texture nor a colour; and both an object and a label (the schema).
+    e = expectSceneError(head + "    x2u: cat.x2u\n    rules:\n      - {object: 1}\n" + sliceOf("look.color"));
+    CHECK(e.line() == 13);
+    e = expectSceneError(head + "    x2u: cat.x2u\n    labels: arc.labels\n    rules:\n      - {object: 1, label: 1, color: [1, 0, 0, 1]}\n" + sliceOf("look.color"));
+    CHECK(e.line() == 14);
+    // A texture that is not a texture.
+    e = expectSceneError(head + "    x2u: cat.x2u\n    rules:\n      - {object: 1, texture: arc.labels}\n" + sliceOf("look.color"));
+    CHECK(e.line() == 13);
+    CHECK(e.message().find("texture3d") != std::string::npos);
+}

@@ -1,0 +1,79 @@
+mgr: 1
+doc: >
+  Atlas-like appearance from a sparse segmentation (the seed's Figs. 61, 70, 71): Colin27's T1
+  (mricron-data's ch2better) ray cast as faint tissue, with deep grey matter of the left side
+  from the AAL atlas drawn solid by region rules -- the caudate (fitted as a tube) with fibres
+  that run along it and the putamen (a slab) with onion bands through its thickness, both in
+  their own object coordinates, and the thalamus (its AAL label only, no model) with lobules
+  fixed in world space. A coronal clip cuts the brain open in front of the structures, so
+  their textures show on the cut faces, lit as caps. Run tools/fetch-data.sh first.
+nodes:
+  t1: {type: image.volume, file: ../data/mricron/ch2better.nii.gz}
+  aal:
+    type: image.labels
+    file: ../data/mricron/aal.nii.gz
+    table: ../data/mricron/aal.nii.txt
+
+  # Faint tissue everywhere, lit by the T1's gradient.
+  brain_tf:
+    type: transfer.function
+    points:   # [value, red, green, blue, opacity per mm]
+      - [0, 0.0, 0.0, 0.0, 0.0]
+      - [25, 0.0, 0.0, 0.0, 0.0]
+      - [55, 0.55, 0.45, 0.40, 0.001]
+      - [85, 0.90, 0.80, 0.70, 0.003]
+      - [130, 1.00, 0.95, 0.90, 0.006]
+  t1_value: {type: shader.fragment, file: ../shaders/fragments/sample.glsl, inputs: {volume: t1}}
+  t1_gradient_volume: {type: image.gradient, source: t1}
+  t1_gradient: {type: shader.fragment, file: ../shaders/fragments/sample_vector.glsl, inputs: {volume: t1_gradient_volume}}
+  tissue: {type: shader.fragment, file: ../shaders/fragments/tf1d.glsl, inputs: {value: t1_value.value, lut: brain_tf}}
+
+  # The models and their catalog: what model-space textures read.
+  caudate: {type: shape.medial, fit: {labels: aal, label: 71, kind: tube}}
+  putamen: {type: shape.medial, fit: {labels: aal, label: 73, kind: slab}}
+  catalog: {type: catalog.scene, shapes: [caudate, putamen], reference: aal}
+
+  # The textures, made once (disk-cached).
+  muscle:
+    type: texture.procedural
+    kind: fibres
+    cells: 8
+    colors: [[0.45, 0.12, 0.10, 1], [0.95, 0.55, 0.45, 1]]
+  layers:
+    type: texture.procedural
+    kind: bands
+    cells: 3
+    colors: [[0.55, 0.35, 0.10, 1], [1.0, 0.85, 0.45, 1]]
+  lobules:
+    type: texture.procedural
+    kind: blobs
+    cells: 5
+    colors: [[0.35, 0.45, 0.75, 1], [0.80, 0.88, 1.0, 1]]
+
+  look:
+    type: shader.rules
+    base: tissue.color
+    x2u: catalog.x2u
+    labels: aal
+    rules:
+      - {object: 1, texture: muscle, mapping: model, transform: {scale: [1, 2, 1]}, opacity: 1.0}    # caudate
+      - {object: 2, texture: layers, mapping: model, opacity: 1.0}                                   # putamen
+      - {label: 77, texture: lobules, transform: {scale: 0.04}, opacity: 1.0}                         # thalamus L, world space
+  lit:
+    type: shader.fragment
+    file: ../shaders/fragments/phong.glsl
+    inputs: {color: look.color, gradient: t1_gradient.value}
+    params: {min_gradient: 20}
+
+  front: {type: shape.plane, orientation: coronal, position: 2, flip: true}
+  view:
+    type: compositor.raycast
+    volume: t1
+    color: lit.shaded
+    step: 0.5
+    clip: [front]
+    cap: 1.5
+output:
+  size: [512, 512]
+  view: view
+  camera: {azimuth: 25, elevation: 20, distance: 150, target: [16, 2, 6]}
