@@ -322,12 +322,12 @@ void checkDataSize(const fs::path& path, const VolumeInfo& info)
 }
 
 // A MetaImage's separate data file must exist before MetaIO opens it: MetaIO leaks its
-// stream when it cannot (compressed data skips MGR's size check). LOCAL and the slice-list
-// forms (LIST, a printf pattern) are left to MetaIO, which reports them itself.
+// stream when it cannot (compressed data skips MGR's size check). LOCAL and the slice list
+// (LIST) are left to MetaIO, which reports them itself; printf patterns are refused before.
 void checkMetaDataFile(const fs::path& header, const std::string& name)
 {
     if (name.empty() || name == "LOCAL" || name == "Local" || name == "local") return;
-    if (name.rfind("LIST", 0) == 0 || name.find('%') != std::string::npos) return;
+    if (name.rfind("LIST", 0) == 0) return;
     const fs::path data = fs::path(name).is_absolute() ? fs::path(name) : header.parent_path() / name;
     for (const char* suffix : {"", ".gz", ".Z"}) {
         std::error_code ec;
@@ -337,7 +337,10 @@ void checkMetaDataFile(const fs::path& header, const std::string& name)
 }
 
 // ITK's MetaIO copies each header key into a 255-byte field with strcpy: a longer key
-// overflows it (glibc's fortified strcpy aborts the process). Checked here first.
+// overflows it (glibc's fortified strcpy aborts the process). And it passes an ElementDataFile
+// with a '%' (a slice-file pattern) to snprintf as the format, whatever conversions it holds
+// (%s, %n: a read or a write through a stray pointer). MGR reads no slice-file patterns: both
+// are refused here first.
 void checkMetaHeader(const fs::path& path)
 {
     const std::string header = headerText(path);
@@ -350,7 +353,13 @@ void checkMetaHeader(const fs::path& path)
             throw IoError(quoted(path) + ":" + std::to_string(n) + ": a MetaImage header key of " + std::to_string(key.size()) +
                           " characters (at most 200)");
         if (key == "ElementDataFile") {  // the last field: the voxels follow
-            if (eq != std::string::npos) checkMetaDataFile(path, std::string(trim(std::string_view(line).substr(eq + 1))));
+            if (eq == std::string::npos)
+                throw IoError(quoted(path) + ":" + std::to_string(n) + ": ElementDataFile has no '=' and value");
+            const std::string value(trim(std::string_view(line).substr(eq + 1)));
+            if (value.find('%') != std::string::npos)
+                throw IoError(quoted(path) + ":" + std::to_string(n) + ": ElementDataFile '" + value +
+                              "' is a slice-file pattern (MetaIO would hand it to printf); MGR reads one data file or LOCAL data");
+            checkMetaDataFile(path, value);
             break;
         }
     }

@@ -255,3 +255,31 @@ TEST_CASE("runtime/io: RT dose units: GY is Gy, RELATIVE stays relative, missing
     CHECK_THROWS_WITH_AS(readVolumeInfo(withUnits("CGY")), doctest::Contains("units 'CGY'"), IoError);
     CHECK_THROWS_WITH_AS(readVolumeInfo(withUnits(nullptr)), doctest::Contains("without DoseUnits (3004,0002)"), IoError);
 }
+
+TEST_CASE("runtime/io: a MetaImage slice-file pattern is refused before MetaIO hands it to printf")
+{
+    TempDir dir;
+    auto header = [&](const std::string& dataFile) {
+        writeText(dir / "v.mha", "ObjectType = Image\nNDims = 3\nDimSize = 2 2 2\nElementType = MET_UCHAR\nElementDataFile = " +
+                                     dataFile + "\n");
+        return dir / "v.mha";
+    };
+    // Slice-file patterns, whose conversions would read or write through arguments snprintf
+    // does not have (%s, %n), or format one it has (%d): MGR reads none of them.
+    for (const char* bad : {"slice%s.raw 1 2 1", "slice%n.raw 1 2 1", "slice%d%d.raw 1 2 1", "slice%d.raw 1 2 1", "%f 1 2 1"}) {
+        CAPTURE(bad);
+        try {
+            readVolume(header(bad));
+            FAIL("read a header with ElementDataFile = " << bad);
+        } catch (const IoError& e) {
+            CHECK(std::string(e.what()).find("printf") != std::string::npos);
+            CHECK(std::string(e.what()).find(":5:") != std::string::npos);  // the header's line
+        }
+    }
+    // A key without its '=' (MetaIO would read the value on from the next lines).
+    writeText(dir / "w.mha", "ObjectType = Image\nNDims = 3\nDimSize = 2 2 2\nElementType = MET_UCHAR\nElementDataFile\n%s%s%s\n");
+    CHECK_THROWS_AS(readVolume(dir / "w.mha"), IoError);
+    // The fuzzer's finding (tests/fuzz/corpus/volume_header/metaio_printf_pattern) as a .mha.
+    fs::copy_file(fs::path(MGR_SOURCE_DIR) / "tests" / "fuzz" / "corpus" / "volume_header" / "metaio_printf_pattern", dir / "found.mha");
+    CHECK_THROWS_AS(readVolume(dir / "found.mha"), IoError);
+}
