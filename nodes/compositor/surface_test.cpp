@@ -190,6 +190,20 @@ TEST_CASE("nodes/compositor.surface: a clip plane cuts surfaces as it cuts the v
     }
 }
 
+namespace {
+// 64 x 64 pixels, looking at the origin from +x, 150 mm away; the centre pixel is kMid.
+FrameRequest fromPlusX()
+{
+    FrameRequest r;
+    r.size = {64, 64};
+    r.camera.target = glm::dvec3(0.0);
+    r.camera.distance = 150.0;
+    r.camera.azimuth = 90;
+    return r;
+}
+constexpr size_t kMid = 32 * 64 + 32;
+}  // namespace
+
 TEST_CASE("nodes/compositor.surface: a closed surface cut by a clip is capped at the cut, not hollow")
 {
     // From +x, a ball of radius 10 cut at x = 3 (x > 3 removed): the centre pixel is the cap,
@@ -198,15 +212,10 @@ TEST_CASE("nodes/compositor.surface: a closed surface cut by a clip is capped at
     auto f = loadYaml("mgr: 1\nnodes:\n" + ball("ball", "[0, 0, 0]", 10, kRed, 1.0) + ball("back", "[-7, 0, 0]", 10, kBlue, 1.0) + cut +
                       "  capped: {type: compositor.surface, surfaces: [ball], clip: [cut]}\n"
                       "  whole: {type: compositor.surface, surfaces: [back]}\n");
-    FrameRequest r;
-    r.size = {64, 64};
-    r.camera.target = glm::dvec3(0.0);
-    r.camera.distance = 150.0;
-    r.camera.azimuth = 90;
-    const size_t mid = 32 * 64 + 32;
+    const FrameRequest r = fromPlusX();
     const Frame capped = renderView(*f, "capped", r), whole = renderView(*f, "whole", r);
-    CHECK(capped.depth[mid] == doctest::Approx(whole.depth[mid]).epsilon(5e-6));  // the inside would be 5e-5 deeper
-    CHECK(capped.rgba[4 * mid] > 0.9f);  // the cap is the ball's red, lit
+    CHECK(capped.depth[kMid] == doctest::Approx(whole.depth[kMid]).epsilon(5e-6));  // the inside would be 5e-5 deeper
+    CHECK(capped.rgba[4 * kMid] > 0.9f);  // the cap is the ball's red, lit
 }
 
 TEST_CASE("nodes/compositor.surface: an open surface is capped once close_holes closes it, and not before")
@@ -232,14 +241,9 @@ TEST_CASE("nodes/compositor.surface: an open surface is capped once close_holes 
                       "  open_view: {type: compositor.surface, surfaces: [open], clip: [cut]}\n"
                       "  shut_view: {type: compositor.surface, surfaces: [shut], clip: [cut]}\n"
                       "  whole: {type: compositor.surface, surfaces: [back]}\n");
-    FrameRequest r;
-    r.size = {64, 64};
-    r.camera.target = glm::dvec3(0.0);
-    r.camera.distance = 150.0;
-    r.camera.azimuth = 90;
-    const size_t mid = 32 * 64 + 32;
+    const FrameRequest r = fromPlusX();
     const Frame shut = renderView(*f, "shut_view", r), open = renderView(*f, "open_view", r), whole = renderView(*f, "whole", r);
     // Window depths 150 mm away: the cut (x = 3) is at 0.99986, the bowl's inside (x = -10) at 0.99992.
-    CHECK(shut.depth[mid] == doctest::Approx(whole.depth[mid]).epsilon(5e-6));
-    CHECK(open.depth[mid] > whole.depth[mid] + 2e-5f);  // the bowl's inside, behind the cut
+    CHECK(shut.depth[kMid] == doctest::Approx(whole.depth[kMid]).epsilon(5e-6));
+    CHECK(open.depth[kMid] > whole.depth[kMid] + 2e-5f);  // the bowl's inside, behind the cut
 }
