@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <sstream>
 #include <vector>
 
 #include "runtime/engine/scene_error.h"
@@ -137,6 +138,21 @@ std::string nonFinite(const Fields& h, std::size_t offset, int count, const char
     return "";
 }
 
+// The first float among `count` at `offset` beyond +-limit, by name and value, or "". ITK's
+// orientation code does not return on a transform with an entry near FLT_MAX (found by fuzzing).
+std::string beyond(const Fields& h, std::size_t offset, int count, const char* name, double limit)
+{
+    for (int k = 0; k < count; ++k) {
+        const float v = h.f(offset + static_cast<std::size_t>(4 * k));
+        if (std::abs(v) > limit) {
+            std::ostringstream out;
+            out << name << "[" << k << "] is " << v << ", beyond +-" << limit;
+            return out.str();
+        }
+    }
+    return "";
+}
+
 // 348 bytes of header from a .nii, .nii.gz or .hdr; nothing when the file is shorter.
 std::optional<std::vector<unsigned char>> headerBytes(const std::filesystem::path& path)
 {
@@ -164,7 +180,13 @@ std::string niftiHeaderProblem(const unsigned char* bytes, std::size_t count)
     if (bad.empty() && h->s(252) > 0) bad = nonFinite(*h, 256, 6, "quatern/qoffset");
     if (bad.empty() && h->s(254) > 0) bad = nonFinite(*h, 280, 12, "srow");
     if (bad.empty()) bad = nonFinite(*h, 112, 2, "scl_slope/scl_inter");
-    return bad.empty() ? "" : bad + " is not a finite number";
+    if (!bad.empty()) return bad + " is not a finite number";
+    // A kilometre: no scanner's voxel, offset or axis is longer.
+    constexpr double kMillimetres = 1e6;
+    if (h->s(252) > 0) bad = beyond(*h, 76, 4, "pixdim", kMillimetres);  // [0] is qfac, +-1
+    if (bad.empty() && h->s(252) > 0) bad = beyond(*h, 256, 6, "quatern/qoffset", kMillimetres);
+    if (bad.empty() && h->s(254) > 0) bad = beyond(*h, 280, 12, "srow", kMillimetres);
+    return bad.empty() ? "" : bad + " mm";
 }
 
 void checkNiftiHeader(const std::filesystem::path& path)

@@ -190,6 +190,16 @@ TEST_CASE("runtime/io/nifti: non-finite transforms and bad dimensions are refuse
     NiftiFile g;
     poke(g.bytes, 44, short(0));
     CHECK_THROWS_WITH_AS(g.read(), doctest::Contains("dim[2] is 0"), IoError);
+    // Finite but absurd: an sform entry near FLT_MAX (ITK's orientation code never returns on
+    // it: tests/fuzz/corpus/volume_header/nifti_huge_srow.nii), a voxel a kilometre wide.
+    for (const Case c : {Case{288, -1.7e38f, 0, 1, "srow[2] is -1.7e+38"}, Case{84, 5e6f, 1, 0, "pixdim[2] is 5e+06"}}) {
+        CAPTURE(c.says);
+        NiftiFile h;
+        h.codes(c.qform, c.sform);
+        poke(h.bytes, c.offset, c.value);
+        CHECK_THROWS_WITH_AS(h.read(), doctest::Contains(c.says), IoError);
+    }
+    CHECK_THROWS_AS(readVolume(fs::path(MGR_SOURCE_DIR) / "tests" / "fuzz" / "corpus" / "volume_header" / "nifti_huge_srow.nii"), IoError);
     NiftiFile sformUnused;  // a garbage sform with sform_code 0 is not read, so not refused
     sformUnused.codes(1, 0);
     poke(sformUnused.bytes, 300, nan);
