@@ -39,7 +39,9 @@ void main()
     vec3 ray_eye = u_eye;
     float ray_distance = length(v_position - u_eye);
     vec4 ray_accumulated = vec4(0.0);
-    vec3 ray_cut_normal = vec3(0.0);
+    // The plane is a cut face: its normal, toward the viewer, lights it as a cap is lit.
+    vec3 plane_normal = length(v_normal) > 0.0 ? normalize(v_normal) : -ray_direction;
+    vec3 ray_cut_normal = dot(plane_normal, ray_direction) > 0.0 ? -plane_normal : plane_normal;
     vec4 ray_color = vec4(0.0);
 #pragma mgr_stage(warp)
 #pragma mgr_stage(fetch)

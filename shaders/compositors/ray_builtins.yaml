@@ -8,4 +8,4 @@ step: float        # mm between samples along the ray
 eye: vec3          # the camera, world mm
 distance: float    # mm from the eye
 accumulated: vec4  # the colour composited so far, premultiplied
-cut_normal: vec3 # on a cap (within the cap depth behind a clip's cut face): the clip's normal, toward the viewer; else 0
+cut_normal: vec3 # on a cap (within the cap depth behind a clip's cut face): the clip's normal, toward the viewer; on a cut plane (shader.plane) the plane's; else 0

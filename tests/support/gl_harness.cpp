@@ -50,10 +50,10 @@ std::shared_ptr<FragmentValue> probeFragment(const std::string& name, const Json
     for (const auto& p : f->def->params) f->params[p.name] = params.contains(p.name) ? params[p.name] : p.defaultValue;
     for (const auto& in : f->def->inputs) {
         FragmentBinding b;
-        if (!in.builtin.empty()) {
-            b.builtin = in.builtin;
+        const auto it = probe.inputs.find(in.name);
+        if (!in.builtin.empty() && it == probe.inputs.end()) {
+            b.builtin = in.builtin;  // a builtin input takes the probe's builtin unless the case gives a value
         } else {
-            const auto it = probe.inputs.find(in.name);
             if (it == probe.inputs.end()) throw RuntimeError("runFragment: no value for input '" + in.name + "'");
             if (in.isData()) {
                 b.data = std::get<PortValuePtr>(it->second);

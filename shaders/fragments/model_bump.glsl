@@ -1,0 +1,37 @@
+/*--- mgr-fragment
+name: model_bump
+doc: "Solid texture bumping in model space (the seed's Programs 8-9 on model-space surfaces: the boundary, onion skins, and the caps and cut planes through an object; docs/appearance.md): as bump, but the height field is read through the catalog's split coordinates (Eqn. 6) and `transform`, as model_texture reads its colour, so the relief follows the object -- ridges of a fibre texture run along u. Inside the catalog object only (t <= 1 at the nearest voxel); elsewhere the gradient and the cut normal pass unchanged."
+stage: shade
+requires: [volume, bump]
+inputs:
+  gradient: {type: vec3, doc: "A gradient fragment's output: the boundary's normal is -gradient / |gradient|."}
+  solid: {type: texture3d, doc: "The height field (its luminance)."}
+  x2u: {type: volume, doc: "A catalog.scene node's x2u output."}
+  position: {type: vec3, builtin: position}
+  cut_normal: {type: vec3, builtin: cut_normal}
+params:
+  object: {type: int, default: 0, min: 0, max: 65535, doc: "The catalog's object number (from 1); 0: every object."}
+  transform: {type: transform, default: {scale: 1.0}, doc: "Split coordinates (p, q, s) to texture coordinates, as model_texture's."}
+  strength: {type: float, default: 4.0, min: 0.0, max: 100.0, ui: slider, doc: "The seed's C."}
+  step: {type: float, default: 0.5, min: 0.01, max: 10.0, doc: "The seed's psz, in mm."}
+outputs:
+  bumped_gradient: {type: vec3, doc: "The gradient, its direction tipped inside the object off caps and cut planes."}
+  bumped_cut_normal: {type: vec3, doc: "On a cap or a cut plane inside the object: its normal tipped; elsewhere the cut normal as it came."}
+---*/
+void mgr_model_bump(vec3 gradient, sampler3D solid, MgrTexture solid_info, sampler3D x2u, MgrVolume x2u_info, vec3 position,
+                    vec3 cut_normal, int object, mat4 transform, float strength, float step, out vec3 bumped_gradient,
+                    out vec3 bumped_cut_normal)
+{
+    bumped_gradient = gradient;
+    bumped_cut_normal = cut_normal;
+    int id;
+    float nearestT;
+    mgr_catalog_nearest(x2u, x2u_info, position, id, nearestT);
+    bool cap = dot(cut_normal, cut_normal) > 0.0;
+    float m = length(gradient);
+    if (id == 0 || (object != 0 && id != object) || nearestT > 1.0 || (!cap && m <= 0.0)) return;
+    vec3 n = cap ? cut_normal : -gradient / m;
+    vec3 tipped = mgr_bump_model(solid, x2u, x2u_info, transform, position, n, step, strength);
+    if (cap) bumped_cut_normal = tipped;
+    else bumped_gradient = -m * tipped;
+}
