@@ -6,7 +6,7 @@ doc: >
   that run along it and the putamen (a slab) with onion bands through its thickness, both in
   their own object coordinates, and the thalamus (its AAL label only, no model) with lobules
   fixed in world space. A coronal clip cuts the brain open in front of the structures, so
-  their textures show on the cut faces, lit as caps. Run tools/fetch-data.sh first.
+  their textures show on the cut faces, lit as caps and bumped by a fine grain. Run tools/fetch-data.sh first.
 nodes:
   t1: {type: image.volume, file: ../data/mricron/ch2better.nii.gz}
   aal:
@@ -59,10 +59,18 @@ nodes:
       - {object: 1, texture: muscle, mapping: model, transform: {scale: [1, 2, 1]}, opacity: 1.0}    # caudate
       - {object: 2, texture: layers, mapping: model, opacity: 1.0}                                   # putamen
       - {label: 77, texture: lobules, transform: {scale: 0.04}, opacity: 1.0}                         # thalamus L, world space
+  # The cut face bumped by a fine grain fixed in the world (the seed's Programs 8-9): only
+  # caps, so the tissue's own boundaries keep their gradient.
+  grain: {type: texture.procedural, kind: noise, cells: 6, octaves: 2, size: 48}
+  relief:
+    type: shader.fragment
+    file: ../shaders/fragments/bump.glsl
+    inputs: {gradient: t1_gradient.value, solid: grain}
+    params: {transform: {scale: 0.08}, strength: 3, boundaries: false}
   lit:
     type: shader.fragment
     file: ../shaders/fragments/phong.glsl
-    inputs: {color: look.color, gradient: t1_gradient.value}
+    inputs: {color: look.color, gradient: relief.bumped_gradient, cut_normal: relief.bumped_cut_normal}
     params: {min_gradient: 20}
 
   front: {type: shape.plane, orientation: coronal, position: 2, flip: true}

@@ -25,6 +25,7 @@ uniform mat4 u_view_projection;
 in vec3 v_position;
 in vec3 v_normal;
 in vec3 v_uvt;
+in vec3 v_split;
 in vec3 v_medial;
 layout(location = 0) out vec4 o_color;
 
@@ -59,6 +60,7 @@ void main()
     gl_FragDepth = depth;
     if (mgr_layer_hidden(depth)) discard;
     vec3 ray_uvt = v_uvt;
+    vec3 ray_split = v_split;
     vec3 ray_medial = v_medial;
     vec2 ray_pixel = gl_FragCoord.xy;
     vec4 ray_color = vec4(1.0);

@@ -26,6 +26,7 @@ uniform float u_time;
 out vec3 v_position;
 out vec3 v_normal;
 out vec3 v_uvt;
+out vec3 v_split;  // the split texture coordinates of (u, v, t), interpolated as they are: no seam
 out vec3 v_medial;
 
 vec3 fieldAt(vec3 x)
@@ -46,12 +47,22 @@ vec3 moved(vec3 p)
     return x;
 }
 
+// The seed's split mapping (Eqn. 6, q = 2 - 2v on the bottom; docs/appearance.md): computed
+// per vertex and interpolated, so that a face across v's seam at 0 / 1 or the medial crest at
+// 0.5 never interpolates v through the other side.
+vec3 split(vec3 uvt)
+{
+    bool top = uvt.y <= 0.5;
+    return vec3(uvt.x, top ? 2.0 * uvt.y : 2.0 - 2.0 * uvt.y, top ? 0.5 + 0.5 * uvt.z : 0.5 - 0.5 * uvt.z);
+}
+
 void main()
 {
     vec3 position = moved(a_position);
     v_position = position;
     v_normal = a_normal;
     v_uvt = a_uvt;
+    v_split = split(a_uvt);
     v_medial = a_medial;
     gl_Position = u_view_projection * vec4(position, 1.0);
 }

@@ -11,19 +11,20 @@ inputs:
 params:
   transform: {type: transform, default: {scale: 0.05}, doc: "World mm to texture coordinates, as solid_texture's: the same transform bumps where that fragment colours."}
   strength: {type: float, default: 4.0, min: 0.0, max: 100.0, ui: slider, doc: "The seed's C: how far a height difference of 1 between neighbours tips the normal."}
+  boundaries: {type: bool, default: true, doc: "Bump the boundaries the gradient stands for too; false: caps and cut planes only (three fetches where a sample lies on one, none elsewhere)."}
   step: {type: float, default: 0.5, min: 0.01, max: 10.0, doc: "The seed's psz, in mm: the distance to the two neighbours the differences are taken to."}
 outputs:
   bumped_gradient: {type: vec3, doc: "The gradient, its direction tipped off caps and cut planes (there: the gradient unchanged)."}
   bumped_cut_normal: {type: vec3, doc: "On a cap or a cut plane: its normal tipped; elsewhere 0."}
 ---*/
 void mgr_bump(vec3 gradient, sampler3D solid, MgrTexture solid_info, vec3 position, vec3 cut_normal, mat4 transform,
-              float strength, float step, out vec3 bumped_gradient, out vec3 bumped_cut_normal)
+              float strength, bool boundaries, float step, out vec3 bumped_gradient, out vec3 bumped_cut_normal)
 {
     bool cap = dot(cut_normal, cut_normal) > 0.0;
     float m = length(gradient);
     bumped_gradient = gradient;
     bumped_cut_normal = cut_normal;
-    if (!cap && m <= 0.0) return;
+    if (!cap && (m <= 0.0 || !boundaries)) return;
     vec3 n = cap ? cut_normal : -gradient / m;
     vec3 tipped = mgr_bump_world(solid, transform, position, n, step, strength);
     if (cap) bumped_cut_normal = tipped;

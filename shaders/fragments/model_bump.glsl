@@ -13,14 +13,28 @@ params:
   object: {type: int, default: 0, min: 0, max: 65535, doc: "The catalog's object number (from 1); 0: every object."}
   transform: {type: transform, default: {scale: 1.0}, doc: "Split coordinates (p, q, s) to texture coordinates, as model_texture's."}
   strength: {type: float, default: 4.0, min: 0.0, max: 100.0, ui: slider, doc: "The seed's C."}
+  boundaries: {type: bool, default: true, doc: "Bump the boundaries the gradient stands for too; false: caps and cut planes only (three fetches where a sample lies on one, none elsewhere)."}
   step: {type: float, default: 0.5, min: 0.01, max: 10.0, doc: "The seed's psz, in mm."}
 outputs:
   bumped_gradient: {type: vec3, doc: "The gradient, its direction tipped inside the object off caps and cut planes."}
   bumped_cut_normal: {type: vec3, doc: "On a cap or a cut plane inside the object: its normal tipped; elsewhere the cut normal as it came."}
 ---*/
+// The same three points as mgr_bump_world's, each through the catalog's split coordinates
+// (Eqn. 6) and the transform: three x2u fetches and three texture fetches.
+vec3 mgr_bump_model(sampler3D solid, sampler3D x2u, MgrVolume x2u_info, mat4 transform, vec3 x, vec3 n, float step,
+                    float strength)
+{
+    vec3 t = mgr_bump_tangent(n);
+    vec3 b = cross(n, t);
+    float r = mgr_bump_height(textureLod(solid, (transform * vec4(mgr_catalog_split_at(x2u, x2u_info, x), 1.0)).xyz, 0.0));
+    float r_t = mgr_bump_height(textureLod(solid, (transform * vec4(mgr_catalog_split_at(x2u, x2u_info, x + step * t), 1.0)).xyz, 0.0));
+    float r_b = mgr_bump_height(textureLod(solid, (transform * vec4(mgr_catalog_split_at(x2u, x2u_info, x + step * b), 1.0)).xyz, 0.0));
+    return mgr_bump_tip(n, t, r, r_t, r_b, strength);
+}
+
 void mgr_model_bump(vec3 gradient, sampler3D solid, MgrTexture solid_info, sampler3D x2u, MgrVolume x2u_info, vec3 position,
-                    vec3 cut_normal, int object, mat4 transform, float strength, float step, out vec3 bumped_gradient,
-                    out vec3 bumped_cut_normal)
+                    vec3 cut_normal, int object, mat4 transform, float strength, bool boundaries, float step,
+                    out vec3 bumped_gradient, out vec3 bumped_cut_normal)
 {
     bumped_gradient = gradient;
     bumped_cut_normal = cut_normal;
@@ -29,7 +43,7 @@ void mgr_model_bump(vec3 gradient, sampler3D solid, MgrTexture solid_info, sampl
     mgr_catalog_nearest(x2u, x2u_info, position, id, nearestT);
     bool cap = dot(cut_normal, cut_normal) > 0.0;
     float m = length(gradient);
-    if (id == 0 || (object != 0 && id != object) || nearestT > 1.0 || (!cap && m <= 0.0)) return;
+    if (id == 0 || (object != 0 && id != object) || nearestT > 1.0 || (!cap && (m <= 0.0 || !boundaries))) return;
     vec3 n = cap ? cut_normal : -gradient / m;
     vec3 tipped = mgr_bump_model(solid, x2u, x2u_info, transform, position, n, step, strength);
     if (cap) bumped_cut_normal = tipped;

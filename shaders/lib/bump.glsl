@@ -40,15 +40,3 @@ vec3 mgr_bump_world(sampler3D solid, mat4 transform, vec3 x, vec3 n, float step,
     return mgr_bump_tip(n, t, r, r_t, r_b, strength);
 }
 
-// Model mapping: the same three points, each through the catalog's split coordinates (Eqn. 6)
-// and the transform -- three x2u fetches and three texture fetches. Needs volume.glsl.
-vec3 mgr_bump_model(sampler3D solid, sampler3D x2u, MgrVolume x2u_info, mat4 transform, vec3 x, vec3 n, float step,
-                    float strength)
-{
-    vec3 t = mgr_bump_tangent(n);
-    vec3 b = cross(n, t);
-    float r = mgr_bump_height(textureLod(solid, (transform * vec4(mgr_catalog_split_at(x2u, x2u_info, x), 1.0)).xyz, 0.0));
-    float r_t = mgr_bump_height(textureLod(solid, (transform * vec4(mgr_catalog_split_at(x2u, x2u_info, x + step * t), 1.0)).xyz, 0.0));
-    float r_b = mgr_bump_height(textureLod(solid, (transform * vec4(mgr_catalog_split_at(x2u, x2u_info, x + step * b), 1.0)).xyz, 0.0));
-    return mgr_bump_tip(n, t, r, r_t, r_b, strength);
-}

@@ -17,6 +17,7 @@ uniform float u_step;
 uniform vec3 u_normal;
 uniform float u_facing;
 uniform vec3 u_uvt;
+uniform vec3 u_split;
 uniform vec3 u_medial;
 uniform vec3 u_cut_normal;
 uniform vec3 u_unwarped;
@@ -37,6 +38,7 @@ void main()
     vec3 ray_normal = u_normal;
     float ray_facing = u_facing;
     vec3 ray_uvt = u_uvt;
+    vec3 ray_split = u_split;
     vec3 ray_medial = u_medial;
     vec3 ray_cut_normal = u_cut_normal;
     vec2 ray_pixel = gl_FragCoord.xy;

@@ -95,6 +95,7 @@ glm::vec4 runFragment(const std::string& name, const Json& params, const ProbeCa
     program->set("u_normal", probe.normal);
     program->set("u_facing", probe.facing);
     program->set("u_uvt", probe.uvt);
+    program->set("u_split", probe.split);
     program->set("u_medial", probe.medial);
     gl::draw(gpu->gl(), {.target = &target, .program = program.get()});
     const auto pixel = target.readColor();

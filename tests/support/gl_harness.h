@@ -22,6 +22,7 @@ struct ProbeCase {
     glm::vec3 normal{0.0f, 0.0f, -1.0f};
     float facing = 1.0f;
     glm::vec3 uvt{0.0f};
+    glm::vec3 split{0.0f, 0.0f, 0.5f};  // the split coordinates of uvt, as the surface's vertices would give them
     glm::vec3 medial{0.0f};
     float time = 0.0f;
     std::optional<glm::vec3> unwarped;  // unset: the position
