@@ -2,6 +2,7 @@
 // fragment's GLSL (header and function) from its rules, then builds it as shader.fragment
 // would an inline fragment, so the compositors, the GLSL errors and the viewer treat it like
 // any other fragment.
+#include <algorithm>
 #include <cctype>
 #include <sstream>
 
@@ -35,12 +36,85 @@ std::string functionName(const std::string& id)
     return name;
 }
 
-// The fragment's text: a header with the inputs and parameters the rules need, and a chain of
-// if / else if, one per rule, the first region that holds winning.
-std::string generatedSource(const NodeSpec& node)
+// The rules' textures packed into one: each texture (once, however many rules read it) in
+// its own box along z, with a one-texel border that holds what its wrap mode puts beyond each
+// face, so the GPU's trilinear filter inside a box is the texture's own. A sample then makes
+// one fetch whichever rule holds (llvmpipe runs every branch, so one fetch per rule per sample
+// was the rules' cost; docs/appearance.md).
+struct Atlas {
+    std::shared_ptr<Texture3D> texture;
+    std::vector<int> box;           // per rule: its texture's box, or -1
+    std::vector<glm::ivec3> start;  // per box: the texture's first texel in the atlas (past the border)
+    std::vector<glm::ivec3> size;   // per box: the texture's size
+    std::vector<Wrap> wrap;         // per box
+};
+
+int wrapTexel(int i, int n, Wrap wrap)
+{
+    if (wrap == Wrap::Clamp) return std::clamp(i, 0, n - 1);
+    if (wrap == Wrap::Repeat) return ((i % n) + n) % n;
+    const int m = ((i % (2 * n)) + 2 * n) % (2 * n);  // mirror: every other period reflected
+    return m < n ? m : 2 * n - 1 - m;
+}
+
+Atlas packed(const std::vector<std::shared_ptr<const Texture3D>>& textures)
+{
+    Atlas a;
+    std::vector<const Texture3D*> boxes;
+    for (const auto& t : textures) {
+        if (!t) {
+            a.box.push_back(-1);
+            continue;
+        }
+        const auto it = std::find(boxes.begin(), boxes.end(), t.get());
+        a.box.push_back(static_cast<int>(it - boxes.begin()));
+        if (it == boxes.end()) boxes.push_back(t.get());
+    }
+    glm::ivec3 extent(1, 1, 0);
+    for (const Texture3D* t : boxes) {
+        a.start.push_back({1, 1, extent.z + 1});
+        a.size.push_back(t->size);
+        a.wrap.push_back(t->wrap);
+        extent = {std::max(extent.x, t->size.x + 2), std::max(extent.y, t->size.y + 2), extent.z + t->size.z + 2};
+    }
+    if (boxes.empty()) return a;
+    a.texture = std::make_shared<Texture3D>(Texture3D::allocate(extent, Wrap::Clamp));
+    for (size_t b = 0; b < boxes.size(); ++b) {
+        const Texture3D& t = *boxes[b];
+        for (int z = -1; z <= t.size.z; ++z)
+            for (int y = -1; y <= t.size.y; ++y)
+                for (int x = -1; x <= t.size.x; ++x)
+                    a.texture->at(a.start[b].x + x, a.start[b].y + y, a.start[b].z + z) =
+                        t.at(wrapTexel(x, t.size.x, t.wrap), wrapTexel(y, t.size.y, t.wrap), wrapTexel(z, t.size.z, t.wrap));
+    }
+    return a;
+}
+
+std::string vec3Text(glm::dvec3 v)
+{
+    std::ostringstream o;
+    o.precision(9);
+    o << "vec3(" << v.x << ", " << v.y << ", " << v.z << ")";
+    return o.str();
+}
+
+// GLSL for texture coordinates wrapped into one period as the box's texture wraps them.
+std::string wrapped(Wrap wrap)
+{
+    if (wrap == Wrap::Repeat) return "fract(pqs)";
+    if (wrap == Wrap::Mirror) return "1.0 - abs(mod(pqs, 2.0) - 1.0)";
+    return "clamp(pqs, 0.0, 1.0)";
+}
+
+// The fragment's text: a header with the inputs and parameters the rules need; a chain of
+// if / else if that finds the first rule whose region holds and picks its transform and look;
+// then at most one fetch of the split coordinates and one of the atlas.
+std::string generatedSource(const NodeSpec& node, const Atlas& atlas)
 {
     const Json& rules = rulesOf(node);
     const bool catalog = node.params.contains("x2u"), labels = node.params.contains("labels");
+    bool anyModel = false;
+    for (const Json& r : rules) anyModel = anyModel || modelMapped(r);
     const std::string name = functionName(node.id);
     std::ostringstream header, signature, body;
     header << "/*--- mgr-fragment\nname: " << name << "\ndoc: \"The region rules of node '" << node.id << "'.\"\nstage: classify\n"
@@ -48,9 +122,7 @@ std::string generatedSource(const NodeSpec& node)
     signature << "void mgr_" << name << "(vec4 base";
     if (catalog) header << "  x2u: {type: volume}\n", signature << ", sampler3D x2u, MgrVolume x2u_info";
     if (labels) header << "  labels: {type: labels}\n", signature << ", usampler3D labels, MgrVolume labels_info";
-    for (size_t k = 0; k < rules.size(); ++k)
-        if (has(rules[k], "texture"))
-            header << "  texture_" << k << ": {type: texture3d}\n", signature << ", sampler3D texture_" << k << ", MgrTexture texture_" << k << "_info";
+    if (atlas.texture) header << "  atlas: {type: texture3d}\n", signature << ", sampler3D atlas, MgrTexture atlas_info";
     header << "  position: {type: vec3, builtin: position}\nparams:\n";
     signature << ", vec3 position";
     for (size_t k = 0; k < rules.size(); ++k) {
@@ -72,51 +144,57 @@ std::string generatedSource(const NodeSpec& node)
     if (catalog) body << "    mgr_catalog_nearest(x2u, x2u_info, position, object, nearestT);\n";
     body << "    bool inside = object > 0 && nearestT <= 1.0;\n";
     body << "    int label = " << (labels ? "mgr_labels_value(labels, labels_info, position)" : "0") << ";\n";
-    body << "    color = base;\n    vec4 texel;\n";
+    body << "    color = base;\n"
+         << "    int rule = -1;\n    bool model = false;\n    mat4 m = mat4(1.0);\n    vec4 texel = vec4(0.0);\n"
+         << "    float amount = 0.0, alpha = base.a;\n    int box = -1;\n";
     for (size_t k = 0; k < rules.size(); ++k) {
         const Json& r = rules[k];
         const std::string region = has(r, "object") ? "inside && object == " + std::to_string(r["object"].get<int>())
                                                     : "label == " + std::to_string(r["label"].get<int>());
         const std::string k_ = std::to_string(k);
-        // The split coordinates are fetched only inside the rule's object.
-        const std::string coords = modelMapped(r) ? "mgr_catalog_split_at(x2u, x2u_info, position)" : "position";
-        body << "    " << (k ? "else if (" : "if (") << region << ") {\n";
-        if (has(r, "texture")) body << "        texel = textureLod(texture_" << k_ << ", (transform_" << k_ << " * vec4(" << coords << ", 1.0)).xyz, 0.0);\n";
+        body << "    " << (k ? "else if (" : "if (") << region << ") {\n        rule = " << k_ << ";\n"
+             << "        m = transform_" << k_ << ";\n        amount = amount_" << k_ << ";\n";
+        if (modelMapped(r)) body << "        model = true;\n";
+        if (atlas.box[k] >= 0) body << "        box = " << atlas.box[k] << ";\n";
         else body << "        texel = tint_" << k_ << ";\n";
-        const std::string alpha = has(r, "opacity") ? "opacity_" + k_ : "base.a";
-        body << "        color = vec4(mix(base.rgb, texel.rgb, amount_" << k_ << " * texel.a), " << alpha << ");\n    }\n";
+        if (has(r, "opacity")) body << "        alpha = opacity_" << k_ << ";\n";
+        body << "    }\n";
     }
-    body << "}\n";
+    body << "    if (rule < 0) return;\n";
+    if (!atlas.start.empty()) {
+        // Texture coordinates, wrapped into one period, then into the box: texel i of the
+        // texture is the atlas's texel start + i.
+        const std::string coords = anyModel ? "model ? mgr_catalog_split_at(x2u, x2u_info, position) : position" : "position";
+        body << "    if (box >= 0) {\n        vec3 pqs = (m * vec4(" << coords << ", 1.0)).xyz;\n        vec3 tex;\n";
+        const glm::dvec3 extent(atlas.texture->size);
+        for (size_t b = 0; b < atlas.start.size(); ++b)
+            body << "        " << (b ? "else if" : "if") << " (box == " << b << ") tex = (" << vec3Text(glm::dvec3(atlas.start[b]) / extent)
+                 << " + (" << wrapped(atlas.wrap[b]) << ") * " << vec3Text(glm::dvec3(atlas.size[b]) / extent) << ");\n";
+        body << "        texel = textureLod(atlas, tex, 0.0);\n    }\n";
+    }
+    body << "    color = vec4(mix(base.rgb, texel.rgb, amount * texel.a), alpha);\n}\n";
     return header.str() + signature.str() + body.str();
 }
 
 // What shader.fragment would be given for the generated text: the references under `inputs`,
 // the rules' values under `params`.
-NodeSpec asFragmentNode(const NodeSpec& node)
+NodeSpec asFragmentNode(const NodeSpec& node, const Atlas& atlas)
 {
     NodeSpec f = node;
     const Json& rules = rulesOf(node);
     Json inputs = {{"base", node.params.at("base")}}, params = Json::object();
     for (const char* key : {"x2u", "labels"})
         if (node.params.contains(key)) inputs[key] = node.params.at(key);
+    if (atlas.texture) inputs["atlas"] = node.id + ".atlas";  // given by the node itself, not the scene
     for (size_t k = 0; k < rules.size(); ++k) {
         const std::string n = std::to_string(k);
-        if (has(rules[k], "texture")) inputs["texture_" + n] = rules[k]["texture"];
         params["transform_" + n] = transformOf(rules[k]);
         params["amount_" + n] = rules[k].value("amount", 1.0);
         if (has(rules[k], "color")) params["tint_" + n] = rules[k]["color"];
         if (has(rules[k], "opacity")) params["opacity_" + n] = rules[k]["opacity"];
     }
-    f.params = {{"type", "shader.fragment"}, {"source", generatedSource(node)}, {"inputs", inputs}, {"params", params}};
+    f.params = {{"type", "shader.fragment"}, {"source", generatedSource(node, atlas)}, {"inputs", inputs}, {"params", params}};
     return f;
-}
-
-// The input keys of the scene's node for the generated fragment's inputs.
-std::string sceneKey(const std::string& fragmentKey)
-{
-    const std::string name = fragmentKey.substr(std::string("inputs.").size());
-    if (name.rfind("texture_", 0) == 0) return "rules." + name.substr(8) + ".texture";
-    return name;
 }
 
 NodePorts ports(const NodeSpec& node, const Scene&)
@@ -150,8 +228,24 @@ void check(NodeContext& c)
 Outputs evaluate(NodeContext& c)
 {
     check(c);
-    const NodeSpec fragmentNode = asFragmentNode(c.node());
-    const auto f = buildFragment(c.scene(), fragmentNode, [&](const std::string& key) { return c.input(sceneKey(key)); });
+    const Json& rules = rulesOf(c.node());
+    std::vector<std::shared_ptr<const Texture3D>> textures;
+    for (size_t k = 0; k < rules.size(); ++k) {
+        if (!has(rules[k], "texture")) {
+            textures.push_back(nullptr);
+            continue;
+        }
+        auto t = std::dynamic_pointer_cast<const Texture3D>(c.input("rules." + std::to_string(k) + ".texture"));
+        // A dry run (mgr check) hands placeholders, not texels: one texel stands in.
+        textures.push_back(t ? t : std::make_shared<Texture3D>(Texture3D::allocate({1, 1, 1}, Wrap::Repeat)));
+    }
+    const Atlas atlas = packed(textures);
+    const NodeSpec fragmentNode = asFragmentNode(c.node(), atlas);
+    const auto f = buildFragment(c.scene(), fragmentNode, [&](const std::string& key) -> PortValuePtr {
+        const std::string name = key.substr(std::string("inputs.").size());
+        if (name == "atlas") return atlas.texture;
+        return c.input(name);
+    });
     return {{"color", f}};
 }
 

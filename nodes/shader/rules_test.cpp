@@ -142,3 +142,50 @@ TEST_CASE("nodes/shader.rules: rules that cannot hold are errors at their lines"
     CHECK(e.line() == 13);
     CHECK(e.message().find("texture3d") != std::string::npos);
 }
+
+TEST_CASE("nodes/shader.rules: the rules' textures packed into one keep their own sizes and wrap modes")
+{
+    // Two textures of different sizes, the first on a label no voxel has; a world-mapped rule on
+    // the phantom's label reads the second as solid_texture reads it, across period faces.
+    TempDir dir;
+    auto write = [&](const std::string& name, glm::ivec3 size, int salt) {
+        Geometry g;
+        g.size = size;
+        writeVolumeFile(dir / name, g, ScalarType::U8, [&](int i, int j, int k) { return ((i * 7 + j * 13 + k * 29 + salt) % 17) * 15.0; });
+    };
+    write("a.nrrd", {5, 3, 7}, 3);
+    write("b.nrrd", {8, 6, 4}, 0);
+    for (const std::string wrap : {"repeat", "mirror", "clamp"}) {
+        CAPTURE(wrap);
+        const std::string textures = "  a: {type: texture.file, file: " + (dir / "a.nrrd").string() + "}\n"
+                                     "  b: {type: texture.file, file: " + (dir / "b.nrrd").string() + ", wrap: " + wrap + "}\n";
+        const std::string transform = "{scale: 0.07, rotate: [10, 0, 25], translate: [0.3, -0.2, 0.1]}";
+        auto rules = loadYaml(kScene + textures + "  look: {type: shader.rules, base: base.color, labels: arc.labels, rules: ["
+                              "{label: 9, texture: a}, {label: 1, texture: b, transform: " + transform + "}]}\n" + sliceOf("look.color"));
+        auto solid = loadYaml(kScene + textures + "  look: {type: shader.fragment, file: " + fragmentFile("solid_texture") +
+                              ", inputs: {color: base.color, solid: b}, params: {transform: " + transform + "}}\n" + sliceOf("look.textured"));
+        const auto labels = rules->evaluateAs<Labels>("arc.labels");
+        const auto rs = rules->evaluateAs<FrameSource>("view");
+        FrameRequest r;
+        r.size = {96, 96};
+        const Frame a = rs->render(r), b = solid->evaluateAs<FrameSource>("view")->render(r);
+        int compared = 0, differ = 0;
+        for (int y = 0; y < r.size.y; ++y)
+            for (int x = 0; x < r.size.x; ++x) {
+                const glm::dvec3 at = *rs->worldAt({x + 0.5, y + 0.5}, r.size);
+                // Inside the label, a voxel away from its edge (the label is read at the nearest voxel).
+                bool deep = true;
+                for (int d = 0; d < 6; ++d) {
+                    glm::dvec3 o(0.0);
+                    o[d / 2] = d % 2 ? 1.5 : -1.5;
+                    deep = deep && labels->sampleNearest(at + o) == 1;
+                }
+                if (!deep) continue;
+                ++compared;
+                differ += glm::length(glm::vec3(pixel(a, x, y)) - glm::vec3(pixel(b, x, y))) > 0.01f;
+            }
+        CAPTURE(compared);
+        CHECK(compared > 300);
+        CHECK(differ == 0);
+    }
+}
