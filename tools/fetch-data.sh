@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Fetches MGR's sample data from three Debian 12 packages and converts what needs it.
+# Fetches MGR's sample data from four Debian 12 packages and converts what needs it.
 #   tools/fetch-data.sh [DATA_DIR]        (default: <repo>/data)
 # Needs apt-get, dpkg-deb and python3 but not root. docs/data.md describes every output.
 # Each package is done once: a stamp in DATA_DIR/.stamps records that its outputs are
@@ -122,6 +122,19 @@ if ! up_to_date python3-pydicom dicom "$key"; then
   finish python3-pydicom dicom "$key"
 fi
 
+# scikit-image's sample images: texture exemplars for texture.synthesis, and a face photo.
+key="recipe=$recipe"
+if ! up_to_date python3-skimage textures "$key"; then
+  fetch python3-skimage
+  src="$(find "$root" -type d -path '*/skimage/data' -print -quit)"
+  [ -n "$src" ] || die "skimage/data is not in python3-skimage"
+  for png in brick grass gravel astronaut; do
+    [ -f "$src/$png.png" ] || die "$png.png is not in python3-skimage"
+    cp "$src/$png.png" "$staging/"
+  done
+  finish python3-skimage textures "$key"
+fi
+
 if [ "$did" -eq 0 ]; then say "data in $data is up to date"; fi
 say "summary:"
 (
@@ -132,5 +145,6 @@ say "summary:"
   echo "  mricron: $(count mricron '*.nii.gz') volumes, $(count mricron '*.txt') label lists," \
     "$(count mricron/lut '*.lut') colour tables in lut/"
   echo "  dicom/test_files: $(find dicom/test_files -type f | wc -l) files"
-  du -sh cranium mricron dicom | sed 's/^/  size: /'
+  echo "  textures: $(count textures '*.png') images (brick, grass, gravel: 512 x 512 grey exemplars; astronaut: a 512 x 512 RGB face photo)"
+  du -sh cranium mricron dicom textures | sed 's/^/  size: /'
 )
