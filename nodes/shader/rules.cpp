@@ -4,12 +4,14 @@
 // any other fragment.
 #include <algorithm>
 #include <cctype>
+#include <map>
 #include <sstream>
 
 #include "nodes/shader/fragment.h"
 #include "runtime/engine/node_context.h"
 #include "runtime/glsl/fragment_value.h"
 #include "runtime/glsl/program_builder.h"
+#include "runtime/model/catalog.h"
 #include "runtime/model/texture.h"
 #include "runtime/model/volume.h"
 
@@ -21,6 +23,14 @@ const Json& rulesOf(const NodeSpec& node) { return node.params.at("rules"); }
 bool has(const Json& rule, const char* key) { return rule.contains(key) && !rule[key].is_null(); }
 
 bool modelMapped(const Json& rule) { return rule.value("mapping", std::string("world")) == "model"; }
+
+// A model-to-model rule: its look is a source image read through a source catalog's u2x.
+bool sourced(const Json& rule) { return has(rule, "source"); }
+
+// Where each source rule's object lies in its source catalog's u2x images.
+struct SourceMap {
+    int column = 0, size = 0;
+};
 
 Json transformOf(const Json& rule)
 {
@@ -106,23 +116,41 @@ std::string wrapped(Wrap wrap)
     return "clamp(pqs, 0.0, 1.0)";
 }
 
+// A 1 x 1 float RGBA image: what a dry run's source stands for.
+std::shared_ptr<Image2D> onePixel()
+{
+    auto image = std::make_shared<Image2D>();
+    image->width = image->height = 1;
+    image->channels = 4;
+    image->scalar = ScalarType::F32;
+    image->data.resize(4 * sizeof(float));
+    return image;
+}
+
 // The fragment's text: a header with the inputs and parameters the rules need; a chain of
 // if / else if that finds the first rule whose region holds and picks its transform and look;
 // then at most one fetch of the split coordinates and one of the atlas.
-std::string generatedSource(const NodeSpec& node, const Atlas& atlas)
+std::string generatedSource(const NodeSpec& node, const Atlas& atlas, const std::vector<SourceMap>& sources)
 {
     const Json& rules = rulesOf(node);
     const bool catalog = node.params.contains("x2u"), labels = node.params.contains("labels");
-    bool anyModel = false;
-    for (const Json& r : rules) anyModel = anyModel || modelMapped(r);
+    bool anyModel = false, anySource = false;
+    for (const Json& r : rules) anyModel = anyModel || modelMapped(r), anySource = anySource || sourced(r);
     const std::string name = functionName(node.id);
     std::ostringstream header, signature, body;
     header << "/*--- mgr-fragment\nname: " << name << "\ndoc: \"The region rules of node '" << node.id << "'.\"\nstage: classify\n"
-           << "requires: [volume]\ninputs:\n  base: {type: vec4}\n";
+           << "requires: [volume" << (anySource ? ", u2x" : "") << "]\ninputs:\n  base: {type: vec4}\n";
     signature << "void mgr_" << name << "(vec4 base";
     if (catalog) header << "  x2u: {type: volume}\n", signature << ", sampler3D x2u, MgrVolume x2u_info";
     if (labels) header << "  labels: {type: labels}\n", signature << ", usampler3D labels, MgrVolume labels_info";
     if (atlas.texture) header << "  atlas: {type: texture3d}\n", signature << ", sampler3D atlas, MgrTexture atlas_info";
+    for (size_t k = 0; k < rules.size(); ++k)
+        if (sourced(rules[k]))
+            for (const char* map : {"source_", "u2x_medial_", "u2x_boundary_"}) {
+                const bool volume = map[0] == 's';
+                header << "  " << map << k << ": {type: " << (volume ? "volume" : "image2d") << "}\n";
+                signature << ", " << (volume ? "sampler3D " : "sampler2D ") << map << k << ", " << (volume ? "MgrVolume " : "MgrImage ") << map << k << "_info";
+            }
     header << "  position: {type: vec3, builtin: position}\nparams:\n";
     signature << ", vec3 position";
     for (size_t k = 0; k < rules.size(); ++k) {
@@ -137,6 +165,11 @@ std::string generatedSource(const NodeSpec& node, const Atlas& atlas)
             header << "  opacity_" << k << ": {type: float, default: " << rules[k]["opacity"].dump() << "}\n";
             signature << ", float opacity_" << k;
         }
+        if (sourced(rules[k])) {
+            const Json& w = rules[k]["source"]["window"];
+            header << "  window_" << k << ": {type: vec2, default: [" << w["center"].dump() << ", " << w["width"].dump() << "]}\n";
+            signature << ", vec2 window_" << k;
+        }
     }
     header << "outputs:\n  color: {type: vec4}\n---*/\n";
     signature << ", out vec4 color)\n";
@@ -146,7 +179,7 @@ std::string generatedSource(const NodeSpec& node, const Atlas& atlas)
     body << "    int label = " << (labels ? "mgr_labels_value(labels, labels_info, position)" : "0") << ";\n";
     body << "    color = base;\n"
          << "    int rule = -1;\n    bool model = false;\n    mat4 m = mat4(1.0);\n    vec4 texel = vec4(0.0);\n"
-         << "    float amount = 0.0, alpha = base.a;\n    int box = -1;\n";
+         << "    float amount = 0.0, alpha = base.a;\n    int box = -1, source = -1;\n";
     for (size_t k = 0; k < rules.size(); ++k) {
         const Json& r = rules[k];
         const std::string region = has(r, "object") ? "inside && object == " + std::to_string(r["object"].get<int>())
@@ -156,15 +189,18 @@ std::string generatedSource(const NodeSpec& node, const Atlas& atlas)
              << "        m = transform_" << k_ << ";\n        amount = amount_" << k_ << ";\n";
         if (modelMapped(r)) body << "        model = true;\n";
         if (atlas.box[k] >= 0) body << "        box = " << atlas.box[k] << ";\n";
+        else if (sourced(r)) body << "        source = " << k_ << ";\n";
         else body << "        texel = tint_" << k_ << ";\n";
         if (has(r, "opacity")) body << "        alpha = opacity_" << k_ << ";\n";
         body << "    }\n";
     }
     body << "    if (rule < 0) return;\n";
+    // One x2u fetch gives both the split coordinates (model mapping) and (u, v, t) (sources).
+    if (anyModel || anySource) body << "    vec3 uqs = textureLod(x2u, mgr_volume_tex(x2u_info, position), 0.0).rgb;\n";
     if (!atlas.start.empty()) {
         // Texture coordinates, wrapped into one period, then into the box: texel i of the
         // texture is the atlas's texel start + i.
-        const std::string coords = anyModel ? "model ? mgr_catalog_split_at(x2u, x2u_info, position) : position" : "position";
+        const std::string coords = anyModel ? "model ? vec3(uqs.xy, 2.0 * uqs.z - 0.5) : position" : "position";
         body << "    if (box >= 0) {\n        vec3 pqs = (m * vec4(" << coords << ", 1.0)).xyz;\n        vec3 tex;\n";
         const glm::dvec3 extent(atlas.texture->size);
         for (size_t b = 0; b < atlas.start.size(); ++b)
@@ -172,13 +208,24 @@ std::string generatedSource(const NodeSpec& node, const Atlas& atlas)
                  << " + (" << wrapped(atlas.wrap[b]) << ") * " << vec3Text(glm::dvec3(atlas.size[b]) / extent) << ");\n";
         body << "        texel = textureLod(atlas, tex, 0.0);\n    }\n";
     }
+    // Model to model (Program 13): the target's (u, v, t) through the source object's u2x to
+    // the source image's world, its value there windowed to grey.
+    for (size_t k = 0; k < rules.size(); ++k) {
+        if (!sourced(rules[k])) continue;
+        const std::string k_ = std::to_string(k);
+        body << "    if (source == " << k_ << ") {\n"
+             << "        vec3 there = mgr_u2x(u2x_medial_" << k_ << ", u2x_boundary_" << k_ << ", u2x_medial_" << k_ << "_info, "
+             << sources[k].column << ".0, " << sources[k].size << ".0, mgr_catalog_unsplit(uqs));\n"
+             << "        float value = mgr_volume_value(source_" << k_ << ", source_" << k_ << "_info, there);\n"
+             << "        texel = vec4(vec3(clamp((value - window_" << k_ << ".x) / window_" << k_ << ".y + 0.5, 0.0, 1.0)), 1.0);\n    }\n";
+    }
     body << "    color = vec4(mix(base.rgb, texel.rgb, amount * texel.a), alpha);\n}\n";
     return header.str() + signature.str() + body.str();
 }
 
 // What shader.fragment would be given for the generated text: the references under `inputs`,
 // the rules' values under `params`.
-NodeSpec asFragmentNode(const NodeSpec& node, const Atlas& atlas)
+NodeSpec asFragmentNode(const NodeSpec& node, const Atlas& atlas, const std::vector<SourceMap>& sources)
 {
     NodeSpec f = node;
     const Json& rules = rulesOf(node);
@@ -192,8 +239,13 @@ NodeSpec asFragmentNode(const NodeSpec& node, const Atlas& atlas)
         params["amount_" + n] = rules[k].value("amount", 1.0);
         if (has(rules[k], "color")) params["tint_" + n] = rules[k]["color"];
         if (has(rules[k], "opacity")) params["opacity_" + n] = rules[k]["opacity"];
+        if (sourced(rules[k])) {
+            const Json& w = rules[k]["source"]["window"];
+            params["window_" + n] = {w["center"], w["width"]};
+            for (const char* map : {"source_", "u2x_medial_", "u2x_boundary_"}) inputs[map + n] = node.id + "." + map + n;  // the node's own
+        }
     }
-    f.params = {{"type", "shader.fragment"}, {"source", generatedSource(node, atlas)}, {"inputs", inputs}, {"params", params}};
+    f.params = {{"type", "shader.fragment"}, {"source", generatedSource(node, atlas, sources)}, {"inputs", inputs}, {"params", params}};
     return f;
 }
 
@@ -207,6 +259,11 @@ NodePorts ports(const NodeSpec& node, const Scene&)
     for (size_t k = 0; rules && k < rules->size(); ++k)
         if ((*rules)[k].is_object() && (*rules)[k].contains("texture"))
             out.inputs.push_back({"rules." + std::to_string(k) + ".texture", {Texture3D::kType}, Arity::One});
+    for (size_t k = 0; rules && k < rules->size(); ++k)
+        if ((*rules)[k].is_object() && (*rules)[k].contains("source")) {
+            out.inputs.push_back({"rules." + std::to_string(k) + ".source.catalog", {Catalog::kType}, Arity::One});
+            out.inputs.push_back({"rules." + std::to_string(k) + ".source.volume", {Volume::kType}, Arity::One});
+        }
     out.outputs.push_back({"color", FragmentValue::kType, "the base where no rule holds, else the first rule's colour", "vec4"});
     return out;
 }
@@ -217,7 +274,10 @@ void check(NodeContext& c)
     for (size_t k = 0; k < rules.size(); ++k) {
         const Json& r = rules[k];
         const std::string at = "rules." + std::to_string(k);
-        if (has(r, "texture") == has(r, "color")) throw c.error(at, "a rule gives a texture or a color (one of them)");
+        if (int(has(r, "texture")) + int(has(r, "color")) + int(sourced(r)) != 1)
+            throw c.error(at, "a rule gives one look: a texture, a color or a source");
+        if (sourced(r) && !has(r, "object"))
+            throw c.error(at + ".source", "a source is read through the object's own (u, v, t): give the rule an object, not a label");
         if (has(r, "object") && !c.has("x2u")) throw c.error(at + ".object", "a rule on a catalog object needs the node's x2u (a catalog.scene node's x2u)");
         if (has(r, "label") && !c.has("labels")) throw c.error(at + ".label", "a rule on a label needs the node's labels (a label volume)");
         if (modelMapped(r) && !has(r, "object"))
@@ -240,11 +300,33 @@ Outputs evaluate(NodeContext& c)
         textures.push_back(t ? t : std::make_shared<Texture3D>(Texture3D::allocate({1, 1, 1}, Wrap::Repeat)));
     }
     const Atlas atlas = packed(textures);
-    const NodeSpec fragmentNode = asFragmentNode(c.node(), atlas);
+    std::vector<SourceMap> sources(rules.size());
+    std::map<std::string, PortValuePtr> own;  // the generated fragment's inputs the node supplies
+    if (atlas.texture) own["atlas"] = atlas.texture;
+    for (size_t k = 0; k < rules.size(); ++k) {
+        if (!sourced(rules[k])) continue;
+        const std::string at = "rules." + std::to_string(k) + ".source", n = std::to_string(k);
+        own["source_" + n] = c.input(at + ".volume");
+        const auto catalog = std::dynamic_pointer_cast<const Catalog>(c.input(at + ".catalog"));
+        if (!catalog) {  // a dry run: placeholders, not a catalog
+            own["u2x_medial_" + n] = own["u2x_boundary_" + n] = onePixel();
+            sources[k] = {0, 1};
+            continue;
+        }
+        const int object = rules[k]["source"].value("object", rules[k]["object"].get<int>());
+        const auto it = std::find_if(catalog->table.begin(), catalog->table.end(), [&](const CatalogObject& o) { return o.id == object; });
+        if (it == catalog->table.end())
+            throw c.error(at, "the source catalog '" + rules[k]["source"]["catalog"].get<std::string>() + "' has no object " + std::to_string(object) +
+                                  " (it has " + std::to_string(catalog->table.size()) + ")");
+        sources[k] = {it->u2xColumn, catalog->u2xSize};
+        own["u2x_medial_" + n] = catalog->u2xMedial;
+        own["u2x_boundary_" + n] = catalog->u2xBoundary;
+    }
+    const NodeSpec fragmentNode = asFragmentNode(c.node(), atlas, sources);
     const auto f = buildFragment(c.scene(), fragmentNode, [&](const std::string& key) -> PortValuePtr {
         const std::string name = key.substr(std::string("inputs.").size());
-        if (name == "atlas") return atlas.texture;
-        return c.input(name);
+        const auto it = own.find(name);
+        return it != own.end() ? it->second : c.input(name);
     });
     return {{"color", f}};
 }
@@ -264,6 +346,7 @@ const NodeRegistration registration{NodeTypeDef{
     .implicitFiles = [](const NodeSpec&, const Scene&) {
         auto files = valueTypeDeclarations();
         files.push_back(shaderDir() / "lib" / "volume.glsl");
+        files.push_back(shaderDir() / "lib" / "u2x.glsl");
         return files;
     },
 }};

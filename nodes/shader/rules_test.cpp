@@ -189,3 +189,66 @@ TEST_CASE("nodes/shader.rules: the rules' textures packed into one keep their ow
         CHECK(differ == 0);
     }
 }
+
+TEST_CASE("nodes/shader.rules: a source rule reads another image through its own catalog (model to model)")
+{
+    // The ellipsoid slab as target; a smooth ramp as the source image. Read through the same
+    // catalog, the source shows what lies at the same point (u2x(x2u(x)) = x); read through a
+    // catalog moved by d, from a source image moved by d, it shows the same again.
+    const std::string slab = "mgr: 1\nnodes:\n"
+                             "  ell: {type: image.phantom, kind: ellipsoid, size: [64, 48, 32], spacing: [1, 1, 1], ellipsoid: {radii: [24, 16, 8], value: 1000}}\n"
+                             "  slab: {type: shape.medial, fit: {labels: ell.labels, kind: slab, grid: [8, 5]}}\n"
+                             "  cat: {type: catalog.scene, shapes: [slab], reference: ell.labels}\n"
+                             "  moved: {type: catalog.scene, shapes: [slab], reference: ell.labels, transform: {translate: [6, -4, 3]}}\n"
+                             "  base: {type: shader.fragment, source: \"/*--- mgr-fragment\\nname: blue\\nstage: classify\\noutputs:\\n  color: {type: vec4}\\n---*/\\n"
+                             "void mgr_blue(out vec4 color) { color = vec4(0.0, 0.0, 1.0, 1.0); }\\n\"}\n";
+    TempDir dir;
+    const glm::dvec3 d(6, -4, 3);
+    auto ramp = [](glm::dvec3 x) { return 10.0 * x.x + 6.0 * x.y + 4.0 * x.z; };
+    const auto geometry = loadYaml(slab)->evaluateAs<Volume>("ell.intensity")->geometry;
+    Geometry wide = geometry;  // room for the moved image
+    wide.size += glm::ivec3(16);
+    wide.origin -= glm::dvec3(8);
+    writeVolumeFile(dir / "ramp.nrrd", wide, ScalarType::F32, [&](int i, int j, int k) { return ramp(wide.indexToWorld({i, j, k})); });
+    writeVolumeFile(dir / "ramp_moved.nrrd", wide, ScalarType::F32, [&](int i, int j, int k) { return ramp(wide.indexToWorld({i, j, k}) - d); });
+    auto scene = [&](const std::string& catalog, const std::string& file) {
+        return loadYaml(slab + "  src: {type: image.volume, file: " + (dir / file).string() + "}\n"
+                        "  look: {type: shader.rules, base: base.color, x2u: cat.x2u, rules: [{object: 1, source: {catalog: " + catalog +
+                        ", volume: src, window: {center: 0, width: 800}}}]}\n" + "  view: {type: compositor.slice_view, volume: ell.intensity, orientation: axial, color: look.color}\n");
+    };
+    auto same = scene("cat", "ramp.nrrd");
+    auto moved = scene("moved", "ramp_moved.nrrd");
+    const auto catalog = same->evaluateAs<Catalog>("cat");
+    const auto view = same->evaluateAs<FrameSource>("view");
+    FrameRequest r;
+    r.size = {96, 96};
+    const Frame a = view->render(r), b = moved->evaluateAs<FrameSource>("view")->render(r);
+    // Next to the slab's rim the interpolated x2u mixes the top's s with the bottom's and reads
+    // t near 0 (the crest seam the seed admits, Fig. 93): a few pixels there show the medial
+    // point's value. Everywhere else the source is read at the same point.
+    int compared = 0, agree = 0;
+    for (int y = 1; y < r.size.y; y += 2)
+        for (int x = 1; x < r.size.x; x += 2) {
+            const glm::dvec3 at = *view->worldAt({x + 0.5, y + 0.5}, r.size);
+            const Catalog::Sample s = catalog->at(at);
+            if (s.object != 1 || s.t > 0.7f || s.v < 0.05f || s.v > 0.95f || s.u < 0.05f || s.u > 0.95f) continue;  // off the edges and v's seam
+            CAPTURE(x);
+            CAPTURE(y);
+            const double expected = std::clamp(ramp(at) / 800.0 + 0.5, 0.0, 1.0);
+            agree += std::abs(pixel(a, x, y).r - expected) < 0.02;
+            CHECK(pixel(a, x, y).b == doctest::Approx(pixel(a, x, y).r).epsilon(1e-3));  // grey
+            CHECK(pixel(b, x, y).r == doctest::Approx(pixel(a, x, y).r).epsilon(0.01).scale(1.0));
+            ++compared;
+        }
+    CAPTURE(compared);
+    CAPTURE(agree);
+    CHECK(compared > 100);
+    CHECK(agree >= 0.97 * compared);
+    // The source catalog must hold the object it is read through.
+    const SceneError e = expectSceneError(slab + "  src: {type: image.volume, file: " + (dir / "ramp.nrrd").string() + "}\n"
+                                          "  look:\n    type: shader.rules\n    base: base.color\n    x2u: cat.x2u\n    rules:\n"
+                                          "      - object: 1\n        source: {catalog: cat, object: 3, volume: src, window: {center: 0, width: 800}}\n" +
+                                          "  view: {type: compositor.slice_view, volume: ell.intensity, orientation: axial, color: look.color}\n");
+    CHECK(e.nodeId() == "look");
+    CHECK(std::string(e.what()).find("no object 3") != std::string::npos);
+}
