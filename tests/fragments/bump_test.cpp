@@ -4,35 +4,13 @@
 
 #include "runtime/glsl/program_builder.h"
 #include "runtime/model/texture.h"
+#include "tests/fragments/textures.h"
 #include "tests/support/gl_harness.h"
 
 using namespace mgr;
 using namespace mgr::test;
 
 namespace {
-constexpr float kTwoPi = 6.2831853f;
-
-// A smooth height field: waves along p and q, none along s, one period per 16 texels.
-std::shared_ptr<Texture3D> waves()
-{
-    auto t = std::make_shared<Texture3D>(Texture3D::allocate({16, 16, 4}, Wrap::Repeat));
-    for (int z = 0; z < 4; ++z)
-        for (int y = 0; y < 16; ++y)
-            for (int x = 0; x < 16; ++x) {
-                const float p = (x + 0.5f) / 16.0f, q = (y + 0.5f) / 16.0f;
-                const float r = 0.5f + 0.3f * std::sin(kTwoPi * p) + 0.15f * std::cos(kTwoPi * q);
-                t->at(x, y, z) = {r, r, r, 1.0f};
-            }
-    return t;
-}
-
-std::shared_ptr<Texture3D> constantTexture()
-{
-    auto t = std::make_shared<Texture3D>(Texture3D::allocate({4, 4, 4}, Wrap::Repeat));
-    for (auto& texel : t->texels) texel = {0.6f, 0.3f, 0.2f, 1.0f};
-    return t;
-}
-
 // The CPU's copy of shaders/lib/bump.glsl, world mapping with transform x -> x * scale.
 glm::vec3 tipped(const Texture3D& t, float scale, glm::vec3 x, glm::vec3 n, float step, float strength)
 {
@@ -72,11 +50,11 @@ TEST_CASE("fragments/bump: strength 0 or a constant texture leaves the gradient 
 {
     const glm::vec3 gradient(3.0f, -40.0f, 12.0f), cut = glm::normalize(glm::vec3(0.3f, 0.1f, -1.0f));
     for (const glm::vec3 x : {glm::vec3(1.3f, 2.9f, -4.0f), glm::vec3(17.0f, -3.5f, 8.25f)}) {
-        for (const Bumped& b : {bump(waves(), x, gradient, glm::vec3(0.0f), 0.0), bump(constantTexture(), x, gradient, glm::vec3(0.0f), 20.0)}) {
+        for (const Bumped& b : {bump(waveTexture(), x, gradient, glm::vec3(0.0f), 0.0), bump(flatTexture({0.6f, 0.3f, 0.2f, 1.0f}), x, gradient, glm::vec3(0.0f), 20.0)}) {
             checkClose(b.gradient, gradient, 1e-5f);
             checkClose(b.cutNormal, glm::vec3(0.0f), 1e-6f);
         }
-        for (const Bumped& b : {bump(waves(), x, gradient, cut, 0.0), bump(constantTexture(), x, gradient, cut, 20.0)}) {
+        for (const Bumped& b : {bump(waveTexture(), x, gradient, cut, 0.0), bump(flatTexture({0.6f, 0.3f, 0.2f, 1.0f}), x, gradient, cut, 20.0)}) {
             checkClose(b.cutNormal, cut, 1e-5f);
             checkClose(b.gradient, gradient, 1e-5f);  // on a cap the gradient is not what is lit
         }
@@ -85,7 +63,7 @@ TEST_CASE("fragments/bump: strength 0 or a constant texture leaves the gradient 
 
 TEST_CASE("fragments/bump: the normal tips as the seed's corrected Program 9 says, unit length, against the height's rise")
 {
-    const auto t = waves();
+    const auto t = waveTexture();
     const float strength = 6.0f, step = 0.5f;
     // Cut normals of every kind: along an axis, and oblique ones whose tangent is each axis.
     for (const glm::vec3 n : {glm::vec3(0, 0, 1), glm::normalize(glm::vec3(1, 0.1f, 0.5f)), glm::normalize(glm::vec3(0.2f, 1, 0.6f)),
@@ -108,7 +86,7 @@ TEST_CASE("fragments/bump: the normal tips as the seed's corrected Program 9 say
 
 TEST_CASE("fragments/bump: off caps the gradient turns as the boundary's normal tips, its length kept")
 {
-    const auto t = waves();
+    const auto t = waveTexture();
     const glm::vec3 gradient(0.0f, 0.0f, -25.0f);  // the boundary's normal is +z
     for (const glm::vec3 x : {glm::vec3(1.3f, 2.9f, -4.0f), glm::vec3(7.4f, 11.0f, 3.0f)}) {
         const Bumped b = bump(t, x, gradient, glm::vec3(0.0f), 6.0);
@@ -140,12 +118,7 @@ TEST_CASE("fragments/bump: in the ray caster a bumped sphere changes inside its 
                "  section: {type: shader.plane, plane: cut, volume: p.intensity, color: plane_lit.shaded, clipped: false}\n"
                "  view: {type: compositor.raycast, volume: p.intensity, color: lit.shaded, jitter: 0, step: 0.5, surfaces: [section]}\n";
     };
-    FrameRequest r;
-    r.size = {64, 64};
-    r.background = {0, 0, 0, 1};
-    r.camera.projection = Projection::Orthographic;
-    r.camera.target = glm::dvec3(0.0);
-    r.camera.distance = 100.0;
+    FrameRequest r = headOn();
     auto plain = loadYaml(scene("0"));
     auto bumped = loadYaml(scene("8"));
     // Seen from above the coronal plane at y = -16 is edge-on and the sphere shows; seen from

@@ -4,20 +4,13 @@
 
 #include "runtime/model/catalog.h"
 #include "runtime/model/texture.h"
+#include "tests/fragments/textures.h"
 #include "tests/support/gl_harness.h"
 
 using namespace mgr;
 using namespace mgr::test;
 
 namespace {
-// The ellipsoid phantom fitted as a slab, catalogued (as model_texture_test's).
-const std::string kScene =
-    "mgr: 1\nnodes:\n"
-    "  ell: {type: image.phantom, kind: ellipsoid, size: [64, 48, 32], spacing: [1, 1, 1],"
-    " ellipsoid: {radii: [24, 16, 8], value: 1000}}\n"
-    "  slab: {type: shape.medial, fit: {labels: ell.labels, kind: slab, grid: [8, 5]}}\n"
-    "  cat: {type: catalog.scene, shapes: [slab], reference: ell.labels}\n";
-
 // A texture whose height is a sine of p only: ridges across u.
 std::shared_ptr<Texture3D> ridges(float amplitude)
 {
@@ -32,7 +25,7 @@ std::shared_ptr<Texture3D> ridges(float amplitude)
 }
 
 struct Probe {
-    std::unique_ptr<SceneFixture> scene = loadYaml(kScene);
+    std::unique_ptr<SceneFixture> scene = loadYaml(kSlabScene);
     std::shared_ptr<const Catalog> catalog = scene->evaluateAs<Catalog>("cat");
     PortValuePtr x2u = scene->evaluate("cat.x2u");
 

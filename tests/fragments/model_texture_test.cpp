@@ -2,40 +2,21 @@
 
 #include "runtime/model/catalog.h"
 #include "runtime/model/texture.h"
+#include "tests/fragments/textures.h"
 #include "tests/support/gl_harness.h"
 
 using namespace mgr;
 using namespace mgr::test;
 
-namespace {
-// The ellipsoid phantom fitted as a slab (a flat object with a top and a bottom), catalogued.
-const std::string kScene =
-    "mgr: 1\nnodes:\n"
-    "  ell: {type: image.phantom, kind: ellipsoid, size: [64, 48, 32], spacing: [1, 1, 1],"
-    " ellipsoid: {radii: [24, 16, 8], value: 1000}}\n"
-    "  slab: {type: shape.medial, fit: {labels: ell.labels, kind: slab, grid: [8, 5]}}\n"
-    "  cat: {type: catalog.scene, shapes: [slab], reference: ell.labels}\n";
-
-// A 32^3 texture whose red is its coordinate along `axis` (0 p, 1 q, 2 s), clamped: a ramp.
-std::shared_ptr<Texture3D> ramp(int axis)
-{
-    auto t = std::make_shared<Texture3D>(Texture3D::allocate({32, 32, 32}, Wrap::Clamp));
-    for (int z = 0; z < 32; ++z)
-        for (int y = 0; y < 32; ++y)
-            for (int x = 0; x < 32; ++x) t->at(x, y, z) = {(glm::vec3(x, y, z)[axis] + 0.5f) / 32.0f, 0.0f, 0.0f, 1.0f};
-    return t;
-}
-}  // namespace
-
 TEST_CASE("fragments/model_texture: texture coordinates are the split mapping of (u, v, t); v = 0.2 and 0.8 meet as q = 0.4")
 {
-    auto f = loadYaml(kScene);
+    auto f = loadYaml(kSlabScene);
     const auto catalog = f->evaluateAs<Catalog>("cat");
     const auto x2u = f->evaluate("cat.x2u");
     auto red = [&](int axis, float u, float v, float t) {
         ProbeCase c;
         c.inputs["color"] = glm::vec4(0.0f, 0.0f, 1.0f, 1.0f);
-        c.inputs["solid"] = ramp(axis);
+        c.inputs["solid"] = rampTexture(axis);
         c.inputs["x2u"] = x2u;
         c.position = catalog->toWorld(1, u, v, t);
         return runFragment("model_texture", {{"object", 1}}, c, "texel").r;
@@ -61,7 +42,7 @@ TEST_CASE("fragments/model_texture: texture coordinates are the split mapping of
     // Outside the object: no texel, the colour unchanged.
     ProbeCase out;
     out.inputs["color"] = glm::vec4(0.0f, 0.0f, 1.0f, 1.0f);
-    out.inputs["solid"] = ramp(0);
+    out.inputs["solid"] = rampTexture(0);
     out.inputs["x2u"] = x2u;
     out.position = {0, 0, 14};
     CHECK(runFragment("model_texture", {}, out, "texel").a == 0.0f);
@@ -72,15 +53,15 @@ TEST_CASE("fragments/model_texture: the texture follows the object when it moves
 {
     // The same slab moved by (6, -4, 3) mm and turned 20 degrees: its catalog moves with it,
     // and a point at the same (u, v, t) has the same texel.
-    auto still = loadYaml(kScene);
-    auto moved = loadYaml(kScene + "  moved: {type: catalog.scene, shapes: [slab], reference: ell.labels,"
+    auto still = loadYaml(kSlabScene);
+    auto moved = loadYaml(kSlabScene + "  moved: {type: catalog.scene, shapes: [slab], reference: ell.labels,"
                                    " transform: {translate: [6, -4, 3], rotate: [0, 0, 20]}}\n");
     const auto a = still->evaluateAs<Catalog>("cat");
     const auto b = moved->evaluateAs<Catalog>("moved");
     auto texel = [&](SceneFixture& f, const std::string& catalog, const glm::vec3& x) {
         ProbeCase c;
         c.inputs["color"] = glm::vec4(0.0f);
-        c.inputs["solid"] = ramp(0);
+        c.inputs["solid"] = rampTexture(0);
         c.inputs["x2u"] = f.evaluate(catalog + ".x2u");
         c.position = x;
         return runFragment("model_texture", {}, c, "texel").r;

@@ -4,25 +4,13 @@
 
 #include "runtime/glsl/program_builder.h"
 #include "runtime/model/texture.h"
+#include "tests/fragments/textures.h"
 #include "tests/support/gl_harness.h"
 
 using namespace mgr;
 using namespace mgr::test;
 
 namespace {
-// Height waves along p and q, one period per 16 texels.
-std::shared_ptr<Texture3D> waves()
-{
-    auto t = std::make_shared<Texture3D>(Texture3D::allocate({16, 16, 4}, Wrap::Repeat));
-    for (int z = 0; z < 4; ++z)
-        for (int y = 0; y < 16; ++y)
-            for (int x = 0; x < 16; ++x) {
-                const float r = 0.5f + 0.3f * std::sin(6.2831853f * (x + 0.5f) / 16.0f) + 0.15f * std::cos(6.2831853f * (y + 0.5f) / 16.0f);
-                t->at(x, y, z) = {r, r, r, 1.0f};
-            }
-    return t;
-}
-
 glm::vec3 bumped(const std::shared_ptr<Texture3D>& t, glm::vec3 position, glm::vec3 normal, double strength)
 {
     ProbeCase c;
@@ -37,19 +25,18 @@ std::string fragmentFile(const std::string& name) { return (shaderDir() / "fragm
 
 TEST_CASE("fragments/surface_bump: strength 0 or a constant texture keeps the normal, and a wave tips it the bump fragment's way")
 {
-    auto flat = std::make_shared<Texture3D>(Texture3D::allocate({4, 4, 4}, Wrap::Repeat));
-    for (auto& texel : flat->texels) texel = glm::vec4(0.4f, 0.4f, 0.4f, 1.0f);
+    const auto flat = flatTexture({0.4f, 0.4f, 0.4f, 1.0f});
     for (const glm::vec3 n : {glm::vec3(0, 0, -1), glm::normalize(glm::vec3(0.3f, -0.8f, 0.2f))}) {
         for (const glm::vec3 x : {glm::vec3(1.3f, 2.9f, -4.0f), glm::vec3(-6.0f, 3.5f, 8.0f)}) {
-            for (const glm::vec3 b : {bumped(waves(), x, n, 0.0), bumped(flat, x, n, 30.0)})
+            for (const glm::vec3 b : {bumped(waveTexture(), x, n, 0.0), bumped(flat, x, n, 30.0)})
                 for (int i = 0; i < 3; ++i) CHECK(b[i] == doctest::Approx(n[i]).epsilon(1e-5).scale(1.0));
-            const glm::vec3 tipped = bumped(waves(), x, n, 6.0);
+            const glm::vec3 tipped = bumped(waveTexture(), x, n, 6.0);
             CHECK(glm::length(tipped) == doctest::Approx(1.0f).epsilon(1e-4));
             CHECK(glm::length(tipped - n) > 0.02f);
         }
     }
     // Facing -z at the origin, the height rises along +x: the normal tips toward -x.
-    CHECK(bumped(waves(), {0, 0, 0}, {0, 0, -1}, 6.0).x < -0.1f);
+    CHECK(bumped(waveTexture(), {0, 0, 0}, {0, 0, -1}, 6.0).x < -0.1f);
 }
 
 TEST_CASE("fragments/surface_bump: a bumped sphere's surface changes where it is drawn and nowhere else")
@@ -65,12 +52,7 @@ TEST_CASE("fragments/surface_bump: a bumped sphere's surface changes where it is
                "  s: {type: shader.surface, mesh: ball, color: lit.shaded}\n"
                "  view: {type: compositor.surface, surfaces: [s]}\n";
     };
-    FrameRequest r;
-    r.size = {64, 64};
-    r.background = {0, 0, 0, 1};
-    r.camera.projection = Projection::Orthographic;
-    r.camera.target = glm::dvec3(0.0);
-    r.camera.distance = 100.0;
+    const FrameRequest r = headOn();
     auto plain = loadYaml(scene("0"));
     auto rough = loadYaml(scene("8"));
     const Frame a = renderView(*plain, "view", r), b = renderView(*rough, "view", r);

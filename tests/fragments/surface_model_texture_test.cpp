@@ -3,22 +3,13 @@
 #include "runtime/glsl/program_builder.h"
 #include "runtime/io/mesh_io.h"
 #include "runtime/model/texture.h"
+#include "tests/fragments/textures.h"
 #include "tests/support/gl_harness.h"
 
 using namespace mgr;
 using namespace mgr::test;
 
 namespace {
-// A 32^3 texture whose red is its coordinate along `axis` (0 p, 1 q, 2 s), clamped: a ramp.
-std::shared_ptr<Texture3D> ramp(int axis)
-{
-    auto t = std::make_shared<Texture3D>(Texture3D::allocate({32, 32, 32}, Wrap::Clamp));
-    for (int z = 0; z < 32; ++z)
-        for (int y = 0; y < 32; ++y)
-            for (int x = 0; x < 32; ++x) t->at(x, y, z) = {(glm::vec3(x, y, z)[axis] + 0.5f) / 32.0f, 0.0f, 0.0f, 1.0f};
-    return t;
-}
-
 std::string fragmentFile(const std::string& name) { return (shaderDir() / "fragments" / (name + ".glsl")).string(); }
 
 // A 20 mm square facing the camera (in the x-z plane) whose vertices' v is 0.9 on the left and
@@ -40,12 +31,8 @@ Frame render(const std::string& dir, const std::string& color, const std::string
                       "  base: {type: shader.fragment, file: " + fragmentFile("surface_color") + ", params: {rgba: [0, 0, 1, 1]}}\n" + extra +
                       "  s: {type: shader.surface, mesh: quad, color: " + color + "}\n"
                       "  view: {type: compositor.surface, surfaces: [s]}\n");
-    FrameRequest r;
-    r.size = {48, 48};
+    FrameRequest r = headOn({48, 48});
     r.background = {0, 0, 0, 0};
-    r.camera.projection = Projection::Orthographic;
-    r.camera.target = glm::dvec3(0.0);
-    r.camera.distance = 100.0;
     return renderView(*f, "view", r);
 }
 }  // namespace
@@ -59,9 +46,9 @@ TEST_CASE("fragments/surface_model_texture: the texture coordinates are the spli
             const glm::vec3 split(uvt.x, top ? 2 * uvt.y : 2 - 2 * uvt.y, top ? 0.5f + uvt.z / 2 : 0.5f - uvt.z / 2);
             ProbeCase c;
             c.inputs["color"] = glm::vec4(0.0f, 0.0f, 1.0f, 1.0f);
-            c.inputs["solid"] = ramp(axis);
+            c.inputs["solid"] = rampTexture(axis);
             c.split = split;
-            CHECK(runFragment("surface_model_texture", {}, c, "texel").r == doctest::Approx(ramp(axis)->sample(split).r).epsilon(2e-3));
+            CHECK(runFragment("surface_model_texture", {}, c, "texel").r == doctest::Approx(rampTexture(axis)->sample(split).r).epsilon(2e-3));
         }
     }
 }
