@@ -130,15 +130,18 @@ std::shared_ptr<Image2D> onePixel()
 // The fragment's text: a header with the inputs and parameters the rules need; a chain of
 // if / else if that finds the first rule whose region holds and picks its transform and look;
 // then at most one fetch of the split coordinates and one of the atlas.
-std::string generatedSource(const NodeSpec& node, const Atlas& atlas, const std::vector<SourceMap>& sources)
+// `surface`: the attributes-stage twin for surfaces (shader.surface): the same rules, the region
+// and the catalog read one grid voxel (its largest spacing) inside the surface along its outward
+// normal, so that a boundary mesh lying on its object's edge counts as inside it.
+std::string generatedSource(const NodeSpec& node, const Atlas& atlas, const std::vector<SourceMap>& sources, bool surface)
 {
     const Json& rules = rulesOf(node);
     const bool catalog = node.params.contains("x2u"), labels = node.params.contains("labels");
     bool anyModel = false, anySource = false;
     for (const Json& r : rules) anyModel = anyModel || modelMapped(r), anySource = anySource || sourced(r);
-    const std::string name = functionName(node.id);
+    const std::string name = functionName(node.id) + (surface ? "_surface" : "");
     std::ostringstream header, signature, body;
-    header << "/*--- mgr-fragment\nname: " << name << "\ndoc: \"The region rules of node '" << node.id << "'.\"\nstage: classify\n"
+    header << "/*--- mgr-fragment\nname: " << name << "\ndoc: \"The region rules of node '" << node.id << "'.\"\nstage: " << (surface ? "attributes" : "classify") << "\n"
            << "requires: [volume" << (anySource ? ", u2x" : "") << "]\ninputs:\n  base: {type: vec4}\n";
     signature << "void mgr_" << name << "(vec4 base";
     if (catalog) header << "  x2u: {type: volume}\n", signature << ", sampler3D x2u, MgrVolume x2u_info";
@@ -151,8 +154,10 @@ std::string generatedSource(const NodeSpec& node, const Atlas& atlas, const std:
                 header << "  " << map << k << ": {type: " << (volume ? "volume" : "image2d") << "}\n";
                 signature << ", " << (volume ? "sampler3D " : "sampler2D ") << map << k << ", " << (volume ? "MgrVolume " : "MgrImage ") << map << k << "_info";
             }
-    header << "  position: {type: vec3, builtin: position}\nparams:\n";
+    header << "  position: {type: vec3, builtin: position}\n";
     signature << ", vec3 position";
+    if (surface) header << "  normal: {type: vec3, builtin: normal}\n  facing: {type: float, builtin: facing}\n", signature << ", vec3 normal, float facing";
+    header << "params:\n";
     for (size_t k = 0; k < rules.size(); ++k) {
         header << "  transform_" << k << ": {type: transform, default: " << transformOf(rules[k]).dump() << "}\n";
         header << "  amount_" << k << ": {type: float, default: " << rules[k].value("amount", 1.0) << "}\n";
@@ -171,13 +176,20 @@ std::string generatedSource(const NodeSpec& node, const Atlas& atlas, const std:
             signature << ", vec2 window_" << k;
         }
     }
-    header << "outputs:\n  color: {type: vec4}\n---*/\n";
-    signature << ", out vec4 color)\n";
+    const std::string output = surface ? "surface_color" : "color";  // as the node's port is named
+    header << "outputs:\n  " << output << ": {type: vec4}\n---*/\n";
+    signature << ", out vec4 " << output << ")\n";
     body << "{\n    int object = 0;\n    float nearestT = 3.0;\n";
-    if (catalog) body << "    mgr_catalog_nearest(x2u, x2u_info, position, object, nearestT);\n";
+    if (surface) {
+        const std::string grid = catalog ? "x2u_info" : labels ? "labels_info" : "";
+        body << "    vec3 region = position" << (grid.empty() ? "" : " - max(" + grid + ".spacing.x, max(" + grid + ".spacing.y, " + grid + ".spacing.z)) * facing * normal") << ";\n";
+    } else {
+        body << "    vec3 region = position;\n";
+    }
+    if (catalog) body << "    mgr_catalog_nearest(x2u, x2u_info, region, object, nearestT);\n";
     body << "    bool inside = object > 0 && nearestT <= 1.0;\n";
-    body << "    int label = " << (labels ? "mgr_labels_value(labels, labels_info, position)" : "0") << ";\n";
-    body << "    color = base;\n"
+    body << "    int label = " << (labels ? "mgr_labels_value(labels, labels_info, region)" : "0") << ";\n";
+    body << "    " << output << " = base;\n"
          << "    int rule = -1;\n    bool model = false;\n    mat4 m = mat4(1.0);\n    vec4 texel = vec4(0.0);\n"
          << "    float amount = 0.0, alpha = base.a;\n    int box = -1, source = -1;\n";
     for (size_t k = 0; k < rules.size(); ++k) {
@@ -196,7 +208,7 @@ std::string generatedSource(const NodeSpec& node, const Atlas& atlas, const std:
     }
     body << "    if (rule < 0) return;\n";
     // One x2u fetch gives both the split coordinates (model mapping) and (u, v, t) (sources).
-    if (anyModel || anySource) body << "    vec3 uqs = textureLod(x2u, mgr_volume_tex(x2u_info, position), 0.0).rgb;\n";
+    if (anyModel || anySource) body << "    vec3 uqs = textureLod(x2u, mgr_volume_tex(x2u_info, region), 0.0).rgb;\n";
     if (!atlas.start.empty()) {
         // Texture coordinates, wrapped into one period, then into the box: texel i of the
         // texture is the atlas's texel start + i.
@@ -219,17 +231,17 @@ std::string generatedSource(const NodeSpec& node, const Atlas& atlas, const std:
              << "        float value = mgr_volume_value(source_" << k_ << ", source_" << k_ << "_info, there);\n"
              << "        texel = vec4(vec3(clamp((value - window_" << k_ << ".x) / window_" << k_ << ".y + 0.5, 0.0, 1.0)), 1.0);\n    }\n";
     }
-    body << "    color = vec4(mix(base.rgb, texel.rgb, amount * texel.a), alpha);\n}\n";
+    body << "    " << output << " = vec4(mix(base.rgb, texel.rgb, amount * texel.a), alpha);\n}\n";
     return header.str() + signature.str() + body.str();
 }
 
 // What shader.fragment would be given for the generated text: the references under `inputs`,
 // the rules' values under `params`.
-NodeSpec asFragmentNode(const NodeSpec& node, const Atlas& atlas, const std::vector<SourceMap>& sources)
+NodeSpec asFragmentNode(const NodeSpec& node, const Atlas& atlas, const std::vector<SourceMap>& sources, bool surface)
 {
     NodeSpec f = node;
     const Json& rules = rulesOf(node);
-    Json inputs = {{"base", node.params.at("base")}}, params = Json::object();
+    Json inputs = {{"base", node.params.at(surface ? "surface_base" : "base")}}, params = Json::object();
     for (const char* key : {"x2u", "labels"})
         if (node.params.contains(key)) inputs[key] = node.params.at(key);
     if (atlas.texture) inputs["atlas"] = node.id + ".atlas";  // given by the node itself, not the scene
@@ -245,7 +257,7 @@ NodeSpec asFragmentNode(const NodeSpec& node, const Atlas& atlas, const std::vec
             for (const char* map : {"source_", "u2x_medial_", "u2x_boundary_"}) inputs[map + n] = node.id + "." + map + n;  // the node's own
         }
     }
-    f.params = {{"type", "shader.fragment"}, {"source", generatedSource(node, atlas, sources)}, {"inputs", inputs}, {"params", params}};
+    f.params = {{"type", "shader.fragment"}, {"source", generatedSource(node, atlas, sources, surface)}, {"inputs", inputs}, {"params", params}};
     return f;
 }
 
@@ -253,6 +265,7 @@ NodePorts ports(const NodeSpec& node, const Scene&)
 {
     NodePorts out;
     out.inputs.push_back({"base", {FragmentValue::kType}, Arity::One, "vec4"});
+    out.inputs.push_back({"surface_base", {FragmentValue::kType}, Arity::Optional, "vec4"});
     out.inputs.push_back({"x2u", {Volume::kType}, Arity::Optional});
     out.inputs.push_back({"labels", {Labels::kType}, Arity::Optional});
     const Json* rules = node.params.contains("rules") && node.params["rules"].is_array() ? &node.params["rules"] : nullptr;
@@ -265,6 +278,8 @@ NodePorts ports(const NodeSpec& node, const Scene&)
             out.inputs.push_back({"rules." + std::to_string(k) + ".source.volume", {Volume::kType}, Arity::One});
         }
     out.outputs.push_back({"color", FragmentValue::kType, "the base where no rule holds, else the first rule's colour", "vec4"});
+    if (node.params.contains("surface_base"))
+        out.outputs.push_back({"surface_color", FragmentValue::kType, "the same rules on a surface: surface_base where none holds", "vec4"});
     return out;
 }
 
@@ -302,6 +317,7 @@ Outputs evaluate(NodeContext& c)
     const Atlas atlas = packed(textures);
     std::vector<SourceMap> sources(rules.size());
     std::map<std::string, PortValuePtr> own;  // the generated fragment's inputs the node supplies
+    bool surfaceNow = false;  // building the surface twin: its base is surface_base
     if (atlas.texture) own["atlas"] = atlas.texture;
     for (size_t k = 0; k < rules.size(); ++k) {
         if (!sourced(rules[k])) continue;
@@ -322,13 +338,17 @@ Outputs evaluate(NodeContext& c)
         own["u2x_medial_" + n] = catalog->u2xMedial;
         own["u2x_boundary_" + n] = catalog->u2xBoundary;
     }
-    const NodeSpec fragmentNode = asFragmentNode(c.node(), atlas, sources);
-    const auto f = buildFragment(c.scene(), fragmentNode, [&](const std::string& key) -> PortValuePtr {
+    const auto resolve = [&](const std::string& key) -> PortValuePtr {
         const std::string name = key.substr(std::string("inputs.").size());
         const auto it = own.find(name);
-        return it != own.end() ? it->second : c.input(name);
-    });
-    return {{"color", f}};
+        return it != own.end() ? it->second : c.input(name == "base" && surfaceNow ? "surface_base" : name);
+    };
+    Outputs out{{"color", buildFragment(c.scene(), asFragmentNode(c.node(), atlas, sources, false), resolve)}};
+    if (c.has("surface_base")) {
+        surfaceNow = true;
+        out["surface_color"] = buildFragment(c.scene(), asFragmentNode(c.node(), atlas, sources, true), resolve);
+    }
+    return out;
 }
 
 const NodeRegistration registration{NodeTypeDef{

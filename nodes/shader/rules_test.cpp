@@ -3,6 +3,7 @@
 #include "runtime/glsl/program_builder.h"
 #include "runtime/model/catalog.h"
 #include "runtime/model/texture.h"
+#include "tests/fragments/textures.h"
 #include "tests/support/gl_harness.h"
 
 using namespace mgr;
@@ -251,4 +252,49 @@ TEST_CASE("nodes/shader.rules: a source rule reads another image through its own
                                           "  view: {type: compositor.slice_view, volume: ell.intensity, orientation: axial, color: look.color}\n");
     CHECK(e.nodeId() == "look");
     CHECK(std::string(e.what()).find("no object 3") != std::string::npos);
+}
+
+TEST_CASE("nodes/shader.rules: surface_color applies the same rules to a surface, read just inside it")
+{
+    // The slab's own boundary mesh: every point lies on the object's edge, and one voxel
+    // inside it is the object. An object rule paints it red; a label rule on another label
+    // never holds; a world texture reads as surface_solid_texture reads it.
+    TempDir dir;
+    Geometry g;
+    g.size = {16, 16, 16};
+    writeVolumeFile(dir / "hash.nrrd", g, ScalarType::U8, [](int i, int j, int k) { return ((i * 7 + j * 13 + k * 29) % 17) * 15.0; });
+    const std::string surface = "  paper: {type: shader.fragment, file: " + fragmentFile("surface_color") + ", params: {rgba: [0, 0, 1, 1]}}\n"
+                                "  hash: {type: texture.file, file: " + (dir / "hash.nrrd").string() + "}\n"
+                                "  base: {type: shader.fragment, source: \"/*--- mgr-fragment\\nname: blue\\nstage: classify\\noutputs:\\n  color: {type: vec4}\\n---*/\\n"
+                                "void mgr_blue(out vec4 color) { color = vec4(0.0, 0.0, 1.0, 1.0); }\\n\"}\n";
+    auto render = [&](const std::string& rules, const std::string& color) {
+        auto f = loadYaml(kSlabScene + surface +
+                          "  look: {type: shader.rules, base: base.color, surface_base: paper.color, x2u: cat.x2u, labels: ell.labels, rules: " + rules + "}\n"
+                          "  solid: {type: shader.fragment, file: " + fragmentFile("surface_solid_texture") + ", inputs: {color: paper.color, solid: hash}, params: {transform: {scale: 0.07}}}\n"
+                          "  skin: {type: shader.surface, mesh: slab.surface, color: " + color + "}\n"
+                          "  view: {type: compositor.surface, surfaces: [skin]}\n");
+        FrameRequest r;
+        r.size = {64, 64};
+        r.background = {0, 0, 0, 0};
+        r.camera.target = glm::dvec3(0.0);
+        r.camera.distance = 120.0;
+        r.camera.elevation = 40.0;
+        return renderView(*f, "view", r);
+    };
+    const Frame red = render("[{label: 7, color: [0, 1, 0, 1]}, {object: 1, color: [1, 0, 0, 1]}]", "look.surface_color");
+    const Frame world = render("[{object: 1, texture: hash, transform: {scale: 0.07}}]", "look.surface_color");
+    const Frame solid = render("[{object: 1, color: [1, 0, 0, 1]}]", "solid.textured");
+    int covered = 0, painted = 0, same = 0;
+    for (size_t i = 0; i < red.rgba.size(); i += 4) {
+        if (red.rgba[i + 3] < 0.5f) continue;
+        ++covered;
+        painted += red.rgba[i] > 0.9f && red.rgba[i + 1] < 0.1f && red.rgba[i + 2] < 0.1f;
+        same += std::abs(world.rgba[i] - solid.rgba[i]) < 0.01f && std::abs(world.rgba[i + 2] - solid.rgba[i + 2]) < 0.01f;
+    }
+    CAPTURE(covered);
+    CAPTURE(painted);
+    CAPTURE(same);
+    CHECK(covered > 500);
+    CHECK(painted >= 0.98 * covered);
+    CHECK(same >= 0.98 * covered);
 }
