@@ -118,16 +118,24 @@ std::string codeName(short code)
     }
 }
 
-// The header's fields in its own byte order, told by sizeof_hdr; nothing for NIfTI-2 or another format.
+// The header's fields in its own byte order; nothing for NIfTI-2 or another format. A NIfTI-1
+// header is one whose sizeof_hdr is 348 or whose magic is "n+1" or "ni1": ITK reads one with
+// a wrong sizeof_hdr when the magic is right (found by fuzzing). The byte order is the one that
+// makes dim[0] 1 to 7, as nifti1_io's need_nhdr_swap decides it; failing that, sizeof_hdr's.
 std::optional<Fields> fieldsOf(const unsigned char* bytes, std::size_t count)
 {
     if (count < kHeaderBytes) return std::nullopt;
-    int sizeofHdr = 0;
+    int sizeofHdr = 0, swappedHdr = 0;
     std::memcpy(&sizeofHdr, bytes, sizeof sizeofHdr);
-    if (sizeofHdr == static_cast<int>(kHeaderBytes)) return Fields(bytes, false);
-    std::reverse(reinterpret_cast<unsigned char*>(&sizeofHdr), reinterpret_cast<unsigned char*>(&sizeofHdr) + 4);
-    if (sizeofHdr == static_cast<int>(kHeaderBytes)) return Fields(bytes, true);
-    return std::nullopt;
+    std::memcpy(&swappedHdr, bytes, sizeof swappedHdr);
+    std::reverse(reinterpret_cast<unsigned char*>(&swappedHdr), reinterpret_cast<unsigned char*>(&swappedHdr) + 4);
+    const bool magic = std::memcmp(bytes + 344, "n+1", 4) == 0 || std::memcmp(bytes + 344, "ni1", 4) == 0;
+    const int expected = static_cast<int>(kHeaderBytes);
+    if (sizeofHdr != expected && swappedHdr != expected && !magic) return std::nullopt;
+    const Fields native(bytes, false), swapped(bytes, true);
+    if (native.s(40) >= 1 && native.s(40) <= 7) return native;
+    if (swapped.s(40) >= 1 && swapped.s(40) <= 7) return swapped;
+    return sizeofHdr == expected || swappedHdr != expected ? native : swapped;
 }
 
 // The first non-finite float among `count` at `offset`, by name, or "".

@@ -534,7 +534,7 @@ std::vector<float> mixedTarget(const std::vector<std::vector<float>>& sorted, fl
 // Gives each channel of the solution the exemplar's histogram (for two exemplars, each x plane
 // the mixture its category asks for), keeping the voxels' order: Kopf et al. (2007, Sec. 4.2)
 // found that without it the averaging of overlapping matches washes the contrast out, and the
-// washed-out solution then matches the exemplar's flattest windows (README: brick at std 1/255).
+// washed-out solution then matches the exemplar's flattest windows (docs/appearance.md: brick at std 1.45/255).
 void matchHistograms(Solid& s, const std::vector<Exemplar>& exemplars, const SynthesisParams& p)
 {
     const int n = s.n;

@@ -39,7 +39,7 @@ struct Blend {
 // How a voxel's matches move it: toward the mean of its three slices' matched centre pixels
 // (Program 10 as the seed writes it), or toward the robustly weighted mean of what every
 // matched window covering it says it should be (Kopf et al. 2007). Centre blurs to a flat
-// grey on structured exemplars (README: brick); Patches keeps their structure.
+// grey on structured exemplars (docs/appearance.md: brick); Patches keeps their structure.
 enum class Update { Centre, Patches };
 
 // Whether each iteration ends by giving the solution the exemplar's histogram (Kopf et al. 2007).

@@ -200,6 +200,14 @@ TEST_CASE("runtime/io/nifti: non-finite transforms and bad dimensions are refuse
         CHECK_THROWS_WITH_AS(h.read(), doctest::Contains(c.says), IoError);
     }
     CHECK_THROWS_AS(readVolume(fs::path(MGR_SOURCE_DIR) / "tests" / "fuzz" / "corpus" / "volume_header" / "nifti_huge_srow.nii"), IoError);
+    // ITK reads a header whose sizeof_hdr is wrong when its magic is "n+1", so the checks
+    // hold for it too (CI's fuzz run: nifti_bad_sizeof_hdr.nii hung ITK the same way).
+    NiftiFile wrongSize;
+    wrongSize.codes(0, 1);
+    poke(wrongSize.bytes, 0, 0x6036015c);
+    poke(wrongSize.bytes, 288, -1.7e38f);
+    CHECK_THROWS_WITH_AS(wrongSize.read(), doctest::Contains("srow[2] is -1.7e+38"), IoError);
+    CHECK_THROWS_AS(readVolume(fs::path(MGR_SOURCE_DIR) / "tests" / "fuzz" / "corpus" / "volume_header" / "nifti_bad_sizeof_hdr.nii"), IoError);
     NiftiFile sformUnused;  // a garbage sform with sform_code 0 is not read, so not refused
     sformUnused.codes(1, 0);
     poke(sformUnused.bytes, 300, nan);
