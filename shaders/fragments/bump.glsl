@@ -20,13 +20,10 @@ outputs:
 void mgr_bump(vec3 gradient, sampler3D solid, MgrTexture solid_info, vec3 position, vec3 cut_normal, mat4 transform,
               float strength, bool boundaries, float step, out vec3 bumped_gradient, out vec3 bumped_cut_normal)
 {
-    bool cap = dot(cut_normal, cut_normal) > 0.0;
-    float m = length(gradient);
     bumped_gradient = gradient;
     bumped_cut_normal = cut_normal;
-    if (!cap && (m <= 0.0 || !boundaries)) return;
-    vec3 n = cap ? cut_normal : -gradient / m;
-    vec3 tipped = mgr_bump_world(solid, transform, position, n, step, strength);
-    if (cap) bumped_cut_normal = tipped;
-    else bumped_gradient = -m * tipped;
+    vec3 n;
+    if (!mgr_bump_face(gradient, cut_normal, boundaries, n)) return;
+    mgr_bump_hand_back(mgr_bump_world(solid, transform, position, n, step, strength), gradient, cut_normal, bumped_gradient,
+                       bumped_cut_normal);
 }

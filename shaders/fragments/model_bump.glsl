@@ -41,11 +41,8 @@ void mgr_model_bump(vec3 gradient, sampler3D solid, MgrTexture solid_info, sampl
     int id;
     float nearestT;
     mgr_catalog_nearest(x2u, x2u_info, position, id, nearestT);
-    bool cap = dot(cut_normal, cut_normal) > 0.0;
-    float m = length(gradient);
-    if (id == 0 || (object != 0 && id != object) || nearestT > 1.0 || (!cap && (m <= 0.0 || !boundaries))) return;
-    vec3 n = cap ? cut_normal : -gradient / m;
-    vec3 tipped = mgr_bump_model(solid, x2u, x2u_info, transform, position, n, step, strength);
-    if (cap) bumped_cut_normal = tipped;
-    else bumped_gradient = -m * tipped;
+    vec3 n;
+    if (id == 0 || (object != 0 && id != object) || nearestT > 1.0 || !mgr_bump_face(gradient, cut_normal, boundaries, n)) return;
+    mgr_bump_hand_back(mgr_bump_model(solid, x2u, x2u_info, transform, position, n, step, strength), gradient, cut_normal,
+                       bumped_gradient, bumped_cut_normal);
 }

@@ -40,3 +40,23 @@ vec3 mgr_bump_world(sampler3D solid, mat4 transform, vec3 x, vec3 n, float step,
     return mgr_bump_tip(n, t, r, r_t, r_b, strength);
 }
 
+
+// The face a ray sample lies on, for bump and model_bump: on a cap or a cut plane the cut's
+// normal; elsewhere, where boundaries are bumped, the boundary's -gradient / |gradient|.
+// False where there is no face to bump.
+bool mgr_bump_face(vec3 gradient, vec3 cut_normal, bool boundaries, out vec3 n)
+{
+    bool cap = dot(cut_normal, cut_normal) > 0.0;
+    float m = length(gradient);
+    n = cap ? cut_normal : m > 0.0 ? -gradient / m : vec3(0.0);
+    return cap || (boundaries && m > 0.0);
+}
+
+// The tipped normal handed back as the face's: the cut normal on a cap, else the gradient
+// turned as its normal is, its length kept.
+void mgr_bump_hand_back(vec3 tipped, vec3 gradient, vec3 cut_normal, out vec3 bumped_gradient, out vec3 bumped_cut_normal)
+{
+    bool cap = dot(cut_normal, cut_normal) > 0.0;
+    bumped_gradient = cap ? gradient : -length(gradient) * tipped;
+    bumped_cut_normal = cap ? tipped : cut_normal;
+}
