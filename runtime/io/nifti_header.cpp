@@ -118,10 +118,18 @@ std::string codeName(short code)
     }
 }
 
+// Whether a magic is one nifti1_io's NIFTI_VERSION takes for NIfTI: "n+D" or "niD" with D
+// from 1 to 9, then a zero byte. It reads a 348-byte header with "n+2" as it reads "n+1".
+bool niftiMagic(const unsigned char* m)
+{
+    return m[0] == 'n' && (m[1] == '+' || m[1] == 'i') && m[2] >= '1' && m[2] <= '9' && m[3] == 0;
+}
+
 // The header's fields in its own byte order; nothing for NIfTI-2 or another format. A NIfTI-1
-// header is one whose sizeof_hdr is 348 or whose magic is "n+1" or "ni1": ITK reads one with
-// a wrong sizeof_hdr when the magic is right (found by fuzzing). The byte order is the one that
-// makes dim[0] 1 to 7, as nifti1_io's need_nhdr_swap decides it; failing that, sizeof_hdr's.
+// header is one whose sizeof_hdr is 348 or whose magic is NIfTI's (niftiMagic): ITK reads one
+// with a wrong sizeof_hdr when the magic is right, and one whose magic says version 2 (both
+// found by fuzzing). The byte order is the one that makes dim[0] 1 to 7, as nifti1_io's
+// need_nhdr_swap decides it; failing that, sizeof_hdr's.
 std::optional<Fields> fieldsOf(const unsigned char* bytes, std::size_t count)
 {
     if (count < kHeaderBytes) return std::nullopt;
@@ -129,7 +137,7 @@ std::optional<Fields> fieldsOf(const unsigned char* bytes, std::size_t count)
     std::memcpy(&sizeofHdr, bytes, sizeof sizeofHdr);
     std::memcpy(&swappedHdr, bytes, sizeof swappedHdr);
     std::reverse(reinterpret_cast<unsigned char*>(&swappedHdr), reinterpret_cast<unsigned char*>(&swappedHdr) + 4);
-    const bool magic = std::memcmp(bytes + 344, "n+1", 4) == 0 || std::memcmp(bytes + 344, "ni1", 4) == 0;
+    const bool magic = niftiMagic(bytes + 344);
     const int expected = static_cast<int>(kHeaderBytes);
     if (sizeofHdr != expected && swappedHdr != expected && !magic) return std::nullopt;
     const Fields native(bytes, false), swapped(bytes, true);

@@ -208,6 +208,19 @@ TEST_CASE("runtime/io/nifti: non-finite transforms and bad dimensions are refuse
     poke(wrongSize.bytes, 288, -1.7e38f);
     CHECK_THROWS_WITH_AS(wrongSize.read(), doctest::Contains("srow[2] is -1.7e+38"), IoError);
     CHECK_THROWS_AS(readVolume(fs::path(MGR_SOURCE_DIR) / "tests" / "fuzz" / "corpus" / "volume_header" / "nifti_bad_sizeof_hdr.nii"), IoError);
+    // Nor does the magic have to say version 1: nifti1_io takes "n+2" (up to "n+9") in a
+    // 348-byte header as NIfTI, and an sform entry near FLT_MAX there hung ITK's SVD of it
+    // (CI's fuzz run: nifti_magic_n2.nii).
+    for (const char* magic : {"n+2", "ni9"}) {
+        CAPTURE(magic);
+        NiftiFile otherMagic;
+        otherMagic.codes(1, 1);
+        poke(otherMagic.bytes, 0, 0x6036015c);
+        std::memcpy(otherMagic.bytes.data() + 344, magic, 4);
+        poke(otherMagic.bytes, 288, -1.7e38f);
+        CHECK_THROWS_WITH_AS(otherMagic.read(), doctest::Contains("srow[2] is -1.7e+38"), IoError);
+    }
+    CHECK_THROWS_AS(readVolume(fs::path(MGR_SOURCE_DIR) / "tests" / "fuzz" / "corpus" / "volume_header" / "nifti_magic_n2.nii"), IoError);
     NiftiFile sformUnused;  // a garbage sform with sform_code 0 is not read, so not refused
     sformUnused.codes(1, 0);
     poke(sformUnused.bytes, 300, nan);
