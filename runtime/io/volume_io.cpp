@@ -236,6 +236,14 @@ std::string headerField(const std::string& header, const std::string& key, const
     return {};
 }
 
+// Whether a MetaImage header says its data are compressed, as MetaIO reads the flag: true when
+// its value starts with T, t or 1 (the key exactly: not CompressedDataSize).
+bool metaCompressed(const std::string& header)
+{
+    const std::string flag = headerField(header, "CompressedData ", "=") + headerField(header, "CompressedData=", "=");
+    return !flag.empty() && (flag[0] == 'T' || flag[0] == 't' || flag[0] == '1');
+}
+
 // NIfTI's vox_offset is a float: as a byte offset, no further than any file reaches (a cast
 // of a larger float is undefined).
 std::uint64_t voxelOffset(float voxOffset) { return static_cast<std::uint64_t>(std::min(voxOffset, 1e15f)); }
@@ -248,8 +256,13 @@ DataLocation locateData(const fs::path& path, const std::string& format)
         if (header.size() < 112) return {path, 352, true};
         float voxOffset = 0;
         std::memcpy(&voxOffset, header.data() + 108, sizeof voxOffset);
-        if (!(voxOffset >= 348)) return {};  // a .hdr/.img pair, a byte-swapped header, NaN: let ITK judge
-        return {path, voxelOffset(voxOffset), true};
+        if (voxOffset >= 348) return {path, voxelOffset(voxOffset), true};
+        // A .hdr/.img pair, a byte-swapped header, NaN: the offset is not known. But a .nii
+        // whose header is Analyze's (no magic) has its voxels in itself, from an offset of at
+        // least 0, unless a .img beside it holds them: ITK read a cut one without a word.
+        std::error_code ec;
+        const bool single = path.extension() == ".nii" && !fs::exists(fs::path(path).replace_extension(".img"), ec);
+        return single ? DataLocation{path, 0, true} : DataLocation{};
     }
     if (format == "NRRD") {
         if (const std::string encoding = headerField(header, "encoding", ":"); encoding != "raw") return {};
@@ -260,7 +273,7 @@ DataLocation locateData(const fs::path& path, const std::string& format)
         return {path, end + 2, true};
     }
     if (format == "MetaImage") {
-        if (headerField(header, "CompressedData", "=") == "True") return {};
+        if (metaCompressed(header)) return {};
         const std::string data = headerField(header, "ElementDataFile", "=");
         if (data.empty()) return {};
         if (data != "LOCAL") return {path.parent_path() / data, 0, true};
@@ -336,6 +349,26 @@ void checkMetaDataFile(const fs::path& header, const std::string& name)
     throw IoError(quoted(header) + ": its ElementDataFile " + quoted(data) + " is not a file");
 }
 
+// MetaIO inflates compressed data from a buffer of CompressedDataSize bytes; without that field
+// it takes the stream's length, and a failed stream's length (-1) as a size makes it ask for
+// 2^63 bytes (found by fuzzing). So compressed data needs a size, which its file must hold.
+void checkCompressedSize(const fs::path& path, const std::string& header, const std::string& dataFile)
+{
+    if (!metaCompressed(header)) return;
+    const std::string size = headerField(header, "CompressedDataSize", "=");
+    char* end = nullptr;
+    const double bytes = std::strtod(size.c_str(), &end);
+    if (size.empty() || end == size.c_str() || !(bytes >= 1))
+        throw IoError(quoted(path) + ": compressed MetaImage data without a CompressedDataSize (MGR needs it)");
+    const bool local = dataFile == "LOCAL" || dataFile == "Local" || dataFile == "local";
+    const fs::path data = local || fs::path(dataFile).is_absolute() ? fs::path(local ? path.string() : dataFile) : path.parent_path() / dataFile;
+    std::error_code ec;
+    const auto available = fs::file_size(data, ec);
+    if (!ec && bytes > static_cast<double>(available))
+        throw IoError(quoted(path) + ": CompressedDataSize " + size + " is more than the " + std::to_string(available) + " bytes of " +
+                      quoted(data));
+}
+
 // ITK's MetaIO copies each header key into a 255-byte field with strcpy: a longer key
 // overflows it (glibc's fortified strcpy aborts the process). And it passes an ElementDataFile
 // with a '%' (a slice-file pattern) to snprintf as the format, whatever conversions it holds
@@ -345,13 +378,15 @@ void checkMetaHeader(const fs::path& path)
 {
     const std::string header = headerText(path);
     std::istringstream lines(header);
-    std::string line;
+    std::string line, dataFile = "LOCAL";
     for (int n = 1; std::getline(lines, line); ++n) {
         const size_t eq = line.find('=');
         const std::string_view key = trim(std::string_view(line).substr(0, eq));
         if (key.size() > 200)
             throw IoError(quoted(path) + ":" + std::to_string(n) + ": a MetaImage header key of " + std::to_string(key.size()) +
                           " characters (at most 200)");
+        if (key.find('\0') != std::string_view::npos)
+            throw IoError(quoted(path) + ":" + std::to_string(n) + ": a NUL byte in a MetaImage header key (not a text header)");
         if (key == "ElementDataFile") {  // the last field: the voxels follow
             if (eq == std::string::npos)
                 throw IoError(quoted(path) + ":" + std::to_string(n) + ": ElementDataFile has no '=' and value");
@@ -360,9 +395,11 @@ void checkMetaHeader(const fs::path& path)
                 throw IoError(quoted(path) + ":" + std::to_string(n) + ": ElementDataFile '" + value +
                               "' is a slice-file pattern (MetaIO would hand it to printf); MGR reads one data file or LOCAL data");
             checkMetaDataFile(path, value);
+            dataFile = value;
             break;
         }
     }
+    checkCompressedSize(path, header, dataFile);
 }
 
 // The reader of a format MGR names, or none (DICOM and unnamed files go through the factory).

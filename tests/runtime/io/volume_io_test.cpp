@@ -6,6 +6,7 @@
 #include <cstring>
 #include <fstream>
 
+#include "runtime/base/paths.h"
 #include "runtime/io/volume_io.h"
 #include "runtime/engine/scene_error.h"
 #include "tests/support/dicom_series.h"
@@ -98,6 +99,36 @@ TEST_CASE("runtime/io: truncated NRRD and NIfTI files name expected and actual b
     writeVolume(makeVolume(obliqueGrid(), ScalarType::I16, ramp), dir / "v.nii");
     fs::resize_file(dir / "v.nii", 500);
     CHECK_THROWS_WITH_AS(readVolumeInfo(dir / "v.nii"), doctest::Contains("expected 772 bytes"), IoError);
+    // An Analyze header in a .nii (no magic, vox_offset 0) holds its voxels itself: ITK read a
+    // cut one as if whole (found by fuzzing: tests/fuzz/corpus/volume_header/analyze_nii_cut).
+    std::string analyze = readFile(dir / "v.nii").substr(0, 400);  // short of 420 even from byte 0
+    std::memset(analyze.data() + 344, 0, 4);    // no magic
+    std::memset(analyze.data() + 108, 0, 4);    // vox_offset 0
+    std::memset(analyze.data() + 252, 0, 4);    // no qform or sform
+    writeText(dir / "a.nii", analyze);
+    CHECK_THROWS_WITH_AS(readVolumeInfo(dir / "a.nii"), doctest::Contains("expected 420 bytes (0 of header"), IoError);
+    fs::copy_file(fs::path(MGR_SOURCE_DIR) / "tests" / "fuzz" / "corpus" / "volume_header" / "analyze_nii_cut", dir / "found.nii");
+    CHECK_THROWS_WITH_AS(readVolume(dir / "found.nii"), doctest::Contains("truncated"), IoError);
+}
+
+TEST_CASE("runtime/io: compressed MetaImage data needs a CompressedDataSize its file holds")
+{
+    TempDir dir;
+    const std::string head = "ObjectType = Image\nNDims = 3\nDimSize = 2 2 2\nElementType = MET_UCHAR\n";
+    // MetaIO takes a missing size from the stream's length, and a failed stream's as 2^63.
+    writeText(dir / "none.mha", head + "CompressedData = true\nElementDataFile = LOCAL\nxxxxxxxx");
+    CHECK_THROWS_WITH_AS(readVolume(dir / "none.mha"), doctest::Contains("without a CompressedDataSize"), IoError);
+    writeText(dir / "big.mha", head + "CompressedData = T\nCompressedDataSize = 4000\nElementDataFile = LOCAL\nxxxxxxxx");
+    CHECK_THROWS_WITH_AS(readVolume(dir / "big.mha"), doctest::Contains("CompressedDataSize 4000 is more than"), IoError);
+    // A header key with a NUL byte is no text header (the fuzzer's finding, which asked MetaIO
+    // for 2^63 bytes: tests/fuzz/corpus/volume_header/metaio_nul_compressed).
+    writeText(dir / "nul.mha", head + std::string("Element\0DataFile = LOCAL\n", 27));
+    CHECK_THROWS_WITH_AS(readVolume(dir / "nul.mha"), doctest::Contains(":5: a NUL byte"), IoError);
+    fs::copy_file(fs::path(MGR_SOURCE_DIR) / "tests" / "fuzz" / "corpus" / "volume_header" / "metaio_nul_compressed", dir / "found.mha");
+    CHECK_THROWS_AS(readVolume(dir / "found.mha"), IoError);
+    // A compressed volume MGR wrote itself still reads: the check refuses nothing real.
+    writeVolume(makeVolume(obliqueGrid(), ScalarType::I16, ramp), dir / "ok.mha");
+    CHECK(readVolume(dir / "ok.mha").voxelCount() == 210u);
 }
 
 TEST_CASE("runtime/io: a cut .nii.gz is reported, not read as zeros")
