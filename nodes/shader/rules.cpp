@@ -27,10 +27,35 @@ bool modelMapped(const Json& rule) { return rule.value("mapping", std::string("w
 // A model-to-model rule: its look is a source image read through a source catalog's u2x.
 bool sourced(const Json& rule) { return has(rule, "source"); }
 
-// Where each source rule's object lies in its source catalog's u2x images.
-struct SourceMap {
+// An image swap (the seed's Program 28): its look is another volume read at the same point.
+bool imaged(const Json& rule) { return has(rule, "image"); }
+
+// A rule whose look is a volume's value, windowed: a source or an image.
+bool volumeLook(const Json& rule) { return sourced(rule) || imaged(rule); }
+const Json& lookOf(const Json& rule) { return sourced(rule) ? rule["source"] : rule["image"]; }
+
+// On surfaces, a source rule reads (u, v, t) from the mesh's own vertices (the seed's
+// surface-only colour transfer, footnote 19) rather than from the catalog's x2u.
+bool meshCoordinates(const Json& rule) { return sourced(rule) && rule["source"].value("coordinates", std::string("catalog")) == "mesh"; }
+
+// What evaluate() learns of each volume look from its inputs: where a source rule's object
+// lies in its source catalog's u2x images, whether the volume is colour (3 or 4 components:
+// RGB(A) shown as it is, each channel windowed) and the window (given, or the volume's own).
+struct VolumeMap {
     int column = 0, size = 0;
+    bool colour = false;
+    glm::dvec2 window{0.5, 1.0};  // centre, width
 };
+
+// A volume look's tint, RGBA (an RGB tint is opaque); white by default.
+Json tintOf(const Json& rule)
+{
+    const Json& look = lookOf(rule);
+    if (!has(look, "tint")) return Json::array({1.0, 1.0, 1.0, 1.0});
+    Json tint = look["tint"];
+    if (tint.size() == 3) tint.push_back(1.0);
+    return tint;
+}
 
 Json transformOf(const Json& rule)
 {
@@ -133,12 +158,16 @@ std::shared_ptr<Image2D> onePixel()
 // `surface`: the attributes-stage twin for surfaces (shader.surface): the same rules, the region
 // and the catalog read one grid voxel (its largest spacing) inside the surface along its outward
 // normal, so that a boundary mesh lying on its object's edge counts as inside it.
-std::string generatedSource(const NodeSpec& node, const Atlas& atlas, const std::vector<SourceMap>& sources, bool surface)
+std::string generatedSource(const NodeSpec& node, const Atlas& atlas, const std::vector<VolumeMap>& looks, bool surface)
 {
     const Json& rules = rulesOf(node);
     const bool catalog = node.params.contains("x2u"), labels = node.params.contains("labels");
-    bool anyModel = false, anySource = false;
-    for (const Json& r : rules) anyModel = anyModel || modelMapped(r), anySource = anySource || sourced(r);
+    bool anyModel = false, anySource = false, anyMesh = false;
+    for (const Json& r : rules) {
+        anyModel = anyModel || modelMapped(r);
+        anySource = anySource || sourced(r);
+        anyMesh = anyMesh || (surface && meshCoordinates(r));
+    }
     const std::string name = functionName(node.id) + (surface ? "_surface" : "");
     std::ostringstream header, signature, body;
     header << "/*--- mgr-fragment\nname: " << name << "\ndoc: \"The region rules of node '" << node.id << "'.\"\nstage: " << (surface ? "attributes" : "classify") << "\n"
@@ -147,15 +176,18 @@ std::string generatedSource(const NodeSpec& node, const Atlas& atlas, const std:
     if (catalog) header << "  x2u: {type: volume}\n", signature << ", sampler3D x2u, MgrVolume x2u_info";
     if (labels) header << "  labels: {type: labels}\n", signature << ", usampler3D labels, MgrVolume labels_info";
     if (atlas.texture) header << "  atlas: {type: texture3d}\n", signature << ", sampler3D atlas, MgrTexture atlas_info";
-    for (size_t k = 0; k < rules.size(); ++k)
+    for (size_t k = 0; k < rules.size(); ++k) {
+        if (imaged(rules[k])) header << "  image_" << k << ": {type: volume}\n", signature << ", sampler3D image_" << k << ", MgrVolume image_" << k << "_info";
         if (sourced(rules[k]))
             for (const char* map : {"source_", "u2x_medial_", "u2x_boundary_"}) {
                 const bool volume = map[0] == 's';
                 header << "  " << map << k << ": {type: " << (volume ? "volume" : "image2d") << "}\n";
                 signature << ", " << (volume ? "sampler3D " : "sampler2D ") << map << k << ", " << (volume ? "MgrVolume " : "MgrImage ") << map << k << "_info";
             }
+    }
     header << "  position: {type: vec3, builtin: position}\n";
     signature << ", vec3 position";
+    if (anyMesh) header << "  split: {type: vec3, builtin: split}\n", signature << ", vec3 split";
     if (surface) header << "  normal: {type: vec3, builtin: normal}\n  facing: {type: float, builtin: facing}\n", signature << ", vec3 normal, float facing";
     header << "params:\n";
     for (size_t k = 0; k < rules.size(); ++k) {
@@ -170,14 +202,19 @@ std::string generatedSource(const NodeSpec& node, const Atlas& atlas, const std:
             header << "  opacity_" << k << ": {type: float, default: " << rules[k]["opacity"].dump() << "}\n";
             signature << ", float opacity_" << k;
         }
-        if (sourced(rules[k])) {
-            const Json& w = rules[k]["source"]["window"];
-            header << "  window_" << k << ": {type: vec2, default: [" << w["center"].dump() << ", " << w["width"].dump() << "]}\n";
-            signature << ", vec2 window_" << k;
+        if (volumeLook(rules[k])) {
+            header << "  window_" << k << ": {type: vec2, default: [" << looks[k].window.x << ", " << looks[k].window.y << "]}\n";
+            header << "  tint_" << k << ": {type: color4, default: " << tintOf(rules[k]).dump() << "}\n";
+            signature << ", vec2 window_" << k << ", vec4 tint_" << k;
         }
     }
     const std::string output = surface ? "surface_color" : "color";  // as the node's port is named
     header << "outputs:\n  " << output << ": {type: vec4}\n---*/\n";
+    // The surface's split builtin is (u, q, 0.5 +- t/2) (shaders/compositors/surface.vert.glsl),
+    // interpolated without v's seam; back to (u, v, t).
+    if (anyMesh)
+        header << "vec3 mgr_rules_mesh_uvt(vec3 split)\n{\n    bool top = split.z >= 0.5;\n"
+               << "    return vec3(split.x, top ? 0.5 * split.y : 1.0 - 0.5 * split.y, 2.0 * abs(split.z - 0.5));\n}\n";
     signature << ", out vec4 " << output << ")\n";
     body << "{\n    int object = 0;\n    float nearestT = 3.0;\n";
     if (surface) {
@@ -201,7 +238,7 @@ std::string generatedSource(const NodeSpec& node, const Atlas& atlas, const std:
              << "        m = transform_" << k_ << ";\n        amount = amount_" << k_ << ";\n";
         if (modelMapped(r)) body << "        model = true;\n";
         if (atlas.box[k] >= 0) body << "        box = " << atlas.box[k] << ";\n";
-        else if (sourced(r)) body << "        source = " << k_ << ";\n";
+        else if (volumeLook(r)) body << "        source = " << k_ << ";\n";
         else body << "        texel = tint_" << k_ << ";\n";
         if (has(r, "opacity")) body << "        alpha = opacity_" << k_ << ";\n";
         body << "    }\n";
@@ -221,15 +258,23 @@ std::string generatedSource(const NodeSpec& node, const Atlas& atlas, const std:
         body << "        texel = textureLod(atlas, tex, 0.0);\n    }\n";
     }
     // Model to model (Program 13): the target's (u, v, t) through the source object's u2x to
-    // the source image's world, its value there windowed to grey.
+    // the source image's world; an image swap (Program 28): the other volume at the sample.
+    // Either value is windowed, grey or colour, and tinted.
     for (size_t k = 0; k < rules.size(); ++k) {
-        if (!sourced(rules[k])) continue;
-        const std::string k_ = std::to_string(k);
-        body << "    if (source == " << k_ << ") {\n"
-             << "        vec3 there = mgr_u2x(u2x_medial_" << k_ << ", u2x_boundary_" << k_ << ", u2x_medial_" << k_ << "_info, "
-             << sources[k].column << ".0, " << sources[k].size << ".0, mgr_catalog_unsplit(uqs));\n"
-             << "        float value = mgr_volume_value(source_" << k_ << ", source_" << k_ << "_info, there);\n"
-             << "        texel = vec4(vec3(clamp((value - window_" << k_ << ".x) / window_" << k_ << ".y + 0.5, 0.0, 1.0)), 1.0);\n    }\n";
+        if (!volumeLook(rules[k])) continue;
+        const std::string k_ = std::to_string(k), volume = (sourced(rules[k]) ? "source_" : "image_") + k_;
+        body << "    if (source == " << k_ << ") {\n";
+        if (sourced(rules[k])) {
+            const std::string uvt = surface && meshCoordinates(rules[k]) ? "mgr_rules_mesh_uvt(split)" : "mgr_catalog_unsplit(uqs)";
+            body << "        vec3 there = mgr_u2x(u2x_medial_" << k_ << ", u2x_boundary_" << k_ << ", u2x_medial_" << k_ << "_info, "
+                 << looks[k].column << ".0, " << looks[k].size << ".0, " << uvt << ");\n";
+        } else {
+            body << "        vec3 there = position;\n";
+        }
+        body << "        vec4 value = textureLod(" << volume << ", mgr_volume_tex(" << volume << "_info, there), 0.0) * " << volume
+             << "_info.scale + " << volume << "_info.offset;\n"
+             << "        vec3 rgb = " << (looks[k].colour ? "value.rgb" : "vec3(value.r)") << ";\n"
+             << "        texel = vec4(clamp((rgb - window_" << k_ << ".x) / window_" << k_ << ".y + 0.5, 0.0, 1.0), 1.0) * tint_" << k_ << ";\n    }\n";
     }
     body << "    " << output << " = vec4(mix(base.rgb, texel.rgb, amount * texel.a), alpha);\n}\n";
     return header.str() + signature.str() + body.str();
@@ -237,7 +282,7 @@ std::string generatedSource(const NodeSpec& node, const Atlas& atlas, const std:
 
 // What shader.fragment would be given for the generated text: the references under `inputs`,
 // the rules' values under `params`.
-NodeSpec asFragmentNode(const NodeSpec& node, const Atlas& atlas, const std::vector<SourceMap>& sources, bool surface)
+NodeSpec asFragmentNode(const NodeSpec& node, const Atlas& atlas, const std::vector<VolumeMap>& looks, bool surface)
 {
     NodeSpec f = node;
     const Json& rules = rulesOf(node);
@@ -251,13 +296,15 @@ NodeSpec asFragmentNode(const NodeSpec& node, const Atlas& atlas, const std::vec
         params["amount_" + n] = rules[k].value("amount", 1.0);
         if (has(rules[k], "color")) params["tint_" + n] = rules[k]["color"];
         if (has(rules[k], "opacity")) params["opacity_" + n] = rules[k]["opacity"];
-        if (sourced(rules[k])) {
-            const Json& w = rules[k]["source"]["window"];
-            params["window_" + n] = {w["center"], w["width"]};
-            for (const char* map : {"source_", "u2x_medial_", "u2x_boundary_"}) inputs[map + n] = node.id + "." + map + n;  // the node's own
+        if (volumeLook(rules[k])) {
+            params["window_" + n] = {looks[k].window.x, looks[k].window.y};
+            params["tint_" + n] = tintOf(rules[k]);
         }
+        if (imaged(rules[k])) inputs["image_" + n] = node.id + ".image_" + n;  // the node's own
+        if (sourced(rules[k]))
+            for (const char* map : {"source_", "u2x_medial_", "u2x_boundary_"}) inputs[map + n] = node.id + "." + map + n;
     }
-    f.params = {{"type", "shader.fragment"}, {"source", generatedSource(node, atlas, sources, surface)}, {"inputs", inputs}, {"params", params}};
+    f.params = {{"type", "shader.fragment"}, {"source", generatedSource(node, atlas, looks, surface)}, {"inputs", inputs}, {"params", params}};
     return f;
 }
 
@@ -266,7 +313,7 @@ NodePorts ports(const NodeSpec& node, const Scene&)
     NodePorts out;
     out.inputs.push_back({"base", {FragmentValue::kType}, Arity::One, "vec4"});
     out.inputs.push_back({"surface_base", {FragmentValue::kType}, Arity::Optional, "vec4"});
-    out.inputs.push_back({"x2u", {Volume::kType}, Arity::Optional});
+    out.inputs.push_back({"x2u", {Volume::kType, Catalog::kType}, Arity::Optional});
     out.inputs.push_back({"labels", {Labels::kType}, Arity::Optional});
     const Json* rules = node.params.contains("rules") && node.params["rules"].is_array() ? &node.params["rules"] : nullptr;
     for (size_t k = 0; rules && k < rules->size(); ++k)
@@ -277,6 +324,9 @@ NodePorts ports(const NodeSpec& node, const Scene&)
             out.inputs.push_back({"rules." + std::to_string(k) + ".source.catalog", {Catalog::kType}, Arity::One});
             out.inputs.push_back({"rules." + std::to_string(k) + ".source.volume", {Volume::kType}, Arity::One});
         }
+    for (size_t k = 0; rules && k < rules->size(); ++k)
+        if ((*rules)[k].is_object() && (*rules)[k].contains("image"))
+            out.inputs.push_back({"rules." + std::to_string(k) + ".image.volume", {Volume::kType}, Arity::One});
     out.outputs.push_back({"color", FragmentValue::kType, "the base where no rule holds, else the first rule's colour", "vec4"});
     if (node.params.contains("surface_base"))
         out.outputs.push_back({"surface_color", FragmentValue::kType, "the same rules on a surface: surface_base where none holds", "vec4"});
@@ -289,15 +339,67 @@ void check(NodeContext& c)
     for (size_t k = 0; k < rules.size(); ++k) {
         const Json& r = rules[k];
         const std::string at = "rules." + std::to_string(k);
-        if (int(has(r, "texture")) + int(has(r, "color")) + int(sourced(r)) != 1)
-            throw c.error(at, "a rule gives one look: a texture, a color or a source");
+        if (int(has(r, "texture")) + int(has(r, "color")) + int(sourced(r)) + int(imaged(r)) != 1)
+            throw c.error(at, "a rule gives one look: a texture, a color, a source or an image");
         if (sourced(r) && !has(r, "object"))
             throw c.error(at + ".source", "a source is read through the object's own (u, v, t): give the rule an object, not a label");
         if (has(r, "object") && !c.has("x2u")) throw c.error(at + ".object", "a rule on a catalog object needs the node's x2u (a catalog.scene node's x2u)");
         if (has(r, "label") && !c.has("labels")) throw c.error(at + ".label", "a rule on a label needs the node's labels (a label volume)");
+        if (meshCoordinates(r) && !c.has("surface_base"))
+            throw c.error(at + ".source.coordinates", "mesh coordinates are read on surfaces: the node needs a surface_base");
         if (modelMapped(r) && !has(r, "object"))
             throw c.error(at + ".mapping", "model mapping reads the object coordinates of a catalog object: give the rule an object, not a label");
     }
+}
+
+// A volume look's colour and window: an RGB(A) volume is colour; the window is the rule's, else
+// the volume's own (from its file or node), else its range. A dry run has no volume yet.
+VolumeMap volumeMapOf(const Json& look, const std::shared_ptr<const Volume>& volume)
+{
+    VolumeMap m;
+    m.colour = volume && volume->components >= 3;
+    if (has(look, "window")) m.window = {look["window"]["center"].get<double>(), look["window"]["width"].get<double>()};
+    else if (volume && volume->window) m.window = {volume->window->center, volume->window->width};
+    else if (volume && !volume->range.empty()) {
+        double lo = volume->range[0].min, hi = volume->range[0].max;  // over the channels shown
+        for (size_t ch = 1; m.colour && ch < std::min<size_t>(3, volume->range.size()); ++ch)
+            lo = std::min(lo, volume->range[ch].min), hi = std::max(hi, volume->range[ch].max);
+        if (hi > lo) m.window = {0.5 * (lo + hi), hi - lo};
+    }
+    return m;
+}
+
+// The source catalog's object a source rule reads through (its own number unless it names one).
+const CatalogObject& sourceObject(NodeContext& c, size_t k, const Catalog& catalog)
+{
+    const Json& rule = rulesOf(c.node())[k];
+    const int object = rule["source"].value("object", rule["object"].get<int>());
+    const auto it = std::find_if(catalog.table.begin(), catalog.table.end(), [&](const CatalogObject& o) { return o.id == object; });
+    if (it == catalog.table.end())
+        throw c.error("rules." + std::to_string(k) + ".source", "the source catalog '" + rule["source"]["catalog"].get<std::string>() + "' has no object " +
+                                                                    std::to_string(object) + " (it has " + std::to_string(catalog.table.size()) + ")");
+    return *it;
+}
+
+// Colour transfer maps (u, v, t) of one object to the same (u, v, t) of another: both must be
+// slabs or both tubes (the seed's precondition, L3869), and the target is known only when x2u
+// is the catalog itself.
+void checkTopology(NodeContext& c, size_t k, const Catalog* target, const CatalogObject& from)
+{
+    const Json& rule = rulesOf(c.node())[k];
+    if (!target)
+        throw c.error("x2u", "a source rule maps the target object's (u, v, t) to the source's: give x2u the target catalog itself ('" +
+                                 c.text("x2u").substr(0, c.text("x2u").find('.')) + "', not its x2u), so its objects' kinds can be checked");
+    const int object = rule["object"].get<int>();
+    const auto it = std::find_if(target->table.begin(), target->table.end(), [&](const CatalogObject& o) { return o.id == object; });
+    if (it == target->table.end())
+        throw c.error("rules." + std::to_string(k) + ".object", "the catalog has no object " + std::to_string(object) + " (it has " +
+                                                                    std::to_string(target->table.size()) + ")");
+    if (it->kind != from.kind)
+        throw c.error("rules." + std::to_string(k) + ".source",
+                      "object " + std::to_string(object) + " ('" + it->name + "') is a " + medialKindName(it->kind) + " and the source's object " +
+                          std::to_string(from.id) + " ('" + from.name + "') a " + medialKindName(from.kind) +
+                          ": (u, v, t) of one topology mean nothing on the other");
 }
 
 Outputs evaluate(NodeContext& c)
@@ -315,26 +417,28 @@ Outputs evaluate(NodeContext& c)
         textures.push_back(t ? t : std::make_shared<Texture3D>(Texture3D::allocate({1, 1, 1}, Wrap::Repeat)));
     }
     const Atlas atlas = packed(textures);
-    std::vector<SourceMap> sources(rules.size());
+    std::vector<VolumeMap> looks(rules.size());
     std::map<std::string, PortValuePtr> own;  // the generated fragment's inputs the node supplies
     bool surfaceNow = false;  // building the surface twin: its base is surface_base
     if (atlas.texture) own["atlas"] = atlas.texture;
+    const auto target = c.has("x2u") ? std::dynamic_pointer_cast<const Catalog>(c.input("x2u")) : nullptr;
+    if (target) own["x2u"] = target->x2u;  // the catalog itself: its x2u, and its table for the checks
     for (size_t k = 0; k < rules.size(); ++k) {
+        if (!volumeLook(rules[k])) continue;
+        const std::string n = std::to_string(k), at = "rules." + n + (sourced(rules[k]) ? ".source" : ".image");
+        const PortValuePtr volume = c.input(at + ".volume");
+        own[(sourced(rules[k]) ? "source_" : "image_") + n] = volume;
+        looks[k] = volumeMapOf(lookOf(rules[k]), std::dynamic_pointer_cast<const Volume>(volume));
         if (!sourced(rules[k])) continue;
-        const std::string at = "rules." + std::to_string(k) + ".source", n = std::to_string(k);
-        own["source_" + n] = c.input(at + ".volume");
         const auto catalog = std::dynamic_pointer_cast<const Catalog>(c.input(at + ".catalog"));
         if (!catalog) {  // a dry run: placeholders, not a catalog
             own["u2x_medial_" + n] = own["u2x_boundary_" + n] = onePixel();
-            sources[k] = {0, 1};
+            looks[k].column = 0, looks[k].size = 1;
             continue;
         }
-        const int object = rules[k]["source"].value("object", rules[k]["object"].get<int>());
-        const auto it = std::find_if(catalog->table.begin(), catalog->table.end(), [&](const CatalogObject& o) { return o.id == object; });
-        if (it == catalog->table.end())
-            throw c.error(at, "the source catalog '" + rules[k]["source"]["catalog"].get<std::string>() + "' has no object " + std::to_string(object) +
-                                  " (it has " + std::to_string(catalog->table.size()) + ")");
-        sources[k] = {it->u2xColumn, catalog->u2xSize};
+        const CatalogObject& from = sourceObject(c, k, *catalog);
+        checkTopology(c, k, target.get(), from);
+        looks[k].column = from.u2xColumn, looks[k].size = catalog->u2xSize;
         own["u2x_medial_" + n] = catalog->u2xMedial;
         own["u2x_boundary_" + n] = catalog->u2xBoundary;
     }
@@ -343,10 +447,10 @@ Outputs evaluate(NodeContext& c)
         const auto it = own.find(name);
         return it != own.end() ? it->second : c.input(name == "base" && surfaceNow ? "surface_base" : name);
     };
-    Outputs out{{"color", buildFragment(c.scene(), asFragmentNode(c.node(), atlas, sources, false), resolve)}};
+    Outputs out{{"color", buildFragment(c.scene(), asFragmentNode(c.node(), atlas, looks, false), resolve)}};
     if (c.has("surface_base")) {
         surfaceNow = true;
-        out["surface_color"] = buildFragment(c.scene(), asFragmentNode(c.node(), atlas, sources, true), resolve);
+        out["surface_color"] = buildFragment(c.scene(), asFragmentNode(c.node(), atlas, looks, true), resolve);
     }
     return out;
 }

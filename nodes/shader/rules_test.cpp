@@ -2,6 +2,7 @@
 
 #include "runtime/glsl/program_builder.h"
 #include "runtime/model/catalog.h"
+#include "runtime/io/volume_io.h"
 #include "runtime/model/texture.h"
 #include "tests/fragments/textures.h"
 #include "tests/support/gl_harness.h"
@@ -214,7 +215,7 @@ TEST_CASE("nodes/shader.rules: a source rule reads another image through its own
     writeVolumeFile(dir / "ramp_moved.nrrd", wide, ScalarType::F32, [&](int i, int j, int k) { return ramp(wide.indexToWorld({i, j, k}) - d); });
     auto scene = [&](const std::string& catalog, const std::string& file) {
         return loadYaml(slab + "  src: {type: image.volume, file: " + (dir / file).string() + "}\n"
-                        "  look: {type: shader.rules, base: base.color, x2u: cat.x2u, rules: [{object: 1, source: {catalog: " + catalog +
+                        "  look: {type: shader.rules, base: base.color, x2u: cat, rules: [{object: 1, source: {catalog: " + catalog +
                         ", volume: src, window: {center: 0, width: 800}}}]}\n" + "  view: {type: compositor.slice_view, volume: ell.intensity, orientation: axial, color: look.color}\n");
     };
     auto same = scene("cat", "ramp.nrrd");
@@ -247,11 +248,115 @@ TEST_CASE("nodes/shader.rules: a source rule reads another image through its own
     CHECK(agree >= 0.97 * compared);
     // The source catalog must hold the object it is read through.
     const SceneError e = expectSceneError(slab + "  src: {type: image.volume, file: " + (dir / "ramp.nrrd").string() + "}\n"
-                                          "  look:\n    type: shader.rules\n    base: base.color\n    x2u: cat.x2u\n    rules:\n"
+                                          "  look:\n    type: shader.rules\n    base: base.color\n    x2u: cat\n    rules:\n"
                                           "      - object: 1\n        source: {catalog: cat, object: 3, volume: src, window: {center: 0, width: 800}}\n" +
                                           "  view: {type: compositor.slice_view, volume: ell.intensity, orientation: axial, color: look.color}\n");
     CHECK(e.nodeId() == "look");
     CHECK(std::string(e.what()).find("no object 3") != std::string::npos);
+}
+
+TEST_CASE("nodes/shader.rules: colour transfer from an RGB source, tinted, and the topology and target checks")
+{
+    // An RGB atlas (u8, three components) read through the slab's own catalog shows, per
+    // channel, its colour at the sample's own point, times the tint.
+    TempDir dir;
+    const auto geometry = loadYaml(kSlabScene)->evaluateAs<Volume>("ell.intensity")->geometry;
+    auto channel = [](glm::dvec3 x, int ch) { return ch == 0 ? 128.0 + 4.0 * x.x : ch == 1 ? 128.0 + 6.0 * x.y : 200.0; };
+    Volume rgb = Volume::allocate(geometry, ScalarType::U8, 3);
+    for (int k = 0; k < geometry.size.z; ++k)
+        for (int j = 0; j < geometry.size.y; ++j)
+            for (int i = 0; i < geometry.size.x; ++i)
+                for (int ch = 0; ch < 3; ++ch)
+                    rgb.as<std::uint8_t>()[3 * rgb.index(i, j, k) + ch] =
+                        static_cast<std::uint8_t>(std::clamp(std::lround(channel(geometry.indexToWorld({i, j, k}), ch)), 0L, 255L));
+    writeVolume(rgb, dir / "atlas.nrrd");
+    const std::string scene = kSlabScene + "  atlas: {type: image.volume, file: " + (dir / "atlas.nrrd").string() + "}\n"
+                              "  base: {type: shader.fragment, source: \"/*--- mgr-fragment\\nname: blue\\nstage: classify\\noutputs:\\n  color: {type: vec4}\\n---*/\\n"
+                              "void mgr_blue(out vec4 color) { color = vec4(0.0, 0.0, 1.0, 1.0); }\\n\"}\n";
+    auto f = loadYaml(scene + "  look: {type: shader.rules, base: base.color, x2u: cat, rules: [{object: 1, source: {catalog: cat, volume: atlas,"
+                              " window: {center: 127.5, width: 255}, tint: [1, 0.5, 1]}}]}\n"
+                              "  view: {type: compositor.slice_view, volume: ell.intensity, orientation: axial, color: look.color}\n");
+    const auto catalog = f->evaluateAs<Catalog>("cat");
+    const auto view = f->evaluateAs<FrameSource>("view");
+    FrameRequest r;
+    r.size = {96, 96};
+    const Frame a = view->render(r);
+    int compared = 0, agree = 0;
+    for (int y = 1; y < r.size.y; y += 2)
+        for (int x = 1; x < r.size.x; x += 2) {
+            const glm::dvec3 at = *view->worldAt({x + 0.5, y + 0.5}, r.size);
+            const Catalog::Sample s = catalog->at(at);
+            if (s.object != 1 || s.t > 0.7f || s.v < 0.05f || s.v > 0.95f || s.u < 0.05f || s.u > 0.95f) continue;
+            const glm::vec4 c = pixel(a, x, y);
+            const glm::dvec3 expected(channel(at, 0) / 255.0, 0.5 * channel(at, 1) / 255.0, channel(at, 2) / 255.0);
+            agree += std::abs(c.r - expected.r) < 0.02 && std::abs(c.g - expected.g) < 0.02 && std::abs(c.b - expected.b) < 0.02;
+            ++compared;
+        }
+    CAPTURE(compared);
+    CAPTURE(agree);
+    CHECK(compared > 100);
+    CHECK(agree >= 0.97 * compared);
+    // A slab's (u, v, t) read through a tube: refused at the rule, naming both kinds.
+    const std::string tube = "  bar: {type: image.phantom, kind: ellipsoid, size: [64, 48, 32], spacing: [1, 1, 1], ellipsoid: {radii: [24, 6, 6], value: 1000}}\n"
+                             "  rod: {type: shape.medial, fit: {labels: bar.labels, kind: tube, grid: [8, 1], spokes: 8}}\n"
+                             "  rods: {type: catalog.scene, shapes: [rod], reference: bar.labels}\n";
+    const SceneError e = expectSceneError(scene + tube + "  look:\n    type: shader.rules\n    base: base.color\n    x2u: cat\n    rules:\n"
+                                                         "      - object: 1\n        source: {catalog: rods, volume: atlas}\n"
+                                                         "  view: {type: compositor.slice_view, volume: ell.intensity, orientation: axial, color: look.color}\n");
+    CHECK(e.nodeId() == "look");
+    CHECK(e.line() == 17);
+    CAPTURE(std::string(e.what()));
+    CHECK(std::string(e.what()).find("is a slab and the source's object 1 ('ellipsoid') a tube") != std::string::npos);
+    // The target's kinds are known only from the catalog itself, not from its x2u.
+    const SceneError g = expectSceneError(scene + "  look:\n    type: shader.rules\n    base: base.color\n    x2u: cat.x2u\n    rules:\n"
+                                                  "      - object: 1\n        source: {catalog: cat, volume: atlas}\n"
+                                                  "  view: {type: compositor.slice_view, volume: ell.intensity, orientation: axial, color: look.color}\n");
+    CHECK(std::string(g.what()).find("give x2u the target catalog itself ('cat'") != std::string::npos);
+}
+
+TEST_CASE("nodes/shader.rules: an image rule swaps in another volume inside a label, windowed and tinted (Program 28)")
+{
+    // Inside the tube's label, another volume (a ramp) at the same point, tinted red; the
+    // base (blue) outside it.
+    TempDir dir;
+    const auto geometry = loadYaml(kScene)->evaluateAs<Volume>("arc.intensity")->geometry;
+    auto ramp = [](glm::dvec3 x) { return 300.0 + 5.0 * x.x - 3.0 * x.z; };
+    writeVolumeFile(dir / "mr.nrrd", geometry, ScalarType::F32, [&](int i, int j, int k) { return ramp(geometry.indexToWorld({i, j, k})); });
+    auto f = loadYaml(kScene + "  mr: {type: image.volume, file: " + (dir / "mr.nrrd").string() + "}\n"
+                      "  look: {type: shader.rules, base: base.color, labels: arc.labels, rules: [{label: 1, image: {volume: mr, window: {center: 300, width: 600}, tint: [1, 0.4, 0.4]}}]}\n" +
+                      sliceOf("look.color"));
+    const auto labels = f->evaluateAs<Labels>("arc.labels");
+    const auto view = f->evaluateAs<FrameSource>("view");
+    FrameRequest r;
+    r.size = {96, 96};
+    const Frame a = view->render(r);
+    int inside = 0, outside = 0, right = 0;
+    for (int y = 1; y < r.size.y; y += 2)
+        for (int x = 1; x < r.size.x; x += 2) {
+            const glm::dvec3 at = *view->worldAt({x + 0.5, y + 0.5}, r.size);
+            const glm::vec4 c = pixel(a, x, y);
+            const int label = static_cast<int>(labels->sampleNearest(at));
+            bool deep = true;  // a voxel away from the label's edge (labels are read at the nearest voxel)
+            for (int d = 0; d < 6; ++d) {
+                glm::dvec3 o(0.0);
+                o[d / 2] = d % 2 ? 1.5 : -1.5;
+                deep = deep && static_cast<int>(labels->sampleNearest(at + o)) == label;
+            }
+            if (!deep) continue;
+            if (label == 1) {
+                const double grey = std::clamp((ramp(at) - 300.0) / 600.0 + 0.5, 0.0, 1.0);
+                right += std::abs(c.r - grey) < 0.01 && std::abs(c.g - 0.4 * grey) < 0.01 && std::abs(c.b - 0.4 * grey) < 0.01;
+                ++inside;
+            } else {
+                CHECK(c.b == doctest::Approx(1.0));
+                CHECK(c.r == doctest::Approx(0.0));
+                ++outside;
+            }
+        }
+    CAPTURE(inside);
+    CHECK(inside > 50);
+    CHECK(outside > 200);
+    CHECK(right == inside);
 }
 
 TEST_CASE("nodes/shader.rules: surface_color applies the same rules to a surface, read just inside it")
@@ -297,4 +402,52 @@ TEST_CASE("nodes/shader.rules: surface_color applies the same rules to a surface
     CHECK(covered > 500);
     CHECK(painted >= 0.98 * covered);
     CHECK(same >= 0.98 * covered);
+}
+
+TEST_CASE("nodes/shader.rules: on surfaces a source rule reads (u, v, t) from the mesh or from the catalog, alike")
+{
+    // The slab's boundary mesh carries its (u, v, t); a ramp read through the slab's own
+    // catalog shows the ramp at the surface either way: from the mesh's coordinates (the
+    // seed's surface-only transfer) at the point itself, from x2u one voxel inside it.
+    TempDir dir;
+    const auto geometry = loadYaml(kSlabScene)->evaluateAs<Volume>("ell.intensity")->geometry;
+    auto ramp = [](glm::dvec3 x) { return 10.0 * x.x + 6.0 * x.y + 4.0 * x.z; };
+    writeVolumeFile(dir / "ramp.nrrd", geometry, ScalarType::F32, [&](int i, int j, int k) { return ramp(geometry.indexToWorld({i, j, k})); });
+    auto render = [&](const std::string& coordinates) {
+        auto f = loadYaml(kSlabScene + "  src: {type: image.volume, file: " + (dir / "ramp.nrrd").string() + "}\n"
+                          "  paper: {type: shader.fragment, file: " + fragmentFile("surface_color") + ", params: {rgba: [0, 0, 1, 1]}}\n"
+                          "  look: {type: shader.rules, base: paper.color, surface_base: paper.color, x2u: cat, rules: [{object: 1, source: {catalog: cat, volume: src,"
+                          " window: {center: 0, width: 800}, coordinates: " + coordinates + "}}]}\n"
+                          "  skin: {type: shader.surface, mesh: slab.surface, color: look.surface_color}\n"
+                          "  view: {type: compositor.surface, surfaces: [skin]}\n");
+        FrameRequest r;
+        r.size = {64, 64};
+        r.background = {0, 0, 0, 0};
+        r.camera.target = glm::dvec3(0.0);
+        r.camera.distance = 120.0;
+        r.camera.elevation = 40.0;
+        return renderView(*f, "view", r);
+    };
+    const Frame mesh = render("mesh"), catalog = render("catalog");
+    int covered = 0, grey = 0, agree = 0;
+    float lo = 1, hi = 0;
+    for (size_t i = 0; i < mesh.rgba.size(); i += 4) {
+        if (mesh.rgba[i + 3] < 0.5f) continue;
+        ++covered;
+        grey += std::abs(mesh.rgba[i] - mesh.rgba[i + 2]) < 0.01f;  // the source, not the blue paper
+        agree += std::abs(mesh.rgba[i] - catalog.rgba[i]) < 0.04f;
+        lo = std::min(lo, mesh.rgba[i]), hi = std::max(hi, mesh.rgba[i]);
+    }
+    CAPTURE(covered);
+    CAPTURE(grey);
+    CAPTURE(agree);
+    CHECK(covered > 500);
+    CHECK(grey >= 0.98 * covered);
+    CHECK(agree >= 0.95 * covered);
+    CHECK(hi - lo > 0.3f);  // the ramp, not one grey
+    // Mesh coordinates exist only on surfaces.
+    const SceneError e = expectSceneError(kSlabScene + "  src: {type: image.volume, file: " + (dir / "ramp.nrrd").string() + "}\n"
+                                          "  paper: {type: shader.fragment, file: " + fragmentFile("surface_color") + "}\n"
+                                          "  look: {type: shader.rules, base: paper.color, x2u: cat, rules: [{object: 1, source: {catalog: cat, volume: src, coordinates: mesh}}]}\n");
+    CHECK(std::string(e.what()).find("mesh coordinates are read on surfaces") != std::string::npos);
 }
