@@ -140,6 +140,7 @@ struct Part {
 
 struct Sample {
     double hu = 0.0;
+    double mr = 0.0;  // the MR-like value (arbitrary units), painted alongside
     std::uint8_t label = 0;
 };
 
@@ -149,9 +150,10 @@ double coverage(double sd, double h) { return std::clamp(0.5 - sd / h, 0.0, 1.0)
 
 // A later tissue covers earlier ones; the label goes to the last tissue containing the voxel
 // centre, so labels never overlap and agree with the intensity.
-void paint(Sample& s, double sd, double hu, std::uint8_t label, double h)
+void paint(Sample& s, double sd, double hu, std::uint8_t label, double h, double mr)
 {
     s.hu += (hu - s.hu) * coverage(sd, h);
+    s.mr += (mr - s.mr) * coverage(sd, h);
     if (sd < 0.0) s.label = label;
 }
 
@@ -165,6 +167,20 @@ constexpr double kBowelContentHu = 20.0;
 constexpr double kCancellousHu = 300.0;
 constexpr double kCorticalHu = 1200.0;
 
+// MR-like (T2-weighted) values in arbitrary units, 0 to 1000: the same tissues with another
+// contrast, as a second modality registered to the CT. Where CT barely tells the prostate
+// (45 HU) from muscle (40), here it is bright against dark muscle (the seed's Fig. 133); urine
+// is brightest, fat bright, gas and cortical bone dark.
+constexpr double kAirMr = 0.0;
+constexpr double kFatMr = 380.0;
+constexpr double kMuscleMr = 90.0;
+constexpr double kUrineMr = 950.0;
+constexpr double kProstateMr = 640.0;  // the peripheral zone
+constexpr double kCentralGlandMr = 420.0;
+constexpr double kBowelContentMr = 300.0;
+constexpr double kCancellousMr = 330.0;  // fatty marrow
+constexpr double kCorticalMr = 30.0;
+
 // Pelvis labels.
 constexpr std::uint8_t kBody = 1, kBone = 2, kBladder = 3, kProstate = 4, kRectum = 5;
 
@@ -176,6 +192,7 @@ constexpr double kCortex = 2.5;
 
 // Cortical bone in the outer kCortex mm, cancellous inside.
 double boneHu(double sd, double h) { return kCorticalHu + (kCancellousHu - kCorticalHu) * coverage(sd + kCortex, h); }
+double boneMr(double sd, double h) { return kCorticalMr + (kCancellousMr - kCorticalMr) * coverage(sd + kCortex, h); }
 
 // ---- The pelvis (LPS: +x patient left, +y posterior, +z superior; origin mid-pelvis) -------
 
@@ -184,6 +201,7 @@ struct Pelvis {
     Part pelvicFat{Ellipsoid{{0, -5, -10}, {70, 72, 75}}};
     Part bladder{Ellipsoid{}};
     Part prostate{Ellipsoid{{0, -43, -48}, {22, 16, 17}}};
+    Part centralGland{Ellipsoid{{0, -41, -46}, {12, 9, 10}}};  // darker than the peripheral zone on MR, alike on CT
     Part rectum{ArcTube{}};
     Part rectumLumen{ArcTube{}};
     Part analCanal{Capsule{{0, -8.7, -45.4}, {0, 8, -78}, 9}};
@@ -300,22 +318,23 @@ double boneDistance(const Pelvis& m, const glm::dvec3& p, double band)
 Sample samplePelvis(const Pelvis& m, const glm::dvec3& p, double h)
 {
     const double band = 2.0 * h;  // beyond it a distance only needs its sign
-    Sample s{kAirHu, 0};
+    Sample s{kAirHu, kAirMr, 0};
     const double body = bodyDistance(p);
     if (body > band) return s;
-    paint(s, body, kFatHu, kBody, h);
-    paint(s, body + kSubcutaneousFat, kMuscleHu, kBody, h);
-    paint(s, m.pelvicFat.distance(p, band), kFatHu, kBody, h);
-    paint(s, std::min(m.rectum.distance(p, band), m.analCanal.distance(p, band)), kMuscleHu, kRectum, h);
+    paint(s, body, kFatHu, kBody, h, kFatMr);
+    paint(s, body + kSubcutaneousFat, kMuscleHu, kBody, h, kMuscleMr);
+    paint(s, m.pelvicFat.distance(p, band), kFatHu, kBody, h, kFatMr);
+    paint(s, std::min(m.rectum.distance(p, band), m.analCanal.distance(p, band)), kMuscleHu, kRectum, h, kMuscleMr);
     const double lumen = m.rectumLumen.distance(p, band);
-    paint(s, lumen, kBowelContentHu, kRectum, h);
-    paint(s, std::max(lumen, m.gas.distance(p, band)), kAirHu, kRectum, h);
+    paint(s, lumen, kBowelContentHu, kRectum, h, kBowelContentMr);
+    paint(s, std::max(lumen, m.gas.distance(p, band)), kAirHu, kRectum, h, kAirMr);
     const double bladder = m.bladder.distance(p, band);
-    paint(s, bladder, kMuscleHu, kBladder, h);
-    paint(s, bladder + kBladderWall, kUrineHu, kBladder, h);
-    paint(s, m.prostate.distance(p, band), kProstateHu, kProstate, h);
+    paint(s, bladder, kMuscleHu, kBladder, h, kMuscleMr);
+    paint(s, bladder + kBladderWall, kUrineHu, kBladder, h, kUrineMr);
+    paint(s, m.prostate.distance(p, band), kProstateHu, kProstate, h, kProstateMr);
+    paint(s, m.centralGland.distance(p, band), kProstateHu, kProstate, h, kCentralGlandMr);
     const double bone = boneDistance(m, p, band);
-    paint(s, bone, boneHu(bone, h), kBone, h);
+    paint(s, bone, boneHu(bone, h), kBone, h, boneMr(bone, h));
     return s;
 }
 
@@ -351,8 +370,9 @@ struct Phantom {
 Sample sampleAt(const Phantom& ph, const glm::dvec3& p, double h)
 {
     if (ph.kind == Kind::Pelvis) return samplePelvis(ph.pelvis, p, h);
-    Sample s{kAirHu, 0};
-    paint(s, ph.object.distance(p, 2.0 * h), ph.objectHu, ph.objectLabel, h);
+    Sample s{kAirHu, kAirMr, 0};
+    // The analytic objects' MR: a tenth of their value above air's, bright on a dark ground.
+    paint(s, ph.object.distance(p, 2.0 * h), ph.objectHu, ph.objectLabel, h, std::max(0.0, 0.1 * (ph.objectHu - kAirHu)));
     return s;
 }
 
@@ -594,13 +614,15 @@ struct Noise {
     std::uint64_t seed = 0;
 };
 
-// Intensity (int16 HU, clamped to the CT range) and labels, voxel by voxel.
-void rasterize(const Phantom& ph, const Noise& noise, Volume& intensity, Labels& labels)
+// Intensity (int16 HU, clamped to the CT range), the MR-like image (int16, its own noise of
+// the same sigma) and labels, voxel by voxel.
+void rasterize(const Phantom& ph, const Noise& noise, Volume& intensity, Volume& mr, Labels& labels)
 {
     const Geometry& g = intensity.geometry;
     const double h = std::cbrt(g.spacing.x * g.spacing.y * g.spacing.z);  // voxel size for the blend
     auto* hu = intensity.as<std::int16_t>();
     auto* label = labels.as<std::uint8_t>();
+    auto* mrValue = mr.as<std::int16_t>();
     for (int k = 0; k < g.size.z; ++k)
         for (int j = 0; j < g.size.y; ++j)
             for (int i = 0; i < g.size.x; ++i) {
@@ -608,6 +630,8 @@ void rasterize(const Phantom& ph, const Noise& noise, Volume& intensity, Labels&
                 const Sample s = sampleAt(ph, g.indexToWorld({i, j, k}), h);
                 const double value = noise.sigma > 0.0 ? s.hu + noise.sigma * gaussian(noise.seed, v) : s.hu;
                 hu[v] = static_cast<std::int16_t>(std::lround(std::clamp(value, -1024.0, 3071.0)));
+                const double m = noise.sigma > 0.0 ? s.mr + noise.sigma * gaussian(noise.seed + 1, v) : s.mr;
+                mrValue[v] = static_cast<std::int16_t>(std::lround(std::clamp(m, 0.0, 4095.0)));
                 label[v] = s.label;
             }
 }
@@ -658,9 +682,12 @@ Outputs evaluate(NodeContext& c)
 {
     const Plan plan = makePlan(c);
     auto intensity = std::make_shared<Volume>(Volume::allocate(plan.grid, ScalarType::I16));
+    auto mr = std::make_shared<Volume>(Volume::allocate(plan.grid, ScalarType::I16));
     auto labels = std::make_shared<Labels>();
     static_cast<Volume&>(*labels) = Volume::allocate(plan.grid, ScalarType::U8);
-    rasterize(plan.phantom, {c.number("noise"), static_cast<std::uint64_t>(c.integer("seed"))}, *intensity, *labels);
+    rasterize(plan.phantom, {c.number("noise"), static_cast<std::uint64_t>(c.integer("seed"))}, *intensity, *mr, *labels);
+    mr->window = Window{450.0, 900.0};
+    mr->computeRange();
     intensity->units = "HU";
     intensity->window = Window{40.0, 400.0};  // soft tissue
     intensity->computeRange();
@@ -672,11 +699,12 @@ Outputs evaluate(NodeContext& c)
         RigidMotion shared = *motion;
         shared.center = motion->center.value_or(plan.grid.centre());
         moveRigidly(*intensity, shared);
+        moveRigidly(*mr, shared);
         moveRigidly(*labels, shared);
         moveRigidly(*displacement, shared);
         turnVectors(*displacement, shared.rotation());
     }
-    return {{"intensity", intensity}, {"labels", labels}, {"dose", makeDose(plan)}, {"displacement", displacement}};
+    return {{"intensity", intensity}, {"mr", mr}, {"labels", labels}, {"dose", makeDose(plan)}, {"displacement", displacement}};
 }
 
 const NodeRegistration registration{NodeTypeDef{
@@ -684,6 +712,7 @@ const NodeRegistration registration{NodeTypeDef{
     .doc = "Deterministic analytic volumes for tests and demos: an ellipsoid, a curved tube or a pelvis.",
     .inputs = {},
     .outputs = {{"intensity", Volume::kType, "CT-like int16 HU on the main grid"},
+                {"mr", Volume::kType, "an MR-like (T2-weighted) int16 image of the same tissues on the main grid: a second modality, registered"},
                 {"labels", Labels::kType, "uint8 object labels on the main grid, with their table"},
                 {"dose", Volume::kType, "float32 Gy on a coarser grid over a sub-box around the target"},
                 {"displacement", Volume::kType, "float32 3-vectors in mm over a sub-box: the object growing"}},

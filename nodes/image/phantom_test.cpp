@@ -430,3 +430,46 @@ TEST_CASE("nodes/image.phantom: a transform moves intensity, labels and displace
     CHECK(dose1->geometry.sameGrid(dose0->geometry));
     CHECK(dose1->range[0].max == dose0->range[0].max);
 }
+
+TEST_CASE("nodes/image.phantom: the pelvis's MR-like image tells the prostate from muscle, where its CT barely does")
+{
+    auto f = test::loadYaml("mgr: 1\nnodes:\n  p: {type: image.phantom, kind: pelvis, size: [96, 96, 80], spacing: [3, 3, 3]}\n");
+    const auto labels = f->evaluateAs<Labels>("p.labels");
+    const auto ct = f->evaluateAs<Volume>("p.intensity");
+    const auto mr = f->evaluateAs<Volume>("p.mr");
+    CHECK(mr->geometry.size == ct->geometry.size);
+    CHECK(mr->geometry.origin == ct->geometry.origin);
+    // Mean values per label over voxels whose neighbours share it (no partial volume).
+    auto meanOf = [&](const Volume& v, int label) {
+        double sum = 0;
+        int n = 0;
+        const Geometry& g = v.geometry;
+        for (int k = 1; k < g.size.z - 1; ++k)
+            for (int j = 1; j < g.size.y - 1; ++j)
+                for (int i = 1; i < g.size.x - 1; ++i) {
+                    bool deep = true;
+                    for (int d = 0; d < 6 && deep; ++d) {
+                        glm::ivec3 o(i, j, k);
+                        o[d / 2] += d % 2 ? 1 : -1;
+                        deep = labels->as<std::uint8_t>()[labels->index(o.x, o.y, o.z)] == label;
+                    }
+                    if (!deep || labels->as<std::uint8_t>()[labels->index(i, j, k)] != label) continue;
+                    sum += v.as<std::int16_t>()[v.index(i, j, k)];
+                    ++n;
+                }
+        REQUIRE(n > 10);
+        return sum / n;
+    };
+    constexpr int kBladder = 3, kProstate = 4;
+    const double ctProstate = meanOf(*ct, kProstate), mrProstate = meanOf(*mr, kProstate);
+    CHECK(std::abs(ctProstate - 45.0) < 10.0);
+    CHECK(mrProstate > 420.0);  // the peripheral zone (640) around the darker central gland (420)
+    CHECK(mrProstate < 640.0);
+    CHECK(mr->sampleNearest({17, -43, -48}) == doctest::Approx(640.0).epsilon(0.03));
+    CHECK(mr->sampleNearest({0, -41, -46}) == doctest::Approx(420.0).epsilon(0.03));
+    CHECK(std::abs(ct->sampleNearest({17, -43, -48}) - ct->sampleNearest({0, -41, -46})) < 2.0);  // alike on CT
+    CHECK(meanOf(*mr, kBladder) > mrProstate);  // urine brightest
+    // In the CT the prostate sits within 10 HU of muscle (40); in the MR far above it (90).
+    CHECK(mrProstate - 90.0 > 300.0);
+    CHECK(mr->window.has_value());
+}
