@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <numbers>
 #include <sstream>
 
 #include "runtime/engine/node_context.h"
@@ -47,6 +48,48 @@ void moveRigidly(const NodeContext& c, Field& field)
 // The field's source: `file`, or `volume` (another node's vector volume, e.g. a phantom's).
 const char* sourceKey(const NodeContext& c) { return c.has("file") ? "file" : "volume"; }
 
+// A known smooth field for tests and accuracy figures (the colour transfer's deformed brain):
+// d(x) = A (sin 2pi y/L, sin 2pi z/L, sin 2pi x/L) over the box of `wave.over`, on a grid of
+// `wave.spacing` mm with its direction. x -> x + d(x) stays one to one while 2 pi A / L < 1: its
+// Jacobian's determinant is 1 + (2 pi A / L)^3 cos cos cos.
+struct Wave {
+    double amplitude = 0, wavelength = 1;
+    glm::dvec3 at(const glm::dvec3& x) const
+    {
+        const double k = 2.0 * std::numbers::pi / wavelength;
+        return amplitude * glm::dvec3(std::sin(k * x.y), std::sin(k * x.z), std::sin(k * x.x));
+    }
+};
+
+Wave waveOf(NodeContext& c)
+{
+    const Wave w{c.number("wave.amplitude"), c.number("wave.wavelength")};
+    const double slope = 2.0 * std::numbers::pi * std::abs(w.amplitude) / w.wavelength;
+    if (!(slope < 1.0)) {
+        std::ostringstream text;
+        text << std::setprecision(3) << "2 pi amplitude / wavelength is " << slope << ": the field folds space over (keep it below 1)";
+        throw c.error("wave.amplitude", text.str());
+    }
+    return w;
+}
+
+Volume waveField(NodeContext& c)
+{
+    const Wave w = waveOf(c);
+    const Geometry& over = c.inputAs<Volume>("wave.over").geometry;
+    Geometry g = over;
+    g.spacing = glm::dvec3(c.number("wave.spacing"));
+    g.size = glm::max(glm::ivec3(2), glm::ivec3(glm::ceil(glm::dvec3(over.size - 1) * over.spacing / g.spacing)) + 1);
+    Volume v = Volume::allocate(g, ScalarType::F32, 3);
+    for (int k = 0; k < g.size.z; ++k)
+        for (int j = 0; j < g.size.y; ++j)
+            for (int i = 0; i < g.size.x; ++i) {
+                const glm::dvec3 d = w.at(g.indexToWorld({i, j, k}));
+                for (int a = 0; a < 3; ++a) v.set(v.index(i, j, k), a, d[a]);
+            }
+    return v;
+}
+
 void checkComponents(NodeContext& c, int components)
 {
     if (components != 3)
@@ -57,7 +100,9 @@ void checkComponents(NodeContext& c, int components)
 
 void check(NodeContext& c)
 {
-    if (c.has("file") == c.has("volume")) throw c.error("file", "give a 'file' or a 'volume', one of them");
+    if (int(c.has("file")) + int(c.has("volume")) + int(c.has("wave")) != 1)
+        throw c.error("file", "give a 'file', a 'volume' or a 'wave', one of them");
+    if (c.has("wave")) waveOf(c);
     if (!c.has("file")) return;
     try {
         checkComponents(c, readVolumeInfo(c.file("file")).components);
@@ -68,6 +113,7 @@ void check(NodeContext& c)
 
 Volume source(NodeContext& c)
 {
+    if (c.has("wave")) return waveField(c);
     if (c.has("volume")) {
         const Volume& v = c.inputAs<Volume>("volume");
         checkComponents(c, v.components);
@@ -108,7 +154,7 @@ Outputs evaluate(NodeContext& c)
 const NodeRegistration registration{NodeTypeDef{
     .name = "image.field",
     .doc = "A displacement field from a vector NRRD, NIfTI or MetaImage file (ITK, elastix, ANTs, plastimatch), an ImMap h-field, or another node's vector volume.",
-    .inputs = {{"volume", {Volume::kType}, Arity::Optional}},
+    .inputs = {{"volume", {Volume::kType}, Arity::Optional}, {"wave.over", {Volume::kType, Labels::kType}, Arity::Optional}},
     .outputs = {{"field", Field::kType, "per voxel, a displacement in world mm, on the file's grid"}},
     .fileParams = {"file"},
     .cache = CachePolicy::Memory,

@@ -126,3 +126,30 @@ TEST_CASE("nodes/image.field: uint8 stores the seed's bytes: steps of 1/16 voxel
     CHECK_THROWS_WITH_AS(f->evaluate("far"), doctest::Contains("a displacement component reaches 16.5 mm, past the 8-bit range of 8 voxels (16 mm)"),
                          SceneError);
 }
+
+TEST_CASE("nodes/image.field: a wave is the known smooth field over another volume's box, and one that folds is refused")
+{
+    auto f = loadYaml("mgr: 1\nnodes:\n"
+                      "  p: {type: image.phantom, kind: ellipsoid, size: [40, 30, 20], spacing: [2, 2, 2]}\n"
+                      "  w: {type: image.field, wave: {over: p.intensity, amplitude: 3, wavelength: 50, spacing: 5}}\n");
+    const auto field = f->evaluateAs<Field>("w");
+    const Geometry& over = f->evaluateAs<Volume>("p.intensity")->geometry;
+    CHECK(field->geometry.spacing == glm::dvec3(5.0));
+    CHECK(field->geometry.origin == over.origin);
+    // It reaches the far corner of the box.
+    const glm::dvec3 far = over.indexToWorld(over.size - 1), last = field->geometry.indexToWorld(field->geometry.size - 1);
+    CHECK(last.x >= far.x - 1e-9);
+    CHECK(last.z >= far.z - 1e-9);
+    const double k = 2.0 * std::numbers::pi / 50.0;
+    for (const glm::ivec3 at : {glm::ivec3(0, 0, 0), glm::ivec3(3, 5, 2), glm::ivec3(7, 1, 4)}) {
+        const glm::dvec3 x = field->geometry.indexToWorld(at), d = vectorAt(*field, at.x, at.y, at.z);
+        CHECK(d.x == doctest::Approx(3.0 * std::sin(k * x.y)).epsilon(1e-5));
+        CHECK(d.y == doctest::Approx(3.0 * std::sin(k * x.z)).epsilon(1e-5));
+        CHECK(d.z == doctest::Approx(3.0 * std::sin(k * x.x)).epsilon(1e-5));
+    }
+    const SceneError e = expectSceneError("mgr: 1\nnodes:\n  p: {type: image.phantom, kind: ellipsoid}\n"
+                                          "  w:\n    type: image.field\n    wave: {over: p.intensity, amplitude: 10, wavelength: 50}\n");
+    CHECK(e.nodeId() == "w");
+    CHECK(e.line() == 6);
+    CHECK(std::string(e.what()).find("folds space over") != std::string::npos);
+}
