@@ -38,7 +38,16 @@ MedialModel fitted(NodeContext& c)
 {
     const auto& labels = c.inputAs<Labels>("fit.labels");
     const LabelField field(labels, c.integer("fit.label"));
-    const FitRequest request = requestOf(c);
+    FitRequest request = requestOf(c);
+    if (c.has("fit.like")) {
+        const auto& like = c.inputAs<MedialModel>("fit.like");
+        if (like.kind != request.kind)
+            throw c.error("fit.like", "'" + c.text("fit.like") + "' is a " + medialKindName(like.kind) + ", this fit a " + medialKindName(request.kind) +
+                                          ": a fit follows a model of its own kind");
+        request.like = &like;
+        if (!c.has("fit.grid")) request.rows = like.grid.x, request.columns = like.grid.y;  // the same grid (the seed's L3869)
+        if (request.kind == MedialKind::Tube && !c.has("fit.spokes")) request.spokes = like.spokesPerRow();
+    }
     MedialModel model;
     try {
         model = fitMedial(field, request);
@@ -70,7 +79,7 @@ Outputs evaluate(NodeContext& c)
 const NodeRegistration registration{NodeTypeDef{
     .name = "shape.medial",
     .doc = "A discrete medial model (slab or tube) fitted to a label or read from .m3d.",
-    .inputs = {{"fit.labels", {Labels::kType}, Arity::Optional}},
+    .inputs = {{"fit.labels", {Labels::kType}, Arity::Optional}, {"fit.like", {MedialModel::kType}, Arity::Optional}},
     .outputs = {{"medial", MedialModel::kType, "the model: rows of spokes in (u, v, t)"},
                 {"surface", Mesh::kType, "the surface at t, with (u, v, t) and medial positions"}},
     .fileParams = {"file"},

@@ -841,9 +841,66 @@ Ends sheetEnds(const ObjectGrid& o, const std::vector<glm::vec3>& points, const 
     return e;
 }
 
+// Two fits of one structure in two scans (an atlas and a patient) must give corresponding
+// (u, v, t): colour transfer reads one through the other. The principal axes' signs and the
+// order of the ends are arbitrary to the algorithms that find them, so both are fixed by the
+// world: each axis turned to have its largest component positive (the putamen's long axis then
+// runs to posterior, LPS +y, in every brain), the third made right-handed, and u = 0 at the end
+// the first axis points away from. Poses turned by 45 degrees or more from each other can still
+// differ; docs/medial.md.
+void signByWorld(std::array<glm::vec3, 3>& axes)
+{
+    for (int i = 0; i < 2; ++i) {
+        glm::vec3& a = axes[static_cast<size_t>(i)];
+        const glm::vec3 m = glm::abs(a);
+        const int largest = m.x >= m.y && m.x >= m.z ? 0 : m.y >= m.z ? 1 : 2;
+        if (a[largest] < 0) a = -a;
+    }
+    axes[2] = glm::cross(axes[0], axes[1]);
+}
+
+Ends orientedAlong(Ends e, const glm::vec3& axis)
+{
+    if (glm::dot(e.b - e.a, axis) < 0) {
+        std::swap(e.a, e.b);
+        std::swap(e.fromA, e.fromB);
+    }
+    return e;
+}
+
+// A fit `like` a reference model of the same structure (an atlas's): the ends are the object's
+// voxels nearest the reference's end points, and the frame starts along the reference's first
+// spoke, so the two models' (u, v, t) correspond as nearly as the shapes allow (colour transfer).
+Ends endsLike(const ObjectGrid& o, const MedialModel& like)
+{
+    auto nearest = [&](const glm::vec3& p) {
+        int best = 0;
+        float d = 1e30f;
+        for (size_t i = 0; i < o.voxels.size(); ++i)
+            if (const float di = glm::length(o.world(static_cast<int>(i)) - p); di < d) d = di, best = static_cast<int>(i);
+        return best;
+    };
+    const int a = nearest(like.rows.front().spokes.front().tail), b = nearest(like.rows.back().spokes.front().tail);
+    Ends e;
+    e.fromA = geodesic(o, {a});
+    e.fromB = geodesic(o, {b});
+    e.length = e.fromA[static_cast<size_t>(b)];
+    e.a = o.world(a);
+    e.b = o.world(b);
+    return e;
+}
+
+glm::vec3 firstSpokeOf(const MedialModel& like)
+{
+    const Spoke& s = like.rows[1].spokes.front();
+    const glm::vec3 d = s.tip - s.tail;
+    return glm::length(d) > 1e-6f ? glm::normalize(d) : glm::vec3(1, 0, 0);
+}
+
 // The model between the given ends.
 MedialModel fitBetween(const LabelField& field, const FitRequest& request, const ObjectGrid& o, const Ends& ends,
-                       const std::vector<glm::vec3>& points, const glm::vec3& mean, const std::array<glm::vec3, 3>& axes)
+                       const std::vector<glm::vec3>& points, const glm::vec3& mean, const std::array<glm::vec3, 3>& axes,
+                       const glm::vec3& start)
 {
     const std::vector<float> u = alongObject(o, ends.fromA, ends.fromB, 1.01f * field.voxel());
     const Harmonic harmonic(o, u);
@@ -862,8 +919,9 @@ MedialModel fitBetween(const LabelField& field, const FitRequest& request, const
         level.push_back(axis.levelAt(along.back()));
     }
     // The frame is carried along the curve (parallel transport): it turns only as the curve
-    // does, whatever the object's pose. It starts across the sheet (the second principal axis).
-    glm::vec3 n = axes[1];
+    // does, whatever the object's pose. It starts across the sheet (`start`: the second
+    // principal axis, or the reference model's own first spoke).
+    glm::vec3 n = start;
     for (int i = 0; i < r.rows; ++i) {
         const float s = along[static_cast<size_t>(i)];
         const glm::vec3 c = curve.at(s), t = axis.normalAt(s);
@@ -895,14 +953,16 @@ MedialModel fitMedial(const LabelField& field, const FitRequest& request)
     std::vector<glm::vec3> points;
     for (size_t i = 0; i < o.voxels.size(); ++i) points.push_back(o.world(static_cast<int>(i)));
     glm::vec3 mean;
-    const auto axes = principalAxes(points, mean);
-    if (request.kind != MedialKind::Slab) return fitBetween(field, request, o, objectEnds(o), points, mean, axes);
+    auto axes = principalAxes(points, mean);
+    signByWorld(axes);
+    if (request.like) return fitBetween(field, request, o, endsLike(o, *request.like), points, mean, axes, request.kind == MedialKind::Tube ? firstSpokeOf(*request.like) : axes[1]);
+    if (request.kind != MedialKind::Slab) return fitBetween(field, request, o, orientedAlong(objectEnds(o), axes[0]), points, mean, axes, axes[1]);
     // A sheet may end in points (a lens) or in faces (a plate cut from a larger structure):
     // both are fitted, side by side, and the one whose map folds less is kept (points on a tie).
     auto faces = std::async(std::launch::async, [&] {
-        return fitBetween(field, request, o, sheetEnds(o, points, mean, axes[0]), points, mean, axes);
+        return fitBetween(field, request, o, orientedAlong(sheetEnds(o, points, mean, axes[0]), axes[0]), points, mean, axes, axes[1]);
     });
-    MedialModel best = fitBetween(field, request, o, objectEnds(o), points, mean, axes);
+    MedialModel best = fitBetween(field, request, o, orientedAlong(objectEnds(o), axes[0]), points, mean, axes, axes[1]);
     MedialModel other = faces.get();
     if (mapFoldShare(other, 2) < mapFoldShare(best, 2)) best = std::move(other);
     return best;

@@ -33,6 +33,9 @@ struct FitRequest {
     int rows = 0;     // atoms along u
     int columns = 0;  // slabs: atoms across the sheet
     int spokes = 0;   // tubes: spokes around each atom
+    // Fit like this model of the same structure (an atlas's): its ends and first spoke anchor
+    // the fit, so that the two models' (u, v, t) correspond (colour transfer). Null: alone.
+    const MedialModel* like = nullptr;
 };
 
 // Throws IoError when the label is empty or too small to fit.

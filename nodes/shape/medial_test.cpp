@@ -167,3 +167,62 @@ TEST_CASE("nodes/shape.medial: a fit worse than its tolerances is a warning nami
     CHECK(r.err.find("s.yaml:4:3: warning: node 'coarse': the fit's two-sided p95 distance") != std::string::npos);
     CHECK(r.err.find("Dice") != std::string::npos);
 }
+
+TEST_CASE("nodes/shape.medial: a fit's frame is signed by the world, so a rotated copy's (u, v) point the same ways")
+{
+    // The same ellipsoid slab turned 20 degrees about z: u runs toward +x (the long axis's
+    // largest component) from the end at smaller x, and v = 0.25's side faces +z (the sheet's
+    // normal signed by the world) in both fits.
+    auto f = loadYaml("mgr: 1\nnodes:\n"
+                      "  ell: {type: image.phantom, kind: ellipsoid, size: [80, 60, 40], spacing: [1, 1, 1], ellipsoid: {radii: [30, 20, 10], value: 1000}}\n"
+                      "  turned: {type: image.phantom, kind: ellipsoid, size: [80, 60, 40], spacing: [1, 1, 1], ellipsoid: {radii: [30, 20, 10], value: 1000},"
+                      " transform: {rotate: [0, 0, 20]}}\n"
+                      "  a: {type: shape.medial, fit: {labels: ell.labels, kind: slab, grid: [10, 6]}}\n"
+                      "  b: {type: shape.medial, fit: {labels: turned.labels, kind: slab, grid: [10, 6]}}\n");
+    for (const char* id : {"a", "b"}) {
+        CAPTURE(id);
+        const auto m = f->evaluateAs<MedialModel>(id);
+        CHECK(m->medial(0.95f, 0.25f).x > m->medial(0.05f, 0.25f).x + 30.0f);
+        const glm::vec3 centre = m->medial(0.5f, 0.25f);
+        CHECK(m->boundary(0.5f, 0.25f).z - centre.z > 5.0f);   // the top side: +z
+        CHECK(m->boundary(0.5f, 0.75f).z - centre.z < -5.0f);  // the bottom: -z
+    }
+}
+
+TEST_CASE("nodes/shape.medial: a fit like another model takes its grid and its ends, so their (u, v, t) correspond")
+{
+    // The curved tube and a copy warped by a known smooth field (4 mm waves): fitted like the
+    // original, each (u, v, t) of the copy lies where the field takes the original's, to within
+    // what the shapes allow; and a kind that differs from the model's is refused.
+    const std::string scene = "mgr: 1\nnodes:\n"
+                              "  arc: {type: image.phantom, kind: tube}\n"
+                              "  wave: {type: image.field, wave: {over: arc.labels, amplitude: 4, wavelength: 70, spacing: 3}}\n"
+                              "  bent: {type: image.warp, labels: arc.labels, field: wave}\n"
+                              "  a: {type: shape.medial, fit: {labels: arc.labels, kind: tube, grid: [14, 1], spokes: 16}}\n"
+                              "  b: {type: shape.medial, fit: {labels: bent.labels, kind: tube, like: a}}\n";
+    auto f = loadYaml(scene + "  alone: {type: shape.medial, fit: {labels: bent.labels, kind: tube, grid: [14, 1], spokes: 16}}\n");
+    const auto a = f->evaluateAs<MedialModel>("a"), b = f->evaluateAs<MedialModel>("b"), alone = f->evaluateAs<MedialModel>("alone");
+    const auto field = f->evaluateAs<Field>("wave");
+    CHECK(b->grid == a->grid);
+    CHECK(b->spokesPerRow() == a->spokesPerRow());
+    auto correspondence = [&](const MedialModel& m) {
+        double error = 0;
+        int n = 0;
+        for (float u = 0.1f; u < 0.95f; u += 0.1f)
+            for (float v = 0.0625f; v < 1.0f; v += 0.125f)
+                for (float t : {0.0f, 0.5f, 1.0f}) {
+                    const glm::dvec3 y(m.at(u, v, t));
+                    const glm::dvec3 d(field->sampleLinear(y, 0), field->sampleLinear(y, 1), field->sampleLinear(y, 2));
+                    error += glm::length(glm::dvec3(a->at(u, v, t)) - (y + d));
+                    ++n;
+                }
+        return error / n;
+    };
+    const double like = correspondence(*b), single = correspondence(*alone);
+    MESSAGE("mean correspondence error: fitted like " << like << " mm, alone " << single << " mm");
+    CHECK(like < 4.0);  // the warp moves points by up to 6.9 mm, 4.4 on average
+    CHECK(like <= single);
+    const SceneError e = expectSceneError(scene + "  c:\n    type: shape.medial\n    fit: {labels: bent.labels, kind: slab, like: a}\n");
+    CHECK(e.nodeId() == "c");
+    CHECK(std::string(e.what()).find("is a tube, this fit a slab") != std::string::npos);
+}
