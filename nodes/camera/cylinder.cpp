@@ -6,7 +6,7 @@
 namespace mgr {
 namespace {
 
-std::shared_ptr<Camera> cameraOf(const NodeContext& c)
+std::shared_ptr<PhotoCamera> cameraOf(const NodeContext& c)
 {
     CylinderMap map;
     map.origin = c.vec3("origin");
@@ -15,7 +15,7 @@ std::shared_ptr<Camera> cameraOf(const NodeContext& c)
     map.kappa = c.number("kappa");
     map.phi = c.number("phi");
     try {
-        return std::make_shared<Camera>(cylinderCamera(map));
+        return std::make_shared<PhotoCamera>(cylinderCamera(map));
     } catch (const CameraError& e) {
         throw c.error(e.field, e.message);
     }
@@ -29,7 +29,7 @@ const NodeRegistration registration{NodeTypeDef{
     .name = "camera.cylinder",
     .doc = "The seed's cylindrical photo map (Eqn 7): p = fract(theta / 2 pi + phi) about an axis, q = 0.5 - kappa h along it.",
     .inputs = {},
-    .outputs = {{"camera", Camera::kType, "world mm to photo coordinates (p, q), q down from the top row"}},
+    .outputs = {{"camera", PhotoCamera::kType, "world mm to photo coordinates (p, q), q down from the top row"}},
     .fileParams = {},
     .cache = CachePolicy::Memory,
     .dryRun = DryRun::Evaluate,  // no data: shader.photo bakes it into GLSL at `mgr validate`

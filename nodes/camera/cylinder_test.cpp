@@ -8,7 +8,7 @@ using namespace mgr::test;
 
 namespace {
 // Program 12's frame: the axis along z through (5, -3, 10), theta = 0 along x.
-Camera programTwelve(double phi)
+PhotoCamera programTwelve(double phi)
 {
     CylinderMap m;
     m.origin = {5, -3, 10};
@@ -23,7 +23,7 @@ Camera programTwelve(double phi)
 TEST_CASE("nodes/camera.cylinder: offsets (r, 0), (0, r), (0, -r) give phi, 0.25 + phi, 0.75 + phi (notes 4.7)")
 {
     for (double phi : {0.0, 0.1, 0.6}) {
-        const Camera c = programTwelve(phi);
+        const PhotoCamera c = programTwelve(phi);
         CAPTURE(phi);
         for (double r : {0.5, 40.0}) {
             const glm::dvec3 o = c.cylinder.origin;
@@ -34,7 +34,7 @@ TEST_CASE("nodes/camera.cylinder: offsets (r, 0), (0, r), (0, -r) give phi, 0.25
         }
     }
     // theta stays in [0, 1) all the way round, and p does not depend on the distance.
-    const Camera c = programTwelve(0.0);
+    const PhotoCamera c = programTwelve(0.0);
     for (int k = 0; k < 64; ++k) {
         const double a = 6.283185307179586 * (k + 0.5) / 64;
         const double p = c.project(c.cylinder.origin + 30.0 * glm::dvec3(std::cos(a), std::sin(a), 0)).x;
@@ -44,9 +44,9 @@ TEST_CASE("nodes/camera.cylinder: offsets (r, 0), (0, r), (0, -r) give phi, 0.25
     }
 }
 
-TEST_CASE("nodes/camera.cylinder: q is 0.5 at the origin and falls by kappa per mm up the axis; the axis itself is guarded")
+TEST_CASE("nodes/camera.cylinder: q is 0.5 at the origin and falls by kappa per mm up the axis, and the axis itself is guarded")
 {
-    const Camera c = programTwelve(0.25);
+    const PhotoCamera c = programTwelve(0.25);
     const glm::dvec3 o = c.cylinder.origin;
     CHECK(c.project(o + glm::dvec3(20, 0, 0)).y == doctest::Approx(0.5));
     CHECK(c.project(o + glm::dvec3(20, 0, 30)).y == doctest::Approx(0.2));

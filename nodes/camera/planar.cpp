@@ -16,19 +16,19 @@ ProjectionRows rowsOf(const Json& matrix)
     return rows;
 }
 
-std::shared_ptr<Camera> cameraOf(const NodeContext& c)
+std::shared_ptr<PhotoCamera> cameraOf(const NodeContext& c)
 {
     const Json& size = c.param("size");
     const glm::ivec2 photo(size.at(0).get<int>(), size.at(1).get<int>());
     try {
-        if (c.has("matrix")) return std::make_shared<Camera>(planarCamera(rowsOf(c.param("matrix")), photo));
+        if (c.has("matrix")) return std::make_shared<PhotoCamera>(planarCamera(rowsOf(c.param("matrix")), photo));
         Intrinsics k;
         k.focal = vec2(c.param("focal"));
         // The principal point defaults to the photo's middle (pixel centres at integers).
         k.centre = c.has("centre") ? vec2(c.param("centre")) : (glm::dvec2(photo) - 1.0) / 2.0;
         k.skew = c.number("skew");
         k.size = photo;
-        return std::make_shared<Camera>(planarCamera(k, Pose{c.vec3("position"), c.vec3("look_at"), c.vec3("up")}));
+        return std::make_shared<PhotoCamera>(planarCamera(k, Pose{c.vec3("position"), c.vec3("look_at"), c.vec3("up")}));
     } catch (const CameraError& e) {
         throw c.error(e.field, e.message);
     }
@@ -42,7 +42,7 @@ const NodeRegistration registration{NodeTypeDef{
     .name = "camera.planar",
     .doc = "A calibrated pinhole camera (intrinsics and pose, or P = K[R|t]): where world points fall on its photo.",
     .inputs = {},
-    .outputs = {{"camera", Camera::kType, "world mm to normalised photo coordinates (p, q), q down from the top row"}},
+    .outputs = {{"camera", PhotoCamera::kType, "world mm to normalised photo coordinates (p, q), q down from the top row"}},
     .fileParams = {},
     .cache = CachePolicy::Memory,
     .dryRun = DryRun::Evaluate,  // no data: shader.photo bakes it into GLSL at `mgr validate`

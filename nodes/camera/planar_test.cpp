@@ -11,14 +11,14 @@ namespace {
 Intrinsics kIntrinsics{{800.0, 820.0}, {319.5, 239.5}, 0.0, {640, 480}};
 Pose kFront{{0.0, -500.0, 0.0}, {0.0, 0.0, 0.0}, {0.0, 0.0, 1.0}};
 
-glm::dvec2 pixelOf(const Camera& c, const glm::dvec3& x) { return c.project(x) * glm::dvec2(c.photoSize) - 0.5; }
+glm::dvec2 pixelOf(const PhotoCamera& c, const glm::dvec3& x) { return c.project(x) * glm::dvec2(c.photoSize) - 0.5; }
 
 const std::string kHead = "mgr: 1\nnodes:\n  cam:\n    type: camera.planar\n";
 }  // namespace
 
-TEST_CASE("nodes/camera.planar: the optical axis hits the principal point; up is toward the top row")
+TEST_CASE("nodes/camera.planar: the optical axis hits the principal point, up is toward the top row")
 {
-    const Camera c = planarCamera(kIntrinsics, kFront);
+    const PhotoCamera c = planarCamera(kIntrinsics, kFront);
     CHECK(pixelOf(c, {0, 0, 0}).x == doctest::Approx(319.5));
     CHECK(pixelOf(c, {0, 0, 0}).y == doctest::Approx(239.5));
     // 10 mm superior at 500 mm depth: 820 * 10 / 500 = 16.4 pixels up (smaller y).
@@ -37,12 +37,12 @@ TEST_CASE("nodes/camera.planar: a calibrated 3 x 4 matrix reproduces its pixels 
 {
     // P = K [R | t] written out by hand for the front camera with skew 2: R rows right (+x),
     // down (-z), forward (+y); t = -R C = (0, 0, 500).
-    const ProjectionRows p{glm::dvec4(800, 319.5, 2, 500 * 319.5), glm::dvec4(0, 239.5, -820, 500 * 239.5), glm::dvec4(0, 1, 0, 500)};
+    const ProjectionRows p{glm::dvec4(800, 319.5, -2, 500 * 319.5), glm::dvec4(0, 239.5, -820, 500 * 239.5), glm::dvec4(0, 1, 0, 500)};
     const glm::dvec3 points[] = {{0, 0, 0}, {30, 40, -25}, {-60, -100, 70}};
     for (double scale : {1.0, 0.01, -3.0}) {
         ProjectionRows scaled = p;
         for (auto& row : scaled) row *= scale;
-        const Camera c = planarCamera(scaled, {640, 480});
+        const PhotoCamera c = planarCamera(scaled, {640, 480});
         CAPTURE(scale);
         for (const glm::dvec3& x : points) {
             const double w = glm::dot(p[2], glm::dvec4(x, 1.0));
@@ -56,7 +56,7 @@ TEST_CASE("nodes/camera.planar: a calibrated 3 x 4 matrix reproduces its pixels 
     // The same camera from intrinsics and pose: the same pixels.
     Intrinsics k = kIntrinsics;
     k.skew = 2.0;
-    const Camera fromPose = planarCamera(k, kFront), fromMatrix = planarCamera(p, {640, 480});
+    const PhotoCamera fromPose = planarCamera(k, kFront), fromMatrix = planarCamera(p, {640, 480});
     for (const glm::dvec3& x : points) {
         CHECK(fromPose.project(x).x == doctest::Approx(fromMatrix.project(x).x));
         CHECK(fromPose.project(x).y == doctest::Approx(fromMatrix.project(x).y));
@@ -65,7 +65,7 @@ TEST_CASE("nodes/camera.planar: a calibrated 3 x 4 matrix reproduces its pixels 
 
 TEST_CASE("nodes/camera.planar: a point on a pixel's ray projects back to that pixel (round trip)")
 {
-    const Camera c = planarCamera(kIntrinsics, Pose{{120, -400, 80}, {10, 5, -20}, {0, 0, 1}});
+    const PhotoCamera c = planarCamera(kIntrinsics, Pose{{120, -400, 80}, {10, 5, -20}, {0, 0, 1}});
     // The ray through pixel (100, 400): back through K^-1, into the world by the camera's axes.
     const glm::dvec3 forward = c.forward, right = glm::normalize(glm::cross(forward, glm::dvec3(0, 0, 1))), down = glm::cross(forward, right);
     const glm::dvec3 ray = forward + (100 - 319.5) / 800.0 * right + (400 - 239.5) / 820.0 * down;

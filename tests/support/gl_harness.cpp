@@ -73,9 +73,14 @@ std::shared_ptr<FragmentValue> probeFragment(const std::string& name, const Json
 
 glm::vec4 runFragment(const std::string& name, const Json& params, const ProbeCase& probe, const std::string& output)
 {
-    const auto gpu = GpuContext::shared();
     const auto f = probeFragment(name, params, probe);
-    const FragmentPort* out = output.empty() ? &f->def->outputs.front() : f->def->output(output);
+    return runFragmentValue(f, output.empty() ? f->def->outputs.front().name : output, probe);
+}
+
+glm::vec4 runFragmentValue(const std::shared_ptr<const FragmentValue>& f, const std::string& output, const ProbeCase& probe)
+{
+    const auto gpu = GpuContext::shared();
+    const FragmentPort* out = f->def->output(output);
     if (!out) throw RuntimeError("runFragment: no output '" + output + "'");
     const auto tmpl = cachedTemplate(fs::path(MGR_TEST_DIR) / "support" / "fragment_probe.glsl");
     ProgramRequest request;
@@ -97,6 +102,7 @@ glm::vec4 runFragment(const std::string& name, const Json& params, const ProbeCa
     program->set("u_uvt", probe.uvt);
     program->set("u_split", probe.split);
     program->set("u_medial", probe.medial);
+    program->set("u_time", probe.time);
     gl::draw(gpu->gl(), {.target = &target, .program = program.get()});
     const auto pixel = target.readColor();
     return {pixel[0], pixel[1], pixel[2], pixel[3]};

@@ -5,6 +5,7 @@
 #include <optional>
 #include <variant>
 
+#include "runtime/glsl/fragment_value.h"
 #include "runtime/render/frame.h"
 #include "tests/support/harness.h"
 
@@ -31,6 +32,10 @@ struct ProbeCase {
 // The fragment `name` (shaders/fragments/<name>.glsl) with `params` (header defaults for the
 // rest) on one case; the output `output` (default: the first), padded to a vec4.
 glm::vec4 runFragment(const std::string& name, const Json& params, const ProbeCase& probe, const std::string& output = "");
+
+// A fragment a node built (shader.rules, shader.photo: generated GLSL), its output `output`, on
+// one case; its inputs are what the node wired (the probe's builtins where they are builtins).
+glm::vec4 runFragmentValue(const std::shared_ptr<const FragmentValue>& fragment, const std::string& output, const ProbeCase& probe);
 
 // STYLE.md's shorthand: a fragment with one float input and a float output, on several values.
 std::vector<float> runFragment(const std::string& name, const std::map<std::string, float>& params,
