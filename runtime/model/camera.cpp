@@ -38,7 +38,7 @@ glm::dmat4 normalised(const ProjectionRows& rows, glm::ivec2 size)
 
 }  // namespace
 
-glm::dvec2 Camera::project(const glm::dvec3& world) const
+glm::dvec2 PhotoCamera::project(const glm::dvec3& world) const
 {
     if (kind == CameraKind::Planar) {
         const glm::dvec4 h = photoFromWorld * glm::dvec4(world, 1.0);
@@ -56,14 +56,14 @@ glm::dvec2 Camera::project(const glm::dvec3& world) const
     return {p - std::floor(p), 0.5 - m.kappa * glm::dot(d, m.axis)};
 }
 
-bool Camera::sees(const glm::dvec3& world) const
+bool PhotoCamera::sees(const glm::dvec3& world) const
 {
     if (kind == CameraKind::Planar && (photoFromWorld * glm::dvec4(world, 1.0)).w <= 0) return false;
     const glm::dvec2 pq = project(world);
     return pq.x >= 0 && pq.x <= 1 && pq.y >= 0 && pq.y <= 1;
 }
 
-glm::dvec3 Camera::facing(const glm::dvec3& world) const
+glm::dvec3 PhotoCamera::facing(const glm::dvec3& world) const
 {
     if (kind == CameraKind::Planar) return -forward;
     glm::dvec3 radial = world - cylinder.origin;
@@ -72,7 +72,7 @@ glm::dvec3 Camera::facing(const glm::dvec3& world) const
     return rho > 1e-9 ? radial / rho : glm::dvec3(0.0);
 }
 
-Camera planarCamera(const Intrinsics& k, const Pose& pose)
+PhotoCamera planarCamera(const Intrinsics& k, const Pose& pose)
 {
     // A negative focal length would be a mirrored camera looking backwards: refused with zero.
     if (!(k.focal.x > 0) || !(k.focal.y > 0) || !std::isfinite(k.focal.x) || !std::isfinite(k.focal.y))
@@ -98,7 +98,7 @@ Camera planarCamera(const Intrinsics& k, const Pose& pose)
     return planarCamera(rows, k.size);
 }
 
-Camera planarCamera(const ProjectionRows& rows, glm::ivec2 size)
+PhotoCamera planarCamera(const ProjectionRows& rows, glm::ivec2 size)
 {
     checkSize(size);
     for (const auto& row : rows)
@@ -115,7 +115,7 @@ Camera planarCamera(const ProjectionRows& rows, glm::ivec2 size)
     const double sign = det > 0 ? 1.0 : -1.0;
     ProjectionRows p = rows;
     for (auto& row : p) row *= sign;
-    Camera c;
+    PhotoCamera c;
     c.kind = CameraKind::Planar;
     c.photoSize = size;
     c.photoFromWorld = normalised(p, size);
@@ -124,7 +124,7 @@ Camera planarCamera(const ProjectionRows& rows, glm::ivec2 size)
     return c;
 }
 
-Camera cylinderCamera(CylinderMap map)
+PhotoCamera cylinderCamera(CylinderMap map)
 {
     if (!finite(map.origin)) throw CameraError{"origin", "the axis origin must be finite"};
     map.axis = unit(map.axis, "axis", "the axis");
@@ -134,7 +134,7 @@ Camera cylinderCamera(CylinderMap map)
     map.reference = glm::normalize(reference);
     if (!std::isfinite(map.kappa) || !(map.kappa > 0)) throw CameraError{"kappa", "the stretch kappa must be positive"};
     if (!std::isfinite(map.phi)) throw CameraError{"phi", "the rotation phi must be finite"};
-    Camera c;
+    PhotoCamera c;
     c.kind = CameraKind::Cylinder;
     c.cylinder = map;
     return c;

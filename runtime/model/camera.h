@@ -27,7 +27,7 @@ struct CylinderMap {
     double phi = 0.0;      // turns added to theta / 2 pi
 };
 
-class Camera : public PortValue {
+class PhotoCamera : public PortValue {
 public:
     CameraKind kind = CameraKind::Planar;
     glm::ivec2 photoSize{0};  // pixels; planar only (the cylinder's map is normalised)
@@ -70,10 +70,10 @@ struct CameraError {
     std::string field;  // the parameter at fault: "focal", "look_at", "up", "matrix", "axis", ...
     std::string message;
 };
-Camera planarCamera(const Intrinsics& intrinsics, const Pose& pose);
+PhotoCamera planarCamera(const Intrinsics& intrinsics, const Pose& pose);
 // `rows`: P = K [R | t], three rows of four, world mm to pixels.
 using ProjectionRows = std::array<glm::dvec4, 3>;
-Camera planarCamera(const ProjectionRows& rows, glm::ivec2 size);
-Camera cylinderCamera(CylinderMap map);
+PhotoCamera planarCamera(const ProjectionRows& rows, glm::ivec2 size);
+PhotoCamera cylinderCamera(CylinderMap map);
 
 }  // namespace mgr

@@ -7,7 +7,7 @@
 
 namespace mgr {
 
-std::string Camera::describe() const
+std::string PhotoCamera::describe() const
 {
     std::ostringstream out;
     if (kind == CameraKind::Planar) {
@@ -21,7 +21,7 @@ std::string Camera::describe() const
 }
 
 // Where the point falls on the photo: how a scene's camera is aligned by hand.
-std::string Camera::probe(double x, double y, double z) const
+std::string PhotoCamera::probe(double x, double y, double z) const
 {
     const glm::dvec3 at(x, y, z);
     const glm::dvec2 pq = project(at);
@@ -33,7 +33,7 @@ std::string Camera::probe(double x, double y, double z) const
 
 namespace {
 const ValueTypeRegistration cameraType{ValueTypeDef{
-    .type = Camera::kType,
+    .type = PhotoCamera::kType,
     .doc = "a photo's camera: world mm to photo coordinates (planar pinhole or the seed's cylinder map)",
     .madeOn = MadeOn::AnyThread,
     .codec = std::nullopt,
