@@ -25,7 +25,7 @@ struct Golden {
     std::string view;
 };
 
-const std::map<std::string, Tolerance> kTolerances{{"ct_head", {0.96, 0.02}}};
+const std::map<std::string, Tolerance> kTolerances{{"ct_head", {0.96, 0.02}}, {"ct_head_photo", {0.96, 0.02}}};
 
 bool needsData(const fs::path& scene)
 {

@@ -4,6 +4,7 @@
 // squarely each camera sees the surface; elsewhere the base. Like shader.rules, the node writes
 // the fragment's GLSL from its YAML (the cameras baked in as constants) and builds it as
 // shader.fragment builds an inline fragment.
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <sstream>
@@ -294,6 +295,34 @@ void checkThreshold(const NodeContext& c, const Volume& v)
                                    std::to_string(lo) + ", " + std::to_string(hi) + "] with a gradient of at least " + std::to_string(gmin));
 }
 
+// Full alpha in the image's scalar type: the top of an integer type's range, 1 for floats.
+void writeOpaque(ScalarType scalar, std::byte* to)
+{
+    if (scalar == ScalarType::U8) *to = std::byte{0xff};
+    else if (scalar == ScalarType::U16) to[0] = to[1] = std::byte{0xff};
+    else if (scalar == ScalarType::F32) *reinterpret_cast<float*>(to) = 1.0f;
+    else if (scalar == ScalarType::F64) *reinterpret_cast<double*>(to) = 1.0;
+}
+
+// A grey (or grey and alpha) photo as RGBA: GL would upload one channel as red only.
+PortValuePtr inColour(const PortValuePtr& value)
+{
+    const auto image = std::dynamic_pointer_cast<const Image2D>(value);
+    if (!image || image->channels >= 3) return value;
+    auto rgba = std::make_shared<Image2D>(*image);
+    rgba->channels = 4;
+    const std::size_t bytes = scalarSize(image->scalar), pixels = static_cast<std::size_t>(image->width) * image->height;
+    rgba->data.resize(pixels * 4 * bytes);
+    for (std::size_t i = 0; i < pixels; ++i) {
+        const std::byte* from = image->data.data() + i * image->channels * bytes;
+        std::byte* to = rgba->data.data() + i * 4 * bytes;
+        for (int c = 0; c < 3; ++c) std::copy(from, from + bytes, to + c * bytes);
+        if (image->channels == 2) std::copy(from + bytes, from + 2 * bytes, to + 3 * bytes);
+        else writeOpaque(image->scalar, to + 3 * bytes);
+    }
+    return rgba;
+}
+
 Outputs evaluate(NodeContext& c)
 {
     check(c);
@@ -307,7 +336,7 @@ Outputs evaluate(NodeContext& c)
     const auto keys = inputKeys(c.node());
     const auto resolve = [&c, &keys](const std::string& key) -> PortValuePtr {
         const auto it = keys.find(key.substr(std::string("inputs.").size()));
-        return it == keys.end() ? nullptr : c.input(it->second);
+        return it == keys.end() ? nullptr : inColour(c.input(it->second));
     };
     return {{"color", buildFragment(c.scene(), asFragmentNode(c.node(), cameras), resolve)}};
 }

@@ -50,6 +50,10 @@ struct Photos {
         writeSolid(dir / "red.png", {1, 0, 0});
         writeSolid(dir / "green.png", {0, 1, 0});
         writeSolid(dir / "blue.png", {0, 0, 1});
+        Image2D grey;  // one channel
+        grey.width = grey.height = 2, grey.channels = 1, grey.scalar = ScalarType::U8;
+        grey.data.assign(4, std::byte{51});
+        writeImage2D(grey, dir / "grey.png");
     }
     std::string scene(const std::string& nodes, glm::vec3 gradient) const
     {
@@ -63,6 +67,7 @@ struct Photos {
                "  red: {type: image.2d, file: red.png}\n"
                "  green: {type: image.2d, file: green.png}\n"
                "  blue: {type: image.2d, file: blue.png}\n"
+               "  grey: {type: image.2d, file: grey.png}\n"
                "  base: {type: shader.fragment, file: " + support + "constant_vec4.glsl, params: {value: [0.2, 0.3, 0.4, 0.05]}}\n"
                "  grad: {type: shader.fragment, file: " + support + "constant_vec3.glsl, params: {value: " + g.str() + "}}\n"
                "  front: {type: camera.planar, size: [64, 32], focal: [300, 300], position: [0, -500, 0], look_at: [0, 0, 0]}\n"
@@ -141,6 +146,12 @@ TEST_CASE("nodes/shader.photo: the region holds a label's samples and only them,
     CHECK(outside.b == doctest::Approx(0.4f));
     // Label 1 but above the front photo's frame (it spans z = +-26.7 mm at a depth of 500 mm).
     CHECK(probeAt(*s, "look", {-20, 0, 29}).r == doctest::Approx(0.2f));
+    // A grey photo is grey, not red (GL would read one channel as red).
+    auto grey = f.load(photoNode("      - {image: grey, camera: front}\n"), {0, 1, 0});
+    const glm::vec4 g = probeAt(*grey, "look", {0, 0, 0});
+    CHECK(g.r == doctest::Approx(0.2f));
+    CHECK(g.g == doctest::Approx(0.2f));
+    CHECK(g.b == doctest::Approx(0.2f));
     // amount mixes with the base; opacity replaces its alpha.
     auto half = f.load(photoNode("      - {image: red, camera: front}\n", "    amount: 0.5\n    opacity: 0.7\n"), {0, 1, 0});
     const glm::vec4 mixed = probeAt(*half, "look", {0, 0, 0});
@@ -212,7 +223,7 @@ TEST_CASE("nodes/shader.photo: an empty label, an empty threshold, a stack witho
 {
     Photos f;
     const std::string head = "  look:\n    type: shader.photo\n    base: base.out_value\n    gradient: grad.out_value\n";
-    const int first = 14;  // the line of 'look:' in Photos::scene
+    const int first = 15;  // the line of 'look:' in Photos::scene
     SceneError e = f.error(head + "    labels: tissue\n    label: 7\n    photos:\n      - {image: red, camera: front}\n", {0, 1, 0});
     CHECK(e.nodeId() == "look");
     CHECK(e.line() == first + 5);
