@@ -2,6 +2,7 @@
 #include "nodes/shape/fit_quality.h"
 #include "nodes/shape/m3d.h"
 #include "nodes/shape/medial_fit.h"
+#include "runtime/model/medial_mesh.h"
 #include "runtime/engine/node_context.h"
 
 namespace mgr {
@@ -59,11 +60,25 @@ MedialModel fitted(NodeContext& c)
     return model;
 }
 
+// A model resampled from a mesh with (u, v, t) and medial positions (BYU sidecars).
+MedialModel fromMesh(NodeContext& c)
+{
+    const auto& mesh = c.inputAs<Mesh>("mesh.surface");
+    const MedialKind kind = c.text("mesh.kind") == "tube" ? MedialKind::Tube : MedialKind::Slab;
+    try {
+        return medialFromMesh(mesh, kind, {c.integer("mesh.rows"), c.integer("mesh.spokes")});
+    } catch (const std::invalid_argument& e) {
+        throw c.error("mesh.surface", "'" + c.text("mesh.surface") + "': " + e.what());
+    }
+}
+
 Outputs evaluate(NodeContext& c)
 {
     auto model = std::make_shared<MedialModel>();
     if (c.has("fit")) {
         *model = fitted(c);
+    } else if (c.has("mesh")) {
+        *model = fromMesh(c);
     } else {
         try {
             *model = readM3d(c.file("file"));
@@ -79,7 +94,8 @@ Outputs evaluate(NodeContext& c)
 const NodeRegistration registration{NodeTypeDef{
     .name = "shape.medial",
     .doc = "A discrete medial model (slab or tube) fitted to a label or read from .m3d.",
-    .inputs = {{"fit.labels", {Labels::kType}, Arity::Optional}, {"fit.like", {MedialModel::kType}, Arity::Optional}},
+    .inputs = {{"fit.labels", {Labels::kType}, Arity::Optional}, {"fit.like", {MedialModel::kType}, Arity::Optional},
+               {"mesh.surface", {Mesh::kType}, Arity::Optional}},
     .outputs = {{"medial", MedialModel::kType, "the model: rows of spokes in (u, v, t)"},
                 {"surface", Mesh::kType, "the surface at t, with (u, v, t) and medial positions"}},
     .fileParams = {"file"},

@@ -1,8 +1,11 @@
 #include <doctest/doctest.h>
 
+#include <fstream>
+
 #include "nodes/shape/fit_quality.h"
 #include "nodes/shape/m3d.h"
 #include "nodes/shape/medial_fit.h"
+#include "runtime/model/catalog.h"
 #include "tests/support/harness.h"
 
 using namespace mgr;
@@ -225,4 +228,66 @@ TEST_CASE("nodes/shape.medial: a fit like another model takes its grid and its e
     const SceneError e = expectSceneError(scene + "  c:\n    type: shape.medial\n    fit: {labels: bent.labels, kind: slab, like: a}\n");
     CHECK(e.nodeId() == "c");
     CHECK(std::string(e.what()).find("is a tube, this fit a slab") != std::string::npos);
+}
+
+namespace {
+// A mesh as BYU with its -uvt and -mpos sidecars (the seed's layout; triangles only).
+void writeByuWithSidecars(const Mesh& m, const std::filesystem::path& file)
+{
+    auto write = [&](const std::filesystem::path& path, const std::vector<glm::vec3>& points) {
+        std::ofstream out(path);
+        out << "1 " << points.size() << " " << m.triangles.size() << " " << 3 * m.triangles.size() << "\n1 " << m.triangles.size() << "\n";
+        out.precision(9);
+        for (const glm::vec3& p : points) out << p.x << " " << p.y << " " << p.z << "\n";
+        for (const glm::uvec3& t : m.triangles) out << t.x + 1 << " " << t.y + 1 << " -" << t.z + 1 << "\n";
+    };
+    write(file, m.positions);
+    write(file.parent_path() / (file.stem().string() + "-uvt.byu"), m.uvt);
+    write(file.parent_path() / (file.stem().string() + "-mpos.byu"), m.medial);
+}
+}  // namespace
+
+TEST_CASE("nodes/shape.medial: a model from a BYU mesh with (u, v, t) and medial sidecars, catalogued as a fit is")
+{
+    // The fitted ellipsoid slab's surface, written as the seed's BYU with sidecars, read back by
+    // shape.mesh and resampled: the same model within a fraction of a voxel, and a catalog of it
+    // covers the label as the fit's catalog does.
+    TempDir dir;
+    writeByuWithSidecars(*fitted().scene->evaluateAs<Mesh>("slab.surface"), dir / "slab.byu");
+    auto f = loadYaml(kPhantoms + "  byu: {type: shape.mesh, file: " + (dir / "slab.byu").string() + "}\n"
+                      "  from_byu: {type: shape.medial, mesh: {surface: byu, kind: slab, rows: 37, spokes: 64}}\n"
+                      "  cat: {type: catalog.scene, shapes: [from_byu], reference: ell.labels}\n");
+    const auto model = f->evaluateAs<MedialModel>("from_byu");
+    const MedialModel& fit = *fitted().slab;
+    double sum = 0, most = 0;
+    int n = 0;
+    for (float u = 0.05f; u < 0.96f; u += 0.05f)
+        for (float v = 0.02f; v < 1.0f; v += 0.04f)
+            for (float t : {0.0f, 0.5f, 1.0f}) {
+                const double d = glm::length(model->at(u, v, t) - fit.at(u, v, t));
+                sum += d, most = std::max(most, d), ++n;
+            }
+    MESSAGE("resampled from BYU: mean " << sum / n << " mm, max " << most << " mm from the fit");
+    CHECK(sum / n < 0.3);
+    CHECK(most < 1.5);
+    const auto catalog = f->evaluateAs<Catalog>("cat");
+    const auto labels = fitted().ellipsoid;
+    int inside = 0, found = 0;
+    const Geometry& g = labels->geometry;
+    for (int k = 0; k < g.size.z; k += 2)
+        for (int j = 0; j < g.size.y; j += 2)
+            for (int i = 0; i < g.size.x; i += 2) {
+                const glm::dvec3 x = g.indexToWorld({i, j, k});
+                if (labels->sampleNearest(x) != 1) continue;
+                ++inside;
+                const Catalog::Sample s = catalog->at(x);
+                found += s.object == 1 && s.t <= 1.0f;
+            }
+    CAPTURE(inside);
+    CHECK(found >= 0.93 * inside);
+    // A mesh without (u, v, t) cannot be one: named at the mesh, with the node and its line.
+    const SceneError e = expectSceneError(kPhantoms + "  plain: {type: shape.mesh, file: " + (std::filesystem::path(MGR_SOURCE_DIR) / "nodes" / "shape" / "fixtures" / "cube.byu").string() + "}\n"
+                                          "  m:\n    type: shape.medial\n    mesh: {surface: plain}\n");
+    CHECK(e.nodeId() == "m");
+    CHECK(std::string(e.what()).find("carries no (u, v, t)") != std::string::npos);
 }
