@@ -6,7 +6,10 @@ doc: >
   that run along it and the putamen (a slab) with onion bands through its thickness, both in
   their own object coordinates, and the thalamus (its AAL label only, no model) with lobules
   fixed in world space. A coronal clip cuts the brain open in front of the structures, so
-  their textures show on the cut faces, lit as caps and bumped by a fine grain. Run tools/fetch-data.sh first.
+  their textures show on the cut faces, lit as caps and bumped by a fine grain. The view
+  `transfer` is colour transfer: the atlas, painted by AAL's colours, read into a patient
+  deformed from it by a known field through the two catalogs (left the atlas, right the
+  patient). Run tools/fetch-data.sh first.
 nodes:
   t1: {type: image.volume, file: ../data/mricron/ch2better.nii.gz}
   aal:
@@ -72,6 +75,48 @@ nodes:
     file: ../shaders/fragments/phong.glsl
     inputs: {color: look.color, gradient: relief.bumped_gradient, cut_normal: relief.bumped_cut_normal}
     params: {min_gradient: 20}
+
+  # Colour transfer (the seed's Program 13, Figs. 92-93): a "patient" made from Colin27 by a
+  # known smooth field (4 mm waves), its caudate, putamen and thalamus fitted on its own warped
+  # labels like the atlas's models; the atlas painted by AAL's colours (image.colorize), read
+  # into the patient through the two catalogs: the patient's (u, v, t), then the atlas's u2x.
+  # bench/transfer_bench.cpp measures it against the known answer (docs/appearance.md).
+  thalamus: {type: shape.medial, fit: {labels: aal, label: 77, kind: slab}}
+  atlas_catalog: {type: catalog.scene, shapes: [caudate, putamen, thalamus], reference: aal}
+  wave: {type: image.field, wave: {over: aal, amplitude: 4, wavelength: 60, spacing: 3}}
+  patient: {type: image.warp, volume: t1, labels: aal, field: wave}
+  patient_caudate: {type: shape.medial, fit: {labels: patient.labels, label: 71, kind: tube, like: caudate}}
+  patient_putamen: {type: shape.medial, fit: {labels: patient.labels, label: 73, kind: slab, like: putamen}}
+  patient_thalamus: {type: shape.medial, fit: {labels: patient.labels, label: 77, kind: slab, like: thalamus}}
+  patient_catalog: {type: catalog.scene, shapes: [patient_caudate, patient_putamen, patient_thalamus], reference: patient.labels}
+  painted: {type: image.colorize, volume: t1, labels: aal, window: {center: 70, width: 110}, strength: 0.75}
+
+  # Left: the atlas's axial slice, its three objects in their painted colours; right: the
+  # patient's slice at the same height, the painted atlas transferred into its objects.
+  t1_grey: {type: shader.fragment, file: ../shaders/fragments/window.glsl, inputs: {value: t1_value.value}, params: {center: 70, width: 110}}
+  atlas_grey: {type: shader.fragment, file: ../shaders/fragments/grayscale.glsl, inputs: {level: t1_grey.windowed}, params: {opacity: 1.0, ramp: false}}
+  atlas_painted:
+    type: shader.rules
+    base: atlas_grey.color
+    x2u: atlas_catalog
+    rules:
+      - {object: 1, image: {volume: painted}}
+      - {object: 2, image: {volume: painted}}
+      - {object: 3, image: {volume: painted}}
+  patient_value: {type: shader.fragment, file: ../shaders/fragments/sample.glsl, inputs: {volume: patient.volume}}
+  patient_window: {type: shader.fragment, file: ../shaders/fragments/window.glsl, inputs: {value: patient_value.value}, params: {center: 70, width: 110}}
+  patient_grey: {type: shader.fragment, file: ../shaders/fragments/grayscale.glsl, inputs: {level: patient_window.windowed}, params: {opacity: 1.0, ramp: false}}
+  transferred:
+    type: shader.rules
+    base: patient_grey.color
+    x2u: patient_catalog
+    rules:
+      - {object: 1, source: {catalog: atlas_catalog, volume: painted}}
+      - {object: 2, source: {catalog: atlas_catalog, volume: painted}}
+      - {object: 3, source: {catalog: atlas_catalog, volume: painted}}
+  atlas_slice: {type: compositor.slice_view, volume: t1, orientation: axial, location: 8, color: atlas_painted.color}
+  patient_slice: {type: compositor.slice_view, volume: patient.volume, orientation: axial, location: 8, color: transferred.color}
+  transfer: {type: compositor.tiles, views: [atlas_slice, patient_slice], columns: 2}
 
   front: {type: shape.plane, orientation: coronal, position: 2, flip: true}
   view:

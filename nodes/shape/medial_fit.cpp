@@ -955,16 +955,24 @@ MedialModel fitMedial(const LabelField& field, const FitRequest& request)
     glm::vec3 mean;
     auto axes = principalAxes(points, mean);
     signByWorld(axes);
-    if (request.like) return fitBetween(field, request, o, endsLike(o, *request.like), points, mean, axes, request.kind == MedialKind::Tube ? firstSpokeOf(*request.like) : axes[1]);
-    if (request.kind != MedialKind::Slab) return fitBetween(field, request, o, orientedAlong(objectEnds(o), axes[0]), points, mean, axes, axes[1]);
+    const auto along = [&](const Ends& ends, const glm::vec3& start) { return fitBetween(field, request, o, ends, points, mean, axes, start); };
     // A sheet may end in points (a lens) or in faces (a plate cut from a larger structure):
     // both are fitted, side by side, and the one whose map folds less is kept (points on a tie).
-    auto faces = std::async(std::launch::async, [&] {
-        return fitBetween(field, request, o, orientedAlong(sheetEnds(o, points, mean, axes[0]), axes[0]), points, mean, axes, axes[1]);
-    });
-    MedialModel best = fitBetween(field, request, o, orientedAlong(objectEnds(o), axes[0]), points, mean, axes, axes[1]);
-    MedialModel other = faces.get();
-    if (mapFoldShare(other, 2) < mapFoldShare(best, 2)) best = std::move(other);
+    std::future<MedialModel> faces;
+    if (request.kind == MedialKind::Slab)
+        faces = std::async(std::launch::async, [&] { return along(orientedAlong(sheetEnds(o, points, mean, axes[0]), axes[0]), axes[1]); });
+    MedialModel best = along(orientedAlong(objectEnds(o), axes[0]), axes[1]);
+    if (faces.valid()) {
+        MedialModel other = faces.get();
+        if (mapFoldShare(other, 2) < mapFoldShare(best, 2)) best = std::move(other);
+    }
+    if (!request.like) return best;
+    // Fitted like a reference: its ends, unless following them folds the map more (a slab whose
+    // reference ended in faces, say); then the fit alone, whose ends are the ones nearer the
+    // reference's.
+    MedialModel like = along(endsLike(o, *request.like), request.kind == MedialKind::Tube ? firstSpokeOf(*request.like) : axes[1]);
+    if (mapFoldShare(like, 2) <= mapFoldShare(best, 2) + 0.005) return like;
+    best.note = (best.note.empty() ? "" : best.note + "; ") + "fitted alone: following the reference's ends folded the map";
     return best;
 }
 
