@@ -2,6 +2,7 @@
 # The appearance benchmark (docs/appearance.md): every view of bench/appearance.yaml, one
 # after another in this one session, each frame time and its ratio to the plain ray caster's.
 #   bench/appearance.sh [FRAMES] [SIZE]        (default 10 frames, 512x512; needs tools/fetch-data.sh)
+#   VIEWS="transfer swap" bench/appearance.sh  (only those views, between the two plain runs)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 mgr=${MGR:-$root/build/mgr}
@@ -12,7 +13,7 @@ ms() { "$mgr" bench "$scene" --view "$1" --frames "$frames" --size "$size" --jso
 plain=$(ms plain)
 printf '%-12s %9s %7s\n' view ms/frame "of plain"
 printf '%-12s %9.0f %7.2f\n' plain "$plain" 1
-for view in rules_world rules_model rules_all bump_caps bump_all model_bump; do
+for view in ${VIEWS:-rules_world rules_model rules_all bump_caps bump_all model_bump transfer swap}; do
   t=$(ms "$view")
   printf '%-12s %9.0f %7.2f\n' "$view" "$t" "$(python3 -c "print($plain / $t)")"
 done

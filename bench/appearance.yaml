@@ -73,6 +73,24 @@ nodes:
     inputs: {gradient: t1_gradient.value, solid: muscle, x2u: catalog.x2u}
     params: {object: 1, transform: {scale: [1, 2, 1]}, strength: 4}
 
+  # Part 2: colour transfer (two objects, the painted atlas through a catalog of the same
+  # models: the cost does not depend on whose catalog it is) and an image swap (label 77).
+  painted: {type: image.colorize, volume: t1, labels: aal, window: {center: 70, width: 110}, strength: 0.75}
+  transfer_rules:
+    type: shader.rules
+    base: tissue.color
+    x2u: catalog
+    rules:
+      - {object: 1, source: {catalog: catalog, volume: painted}, opacity: 1.0}
+      - {object: 2, source: {catalog: catalog, volume: painted}, opacity: 1.0}
+  swap_rules:
+    type: shader.rules
+    base: tissue.color
+    labels: aal
+    rules:
+      - {label: 77, image: {volume: painted}, opacity: 1.0}
+  transfer_lit: {type: shader.fragment, file: ../shaders/fragments/phong.glsl, inputs: {color: transfer_rules.color, gradient: t1_gradient.value}, params: {min_gradient: 20}}
+  swap_lit: {type: shader.fragment, file: ../shaders/fragments/phong.glsl, inputs: {color: swap_rules.color, gradient: t1_gradient.value}, params: {min_gradient: 20}}
   plain_lit: {type: shader.fragment, file: ../shaders/fragments/phong.glsl, inputs: {color: tissue.color, gradient: t1_gradient.value}, params: {min_gradient: 20}}
   world_lit: {type: shader.fragment, file: ../shaders/fragments/phong.glsl, inputs: {color: world_rule.color, gradient: t1_gradient.value}, params: {min_gradient: 20}}
   model_lit: {type: shader.fragment, file: ../shaders/fragments/phong.glsl, inputs: {color: model_rules.color, gradient: t1_gradient.value}, params: {min_gradient: 20}}
@@ -101,6 +119,8 @@ nodes:
   bump_caps: {type: compositor.raycast, volume: t1, color: caps_lit.shaded, step: 0.5, clip: [front], cap: 1.5}
   bump_all: {type: compositor.raycast, volume: t1, color: bumped_lit.shaded, step: 0.5, clip: [front], cap: 1.5}
   model_bump: {type: compositor.raycast, volume: t1, color: model_bump_lit.shaded, step: 0.5, clip: [front], cap: 1.5}
+  transfer: {type: compositor.raycast, volume: t1, color: transfer_lit.shaded, step: 0.5, clip: [front], cap: 1.5}
+  swap: {type: compositor.raycast, volume: t1, color: swap_lit.shaded, step: 0.5, clip: [front], cap: 1.5}
 output:
   size: [512, 512]
   view: plain
