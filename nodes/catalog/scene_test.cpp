@@ -256,3 +256,33 @@ TEST_CASE("nodes/catalog.scene: a transform carries x2u, the objects and u2x tog
     CHECK(inside > 100);
     CHECK(worst < 1e-3);
 }
+
+TEST_CASE("nodes/catalog.scene: u2x at t = 0 is the medial point and at t = 1 the boundary point, each object in its own columns")
+{
+    // The seed's U2X maps (notes 2 §4.11): pixel (x, y) of object o's columns holds the model
+    // at (u, v) = ((x + 0.5) / size, (y + 0.5) / size), medial in one map and boundary in the
+    // other, read back by toWorld exactly at pixel centres; objects side by side along u,
+    // u' = (u + o) / N of the whole image.
+    auto f = loadYaml(kScene + "  both: {type: catalog.scene, shapes: [slab, tube], u2x_size: 16}\n");
+    const auto catalog = f->evaluateAs<Catalog>("both");
+    REQUIRE(catalog->table.size() == 2);
+    CHECK(catalog->u2xMedial->width == 32);
+    CHECK(catalog->u2xMedial->height == 16);
+    const MedialModel* models[2] = {built().scene->evaluateAs<MedialModel>("slab").get(), built().scene->evaluateAs<MedialModel>("tube").get()};
+    for (int o = 0; o < 2; ++o) {
+        CAPTURE(o);
+        CHECK(catalog->table[static_cast<size_t>(o)].u2xColumn == 16 * o);
+        for (int y = 1; y < 16; y += 3)
+            for (int x = 1; x < 16; x += 3) {
+                const float u = (x + 0.5f) / 16.0f, v = (y + 0.5f) / 16.0f;
+                const int column = 16 * o + x;
+                const glm::vec3 medial(catalog->u2xMedial->at(column, y, 0), catalog->u2xMedial->at(column, y, 1), catalog->u2xMedial->at(column, y, 2));
+                const glm::vec3 boundary(catalog->u2xBoundary->at(column, y, 0), catalog->u2xBoundary->at(column, y, 1), catalog->u2xBoundary->at(column, y, 2));
+                CHECK(glm::length(medial - models[o]->medial(u, v)) < 1e-3f);
+                CHECK(glm::length(boundary - models[o]->boundary(u, v)) < 1e-3f);
+                CHECK(glm::length(catalog->toWorld(o + 1, u, v, 0.0f) - medial) < 1e-3f);
+                CHECK(glm::length(catalog->toWorld(o + 1, u, v, 1.0f) - boundary) < 1e-3f);
+                CHECK(glm::length(catalog->toWorld(o + 1, u, v, 0.5f) - 0.5f * (medial + boundary)) < 1e-3f);
+            }
+    }
+}
