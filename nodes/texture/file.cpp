@@ -21,16 +21,6 @@ glm::vec4 texel(const float* v, int channels)
     }
 }
 
-// What a stored value means in [0, 1]: integers by their type's range, floats as they are.
-float unitScale(ScalarType s)
-{
-    switch (s) {
-    case ScalarType::U8: return 1.0f / 255.0f;
-    case ScalarType::U16: return 1.0f / 65535.0f;
-    default: return 1.0f;
-    }
-}
-
 bool isImageFile(const std::filesystem::path& file)
 {
     const std::vector<std::string> volumes{".nrrd", ".nhdr", ".nii", ".gz", ".mha", ".mhd"};

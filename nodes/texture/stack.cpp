@@ -8,16 +8,6 @@
 namespace mgr {
 namespace {
 
-// What a stored value means in [0, 1]: integers by their type's range, floats as they are.
-float unitScale(ScalarType s)
-{
-    switch (s) {
-    case ScalarType::U8: return 1.0f / 255.0f;
-    case ScalarType::U16: return 1.0f / 65535.0f;
-    default: return 1.0f;
-    }
-}
-
 // Photo `slice` into the stack: grey, grey + alpha, RGB or RGBA to RGBA. Rows stay top first
 // (q down from the top row, as Image2D and the cameras have them), unlike texture.file's.
 void copySlice(const Image2D& image, int slice, Texture3D& stack)

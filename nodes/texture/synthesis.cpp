@@ -11,16 +11,6 @@
 namespace mgr {
 namespace {
 
-// What a stored value means in [0, 1]: integers by their type's range, floats as they are.
-float unitScale(ScalarType s)
-{
-    switch (s) {
-    case ScalarType::U8: return 1.0f / 255.0f;
-    case ScalarType::U16: return 1.0f / 65535.0f;
-    default: return 1.0f;
-    }
-}
-
 // Grey (1 or 2 channels: alpha dropped) or RGB (3 or 4), row 0 at the bottom as texture.file
 // puts the image's top row at the top of q.
 Exemplar exemplarOf(const Image2D& image)

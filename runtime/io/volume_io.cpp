@@ -369,8 +369,9 @@ void checkCompressedSize(const fs::path& path, const std::string& header, const 
                       quoted(data));
 }
 
-// ITK's MetaIO copies each header key into a 255-byte field with strcpy: a longer key
-// overflows it (glibc's fortified strcpy aborts the process). And it passes an ElementDataFile
+// ITK's MetaIO copies each header key, and string values such as ObjectType, Comment and Name,
+// into 255-byte fields with strcpy: a longer one overflows it (glibc's fortified strcpy aborts
+// the process; found by fuzzing). And it passes an ElementDataFile
 // with a '%' (a slice-file pattern) to snprintf as the format, whatever conversions it holds
 // (%s, %n: a read or a write through a stray pointer). MGR reads no slice-file patterns: both
 // are refused here first.
@@ -387,6 +388,11 @@ void checkMetaHeader(const fs::path& path)
                           " characters (at most 200)");
         if (key.find('\0') != std::string_view::npos)
             throw IoError(quoted(path) + ":" + std::to_string(n) + ": a NUL byte in a MetaImage header key (not a text header)");
+        const size_t valueLength = eq == std::string::npos ? 0 : trim(std::string_view(line).substr(eq + 1)).size();
+        const size_t most = key == "ElementDataFile" ? 1000 : 200;  // the file name is a std::string, the rest 255-byte fields
+        if (valueLength > most)
+            throw IoError(quoted(path) + ":" + std::to_string(n) + ": a MetaImage header value of " + std::to_string(valueLength) + " characters for " +
+                          std::string(key) + " (at most " + std::to_string(most) + ")");
         if (key == "ElementDataFile") {  // the last field: the voxels follow
             if (eq == std::string::npos)
                 throw IoError(quoted(path) + ":" + std::to_string(n) + ": ElementDataFile has no '=' and value");

@@ -75,6 +75,15 @@ std::string vec3Text(const glm::dvec3& v, const char* separator)
 }
 
 std::size_t scalarSize(ScalarType type) { return info(type).size; }
+
+float unitScale(ScalarType type)
+{
+    switch (type) {
+    case ScalarType::U8: return 1.0f / 255.0f;
+    case ScalarType::U16: return 1.0f / 65535.0f;
+    default: return 1.0f;
+    }
+}
 const char* scalarName(ScalarType type) { return info(type).name; }
 
 std::optional<ScalarType> scalarFromName(const std::string& name)

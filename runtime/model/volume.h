@@ -19,6 +19,9 @@ namespace mgr {
 enum class ScalarType : std::uint8_t { U8, I8, U16, I16, U32, I32, F32, F64 };
 
 std::size_t scalarSize(ScalarType type);
+// What a stored value means in [0, 1] (an image's texel): integers by their type's range
+// (U8 / 255, U16 / 65535), floats as they are.
+float unitScale(ScalarType type);
 const char* scalarName(ScalarType type);  // "uint8", "int16", "float32", ...
 // Accepts the scene spelling ("u8", "i16", "u16", "f32", ...) and the long names.
 std::optional<ScalarType> scalarFromName(const std::string& name);

@@ -126,6 +126,12 @@ TEST_CASE("runtime/io: compressed MetaImage data needs a CompressedDataSize its 
     CHECK_THROWS_WITH_AS(readVolume(dir / "nul.mha"), doctest::Contains(":5: a NUL byte"), IoError);
     fs::copy_file(fs::path(MGR_SOURCE_DIR) / "tests" / "fuzz" / "corpus" / "volume_header" / "metaio_nul_compressed", dir / "found.mha");
     CHECK_THROWS_AS(readVolume(dir / "found.mha"), IoError);
+    // A string value longer than MetaIO's 255-byte fields (the fuzzer's finding, which made its
+    // strcpy abort: tests/fuzz/corpus/volume_header/metaio_long_value).
+    writeText(dir / "long.mha", "ObjectType = Im" + std::string(300, '0') + "age\nNDims = 3\nDimSize = 2 2 2\nElementType = MET_UCHAR\nElementDataFile = LOCAL\nxxxxxxxx");
+    CHECK_THROWS_WITH_AS(readVolume(dir / "long.mha"), doctest::Contains(":1: a MetaImage header value of 305 characters for ObjectType"), IoError);
+    fs::copy_file(fs::path(MGR_SOURCE_DIR) / "tests" / "fuzz" / "corpus" / "volume_header" / "metaio_long_value", dir / "found_long.mha");
+    CHECK_THROWS_AS(readVolume(dir / "found_long.mha"), IoError);
     // A compressed volume MGR wrote itself still reads: the check refuses nothing real.
     writeVolume(makeVolume(obliqueGrid(), ScalarType::I16, ramp), dir / "ok.mha");
     CHECK(readVolume(dir / "ok.mha").voxelCount() == 210u);
