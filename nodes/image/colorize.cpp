@@ -37,7 +37,8 @@ Outputs evaluate(NodeContext& c)
                 const double level = std::clamp((grey.at(n) - w.center) / w.width + 0.5, 0.0, 1.0);
                 glm::dvec3 tint(1.0);
                 if (labels) {
-                    const int value = static_cast<int>(labels->sampleNearest(g.indexToWorld({i, j, k})));
+                    const double label = labels->sampleNearest(g.indexToWorld({i, j, k}));  // NaN off the labels' grid
+                    const int value = std::isnan(label) ? 0 : static_cast<int>(label);
                     if (value > 0) tint = glm::mix(glm::dvec3(1.0), glm::dvec3(labels->table.colorOf(value)), strength);
                 }
                 for (int ch = 0; ch < 3; ++ch) rgb[3 * n + static_cast<std::size_t>(ch)] = static_cast<std::uint8_t>(std::lround(255.0 * level * tint[ch]));

@@ -335,15 +335,15 @@ TEST_CASE("nodes/shader.rules: an image rule swaps in another volume inside a la
         for (int x = 1; x < r.size.x; x += 2) {
             const glm::dvec3 at = *view->worldAt({x + 0.5, y + 0.5}, r.size);
             const glm::vec4 c = pixel(a, x, y);
-            const int label = static_cast<int>(labels->sampleNearest(at));
-            bool deep = true;  // a voxel away from the label's edge (labels are read at the nearest voxel)
+            const double label = labels->sampleNearest(at);  // NaN outside the grid
+            bool deep = !std::isnan(label);  // a voxel away from the label's edge (labels are read at the nearest voxel)
             for (int d = 0; d < 6; ++d) {
                 glm::dvec3 o(0.0);
                 o[d / 2] = d % 2 ? 1.5 : -1.5;
-                deep = deep && static_cast<int>(labels->sampleNearest(at + o)) == label;
+                deep = deep && labels->sampleNearest(at + o) == label;
             }
             if (!deep) continue;
-            if (label == 1) {
+            if (label == 1.0) {
                 const double grey = std::clamp((ramp(at) - 300.0) / 600.0 + 0.5, 0.0, 1.0);
                 right += std::abs(c.r - grey) < 0.01 && std::abs(c.g - 0.4 * grey) < 0.01 && std::abs(c.b - 0.4 * grey) < 0.01;
                 ++inside;

@@ -122,7 +122,8 @@ TEST_CASE("runtime/io: compressed MetaImage data needs a CompressedDataSize its 
     CHECK_THROWS_WITH_AS(readVolume(dir / "big.mha"), doctest::Contains("CompressedDataSize 4000 is more than"), IoError);
     // A header key with a NUL byte is no text header (the fuzzer's finding, which asked MetaIO
     // for 2^63 bytes: tests/fuzz/corpus/volume_header/metaio_nul_compressed).
-    writeText(dir / "nul.mha", head + std::string("Element\0DataFile = LOCAL\n", 27));
+    static constexpr char kNulKey[] = "Element\0DataFile = LOCAL\n";
+    writeText(dir / "nul.mha", head + std::string(kNulKey, sizeof kNulKey - 1));
     CHECK_THROWS_WITH_AS(readVolume(dir / "nul.mha"), doctest::Contains(":5: a NUL byte"), IoError);
     fs::copy_file(fs::path(MGR_SOURCE_DIR) / "tests" / "fuzz" / "corpus" / "volume_header" / "metaio_nul_compressed", dir / "found.mha");
     CHECK_THROWS_AS(readVolume(dir / "found.mha"), IoError);
