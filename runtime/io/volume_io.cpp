@@ -388,6 +388,11 @@ void checkMetaHeader(const fs::path& path)
                           " characters (at most 200)");
         if (key.find('\0') != std::string_view::npos)
             throw IoError(quoted(path) + ":" + std::to_string(n) + ": a NUL byte in a MetaImage header key (not a text header)");
+        // MetaIO reads a key on across line ends up to the next '=', so a line without one
+        // joins the next into a key MGR never sees (found by fuzzing: an ElementDataFile
+        // pattern hidden so reached printf). Every line of a header has its '='.
+        if (eq == std::string::npos && !key.empty())
+            throw IoError(quoted(path) + ":" + std::to_string(n) + ": a MetaImage header line without '=' (every line is 'Key = value')");
         const size_t valueLength = eq == std::string::npos ? 0 : trim(std::string_view(line).substr(eq + 1)).size();
         const size_t most = key == "ElementDataFile" ? 1000 : 200;  // the file name is a std::string, the rest 255-byte fields
         if (valueLength > most)

@@ -133,6 +133,12 @@ TEST_CASE("runtime/io: compressed MetaImage data needs a CompressedDataSize its 
     CHECK_THROWS_WITH_AS(readVolume(dir / "long.mha"), doctest::Contains(":1: a MetaImage header value of 305 characters for ObjectType"), IoError);
     fs::copy_file(fs::path(MGR_SOURCE_DIR) / "tests" / "fuzz" / "corpus" / "volume_header" / "metaio_long_value", dir / "found_long.mha");
     CHECK_THROWS_AS(readVolume(dir / "found_long.mha"), IoError);
+    // A line without '=': MetaIO reads a key on across it, and an ElementDataFile pattern hidden
+    // that way reached its printf (tests/fuzz/corpus/volume_header/metaio_key_across_lines).
+    writeText(dir / "joined.mha", "ObjectType = Image\nNDims = 3\nDimSize = 2 2 2\nKKKK\nElementType = MET_UCHAR\nElementDataFile = LOCAL\nxxxxxxxx");
+    CHECK_THROWS_WITH_AS(readVolume(dir / "joined.mha"), doctest::Contains(":4: a MetaImage header line without '='"), IoError);
+    fs::copy_file(fs::path(MGR_SOURCE_DIR) / "tests" / "fuzz" / "corpus" / "volume_header" / "metaio_key_across_lines", dir / "found_joined.mha");
+    CHECK_THROWS_AS(readVolume(dir / "found_joined.mha"), IoError);
     // A compressed volume MGR wrote itself still reads: the check refuses nothing real.
     writeVolume(makeVolume(obliqueGrid(), ScalarType::I16, ramp), dir / "ok.mha");
     CHECK(readVolume(dir / "ok.mha").voxelCount() == 210u);

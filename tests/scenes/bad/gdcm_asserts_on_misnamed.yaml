@@ -1,4 +1,4 @@
-# expect: 4: a NUL byte in a MetaImage header key
+# expect: 4: a MetaImage header line without '='
 mgr: 1
 nodes:
   ct: {type: image.volume, file: fixtures/gdcm_bait.mha}
