@@ -89,22 +89,6 @@ void run(const fs::path& data, double amplitude, double wavelength, bool like)
     const auto field = std::dynamic_pointer_cast<const Field>(evaluator.value("wave.field"));
     std::printf("%-14s %6s %7s %8s %9s %9s %9s %8s %8s %9s\n", "structure", "voxels", "mm", "T1 err", "no model", "T1 std",
                 "mm t<.15", "mm rest", "jump mm", "same-side");
-    if (std::getenv("MGR_TRANSFER_DIAG"))
-        for (size_t o = 0; o < kStructures.size(); ++o) {
-            const int object = static_cast<int>(o) + 1;
-            std::printf("%-14s", kStructures[o].name);
-            for (float u : {0.02f, 0.25f, 0.5f, 0.75f, 0.98f}) {
-                double e0 = 0, e1 = 0;
-                for (int k = 0; k < 8; ++k) {
-                    const float v = (k + 0.5f) / 8.0f;
-                    const glm::dvec3 y0(patient->toWorld(object, u, v, 0.0f)), y1(patient->toWorld(object, u, v, 1.0f));
-                    e0 += glm::length(glm::dvec3(atlas->toWorld(object, u, v, 0.0f)) - (y0 + displacement(*field, y0))) / 8;
-                    e1 += glm::length(glm::dvec3(atlas->toWorld(object, u, v, 1.0f)) - (y1 + displacement(*field, y1))) / 8;
-                }
-                std::printf("  u%.2f %5.1f/%5.1f", u, e0, e1);
-            }
-            std::printf("\n");
-        }
     const Geometry& g = labels->geometry;
     for (size_t o = 0; o < kStructures.size(); ++o) {
         const int object = static_cast<int>(o) + 1, label = kStructures[o].label;

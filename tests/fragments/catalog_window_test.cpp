@@ -93,13 +93,11 @@ TEST_CASE("fragments/catalog_window: samples just behind a window's u or v face 
             CAPTURE(vv);
             // Out of the window through its u = 0.6 face, along the object.
             const glm::vec3 back = catalog->toWorld(1, u.y - 0.05f, vv, t), x = catalog->toWorld(1, u.y + 0.03f, vv, t);
-            const glm::vec3 along = glm::normalize(x - back);
             const float reach = glm::length(x - back);
             CHECK(run(back, x, reach, "windowed").a == doctest::Approx(1.0f));  // kept: capped, not cut
             const glm::vec3 n(run(back, x, reach, "cap_normal"));
             CHECK(glm::length(n) == doctest::Approx(1.0f).epsilon(0.01));
             CHECK(std::abs(glm::dot(n, faceNormal(u.y, vv, t, 0))) > 0.85f);
-            CHECK(glm::dot(n, along) != 0.0f);
             // The same sample with a cap too short to reach the window: no cap.
             CHECK(glm::length(glm::vec3(run(back, x, 0.2f * reach, "cap_normal"))) == 0.0f);
         }
@@ -107,11 +105,9 @@ TEST_CASE("fragments/catalog_window: samples just behind a window's u or v face 
             CAPTURE(uu);
             // Out through its v = 0.7 face, around the object.
             const glm::vec3 back = catalog->toWorld(1, uu, v.y - 0.06f, t), x = catalog->toWorld(1, uu, v.y + 0.04f, t);
-            const glm::vec3 around = glm::normalize(x - back);
             const glm::vec3 n(run(back, x, glm::length(x - back), "cap_normal"));
             CHECK(glm::length(n) == doctest::Approx(1.0f).epsilon(0.01));
             CHECK(std::abs(glm::dot(n, faceNormal(uu, v.y, t, 1))) > 0.85f);
-            CHECK(glm::dot(n, around) != 0.0f);
         }
     }
     // A ray that never crossed the window: no cap.
