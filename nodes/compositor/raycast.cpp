@@ -6,6 +6,7 @@
 
 #include "nodes/compositor/clipping.h"
 #include "nodes/compositor/compositor.h"
+#include "nodes/compositor/importance.h"
 #include "nodes/compositor/surfaces.h"
 #include "runtime/gl/context.h"
 #include "runtime/gl/debug.h"
@@ -38,6 +39,7 @@ class RaycastRenderer : public FrameSource {
 public:
     compositor::Drawn drawn;
     SurfacePass surfaces;
+    ImportancePass importance;
     Clipping clipping;
     int maxPeels = 0;                                // the program's MGR_SURFACES (0: no surfaces)
     bool skipEmpty = false;                          // empty-space skipping was asked for and is safe
@@ -51,7 +53,8 @@ public:
     std::string describe() const override
     {
         return "ray caster, " + std::to_string(drawn.made->generated.fragments.size()) + " fragments" +
-               (skipEmpty ? ", empty-space skipping" : "") + (surfaces.empty() ? "" : ", " + surfaces.describe());
+               (skipEmpty ? ", empty-space skipping" : "") + (surfaces.empty() ? "" : ", " + surfaces.describe()) +
+               (importance.empty() ? "" : ", " + importance.describe());
     }
     Bounds bounds() const override { return boundsOf(drawn.frame); }
     bool deferred() const override { return skipEmpty && !occupancy; }
@@ -95,7 +98,7 @@ void RaycastRenderer::setFrameUniforms(const FrameRequest& request) const
 unsigned RaycastRenderer::bindSurfaces(const View& v, glm::ivec2 size, double time) const
 {
     if (!maxPeels) return 2;
-    surfaces.render(drawn.gpu->gl(), v, size, time);
+    surfaces.render(drawn.gpu->gl(), v, size, time, importance);
     return surfaces.bindTargets(*drawn.program, maxPeels, 2);
 }
 
@@ -106,11 +109,15 @@ Frame RaycastRenderer::render(const FrameRequest& request) const
     if (!target || target->size() != request.size)
         target = std::make_unique<gl::Framebuffer>(gl::FramebufferDesc{request.size, GL_RGBA32F, true});
     setFrameUniforms(request);
-    const unsigned firstFragmentUnit = bindSurfaces(makeView(request.camera, bounds(), request.size), request.size, request.time);
+    const View v = makeView(request.camera, bounds(), request.size);
+    if (!importance.empty()) importance.render(v, request.time);
+    const unsigned firstFragmentUnit = bindSurfaces(v, request.size, request.time);
     if (occupancy) occupancy->bind(0);
     if (coarse) coarse->bind(1);
     drawn.bindFragments(firstFragmentUnit, request.time);
+    importance.apply(*drawn.program, kContextRank);
     gl::draw(drawn.gpu->gl(), {.target = target.get(), .program = drawn.program.get(), .pipeline = {.depth = gl::Depth::Always}});
+    if (surfaces.hasOnTop()) surfaces.drawOnTop(drawn.gpu->gl(), v, request.time, *target, importance);
     gl::checkErrors("rendering");
     return frameFrom(*target);
 }
@@ -341,18 +348,19 @@ Settings readSettings(const NodeContext& c)
     return s;
 }
 
-std::string glsl(NodeContext& c) { return compositor::glsl(c, "raycast", surfaceDefines(c)); }
+std::string glsl(NodeContext& c) { return compositor::glsl(c, "raycast", layerDefines(c)); }
 
 void check(NodeContext& c)
 {
     checkClipping(c);
-    compositor::compileDry(c, "raycast", "fullscreen", surfaceDefines(c));
+    compositor::compileDry(c, "raycast", "fullscreen", layerDefines(c));
 }
 
 Outputs evaluate(NodeContext& c)
 {
     auto r = std::make_shared<RaycastRenderer>();
-    r->drawn = compositor::draw(c, "raycast", "fullscreen", surfaceDefines(c));
+    r->importance = importancePass(c);
+    r->drawn = compositor::draw(c, "raycast", "fullscreen", layerDefines(c, &r->importance));
     r->clipping = clippingOf(c);
     if (c.has("surfaces")) {
         r->surfaces = surfacePass(c);
@@ -372,6 +380,7 @@ const NodeRegistration registration{NodeTypeDef{
     .doc = "Front-to-back ray casting with fragments' GLSL.",
     .inputs = {{"volume", {Volume::kType, Labels::kType}, Arity::One},
                {"surfaces", {SurfaceLayer::kType}, Arity::Many},
+               {"important", {Mesh::kType, SurfaceLayer::kType, Flashlight::kType}, Arity::Many},
                {"clip", {Plane::kType}, Arity::Many}},  // and the template's sinks
     .outputs = {{"frame", FrameSource::kType, "renders a frame for a camera"}},
     .fileParams = {},

@@ -4,6 +4,7 @@
 
 #include "nodes/compositor/clipping.h"
 #include "nodes/compositor/compositor.h"
+#include "nodes/compositor/importance.h"
 #include "nodes/compositor/surfaces.h"
 #include "runtime/gl/context.h"
 #include "runtime/gl/debug.h"
@@ -21,6 +22,7 @@ class SlicesRenderer : public FrameSource {
 public:
     compositor::Drawn drawn;
     SurfacePass surfaces;
+    ImportancePass importance;
     Clipping clipping;
     int maxPeels = 0;  // the program's MGR_SURFACES (0: no surfaces)
     std::shared_ptr<const gl::Program> merge;
@@ -80,7 +82,7 @@ void SlicesRenderer::setPlanes(const View& v, int count) const
 unsigned SlicesRenderer::drawSurfaces(const View& v, const gl::Framebuffer& target, double time) const
 {
     if (!maxPeels) return 1;
-    surfaces.render(drawn.gpu->gl(), v, target.size(), time);
+    surfaces.render(drawn.gpu->gl(), v, target.size(), time, importance);
     const glm::mat4 inverse = glm::mat4(glm::inverse(v.projection * v.view));
     surfaces.bindTargets(*merge, kMergeSlots, 0);
     merge->set("u_background", glm::vec4(0.0f));
@@ -101,6 +103,7 @@ Frame SlicesRenderer::render(const FrameRequest& request) const
     const View v = makeView(request.camera, bounds(), request.size);
     const glm::vec4 bg = request.background;
     gl::clear(target, {glm::vec4(glm::vec3(bg) * bg.a, bg.a), 1.0f});
+    if (!importance.empty()) importance.render(v, request.time);
     const unsigned firstFragmentUnit = drawSurfaces(v, target, request.time);
     program.set("u_view_projection", glm::mat4(v.projection * v.view));
     program.set("u_eye", glm::vec3(v.eye));
@@ -111,28 +114,31 @@ Frame SlicesRenderer::render(const FrameRequest& request) const
     clipping.apply(program);
     setPlanes(v, count);
     drawn.bindFragments(firstFragmentUnit, request.time);
+    importance.apply(program, kContextRank);
     gl::draw(drawn.gpu->gl(), {.target = &target,
                                .program = &program,
                                .pipeline = {.blend = gl::Blend::PremultipliedOver},  // back to front
                                .primitive = gl::Primitive::TriangleStrip,
                                .vertices = 4,
                                .instances = count});
+    if (surfaces.hasOnTop()) surfaces.drawOnTop(drawn.gpu->gl(), v, request.time, target, importance);
     gl::checkErrors("rendering");
     return frameFrom(target);  // cleared to 1 and not written: no depth
 }
 
-std::string glsl(NodeContext& c) { return compositor::glsl(c, "slices", surfaceDefines(c)); }
+std::string glsl(NodeContext& c) { return compositor::glsl(c, "slices", layerDefines(c)); }
 
 void check(NodeContext& c)
 {
     checkClipping(c);
-    compositor::compileDry(c, "slices", "slices", surfaceDefines(c));
+    compositor::compileDry(c, "slices", "slices", layerDefines(c));
 }
 
 Outputs evaluate(NodeContext& c)
 {
     auto r = std::make_shared<SlicesRenderer>();
-    r->drawn = compositor::draw(c, "slices", "slices", surfaceDefines(c));
+    r->importance = importancePass(c);
+    r->drawn = compositor::draw(c, "slices", "slices", layerDefines(c, &r->importance));
     r->clipping = clippingOf(c);
     if (c.has("surfaces")) {
         r->surfaces = surfacePass(c);
@@ -150,6 +156,7 @@ const NodeRegistration registration{NodeTypeDef{
     .doc = "Back-to-front blended planes (the seed's DVR), with fragments' GLSL.",
     .inputs = {{"volume", {Volume::kType, Labels::kType}, Arity::One},
                {"surfaces", {SurfaceLayer::kType}, Arity::Many},
+               {"important", {Mesh::kType, SurfaceLayer::kType, Flashlight::kType}, Arity::Many},
                {"clip", {Plane::kType}, Arity::Many}},  // and the template's sinks
     .outputs = {{"frame", FrameSource::kType, "renders a frame for a camera"}},
     .fileParams = {},

@@ -18,6 +18,7 @@ public:
     std::shared_ptr<GpuContext> gpu;
     std::shared_ptr<const gl::Program> merge;
     SurfacePass pass;
+    ImportancePass importance;  // ranks among its important surfaces
     std::string nodeId;
     mutable std::unique_ptr<gl::Framebuffer> target;
 
@@ -30,7 +31,8 @@ Frame SurfaceRenderer::render(const FrameRequest& request) const
 {
     gl::ScopedNode scope(nodeId);
     const View v = makeView(request.camera, bounds(), request.size);
-    pass.render(gpu->gl(), v, request.size, request.time);
+    if (!importance.empty()) importance.render(v, request.time);
+    pass.render(gpu->gl(), v, request.size, request.time, importance);
     if (!target || target->size() != request.size)
         target = std::make_unique<gl::Framebuffer>(gl::FramebufferDesc{request.size, GL_RGBA32F, true});
     const gl::Program& p = *merge;
@@ -38,6 +40,7 @@ Frame SurfaceRenderer::render(const FrameRequest& request) const
     p.set("u_background", request.background);
     p.set("u_only_outside_box", 0);
     gl::draw(gpu->gl(), {.target = target.get(), .program = &p, .pipeline = {.depth = gl::Depth::Always}});
+    if (pass.hasOnTop()) pass.drawOnTop(gpu->gl(), v, request.time, *target, importance);
     gl::checkErrors("merging surfaces");
     return frameFrom(*target);
 }
@@ -49,6 +52,7 @@ Outputs evaluate(NodeContext& c)
     r->nodeId = c.id();
     r->pass = surfacePass(c);
     r->merge = mergeProgram(*r->gpu);
+    r->importance = importancePass(c);
     return {{"frame", r}};
 }
 

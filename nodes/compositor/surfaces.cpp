@@ -36,7 +36,7 @@ std::string SurfaceLayer::describe() const
 SurfacePass::SurfacePass(std::vector<std::shared_ptr<const SurfaceLayer>> layers, int peels, Clipping clipping)
     : layers_(std::move(layers)), peels_(peels), clipping_(std::move(clipping))
 {
-    for (const auto& l : layers_) (l->opaque() ? opaque_ : translucent_) = true;
+    for (const auto& l : layers_) (l->onTop ? onTop_ : l->opaque() ? opaque_ : translucent_) = true;
 }
 
 Bounds SurfacePass::bounds() const
@@ -57,37 +57,54 @@ std::string SurfacePass::describe() const
            (translucent_ ? ", " + std::to_string(peels_) + " depth peels" : "");
 }
 
-void SurfacePass::drawLayers(const gl::Context& context, const View& view, double time, const gl::Framebuffer& target,
-                             bool opaque, const gl::Framebuffer* previousPeel) const
+void SurfacePass::drawLayer(const gl::Context& context, const View& view, double time, const SurfaceLayer& layer,
+                            const gl::Framebuffer& target, bool opaque, const gl::Framebuffer* previousPeel,
+                            const ImportancePass& importance) const
 {
-    const glm::mat4 viewProjection = glm::mat4(view.projection * view.view);
-    for (const auto& layer : layers_) {
-        if (layer->opaque() != opaque) continue;
-        gl::ScopedNode scope(layer->nodeId);
-        const gl::Program& p = *layer->program;
-        p.set("u_view_projection", viewProjection);
-        p.set("u_eye", glm::vec3(view.eye));
-        p.set("u_opacity", opaque ? 1.0f : layer->opacity);
-        (layer->clipped ? clipping_ : Clipping{}).apply(p);
-        p.set("u_cap_closed", layer->closed && layer->clipped && !clipping_.planes.empty() ? 1 : 0);
-        // A texture that is not the target in every unit, read or not: no feedback loop.
-        p.set("u_peel", previousPeel ? 1 : 0);
-        p.set("u_peel_depth", static_cast<int>(kPeelDepthUnit));
-        (previousPeel ? previousPeel->depth() : *targets_.blank).bind(kPeelDepthUnit);
-        p.set("u_behind_opaque", opaque ? 0 : 1);
-        p.set("u_opaque_depth", static_cast<int>(kOpaqueDepthUnit));
-        (opaque ? *targets_.blank : targets_.opaque->depth()).bind(kOpaqueDepthUnit);
-        bindFragments(p, layer->made->generated, layer->data, kFirstFragmentUnit, static_cast<float>(time));
-        // Its own unit, field or none: a sampler3D must not share a unit with the 2D targets.
-        p.set("u_field", static_cast<int>(kFieldUnit));
-        p.set("u_field_amount", layer->field ? layer->fieldAmount : 0.0f);
-        if (layer->field) layer->field->bind(p, "u_field", "u_field_info", kFieldUnit);
-        gl::draw(context, {.target = &target, .program = &p, .pipeline = {.depth = gl::Depth::Less},
-                           .vertices = layer->mesh->indexCount, .mesh = &layer->mesh->vertices});
-    }
+    gl::ScopedNode scope(layer.nodeId);
+    const gl::Program& p = *layer.program;
+    p.set("u_view_projection", glm::mat4(view.projection * view.view));
+    p.set("u_eye", glm::vec3(view.eye));
+    p.set("u_opacity", opaque ? 1.0f : layer.opacity);
+    (layer.clipped ? clipping_ : Clipping{}).apply(p);
+    p.set("u_cap_closed", layer.closed && layer.clipped && !clipping_.planes.empty() ? 1 : 0);
+    // A texture that is not the target in every unit, read or not: no feedback loop.
+    p.set("u_peel", previousPeel ? 1 : 0);
+    p.set("u_peel_depth", static_cast<int>(kPeelDepthUnit));
+    (previousPeel ? previousPeel->depth() : *targets_.blank).bind(kPeelDepthUnit);
+    const bool behindOpaque = !opaque && !layer.onTop;
+    p.set("u_behind_opaque", behindOpaque ? 1 : 0);
+    p.set("u_opaque_depth", static_cast<int>(kOpaqueDepthUnit));
+    (behindOpaque ? targets_.opaque->depth() : *targets_.blank).bind(kOpaqueDepthUnit);
+    bindFragments(p, layer.made->generated, layer.data, kFirstFragmentUnit, static_cast<float>(time));
+    importance.apply(p, layer.rank());
+    // Its own unit, field or none: a sampler3D must not share a unit with the 2D targets.
+    p.set("u_field", static_cast<int>(kFieldUnit));
+    p.set("u_field_amount", layer.field ? layer.fieldAmount : 0.0f);
+    if (layer.field) layer.field->bind(p, "u_field", "u_field_info", kFieldUnit);
+    const gl::Pipeline pipeline = layer.onTop ? gl::Pipeline{.blend = gl::Blend::PremultipliedOver, .depth = gl::Depth::Off}
+                                              : gl::Pipeline{.depth = gl::Depth::Less};
+    gl::draw(context, {.target = &target, .program = &p, .pipeline = pipeline, .vertices = layer.mesh->indexCount, .mesh = &layer.mesh->vertices});
 }
 
-const SurfaceTargets& SurfacePass::render(const gl::Context& context, const View& view, glm::ivec2 size, double time) const
+void SurfacePass::drawLayers(const gl::Context& context, const View& view, double time, const gl::Framebuffer& target,
+                             bool opaque, const gl::Framebuffer* previousPeel, const ImportancePass& importance) const
+{
+    for (const auto& layer : layers_)
+        if (!layer->onTop && layer->opaque() == opaque) drawLayer(context, view, time, *layer, target, opaque, previousPeel, importance);
+}
+
+void SurfacePass::drawOnTop(const gl::Context& context, const View& view, double time, const gl::Framebuffer& target,
+                            const ImportancePass& importance) const
+{
+    if (!targets_.blank) targets_.blank = std::make_unique<gl::Texture>(gl::TextureDesc{GL_TEXTURE_2D, GL_R32F, {1, 1, 1}, GL_NEAREST});
+    for (const auto& layer : layers_)
+        if (layer->onTop) drawLayer(context, view, time, *layer, target, false, nullptr, importance);
+    gl::checkErrors("drawing surfaces on top");
+}
+
+const SurfaceTargets& SurfacePass::render(const gl::Context& context, const View& view, glm::ivec2 size, double time,
+                                          const ImportancePass& importance) const
 {
     auto made = [&] { return std::make_unique<gl::Framebuffer>(gl::FramebufferDesc{size, GL_RGBA16F, true}); };
     if (!targets_.blank) targets_.blank = std::make_unique<gl::Texture>(gl::TextureDesc{GL_TEXTURE_2D, GL_R32F, {1, 1, 1}, GL_NEAREST});
@@ -98,10 +115,10 @@ const SurfaceTargets& SurfacePass::render(const gl::Context& context, const View
     }
     const gl::Clear clear{glm::vec4(0.0f), 1.0f};
     gl::clear(*targets_.opaque, clear);
-    if (opaque_) drawLayers(context, view, time, *targets_.opaque, true, nullptr);
+    if (opaque_) drawLayers(context, view, time, *targets_.opaque, true, nullptr, importance);
     for (int k = 0; k < peels(); ++k) {
         gl::clear(*targets_.peels[k], clear);
-        drawLayers(context, view, time, *targets_.peels[k], false, k > 0 ? targets_.peels[k - 1].get() : nullptr);
+        drawLayers(context, view, time, *targets_.peels[k], false, k > 0 ? targets_.peels[k - 1].get() : nullptr, importance);
     }
     gl::checkErrors("drawing surfaces");
     return targets_;
@@ -155,6 +172,8 @@ std::shared_ptr<SurfaceLayer> makeLayer(NodeContext& c, const std::string& templ
     layer->opacity = static_cast<float>(c.number("opacity"));
     layer->clipped = c.flag("clipped");
     layer->closed = isClosed(mesh);
+    layer->importance = mesh.importance;
+    layer->bound = boundingSphere(mesh);
     layer->triangles = static_cast<int>(mesh.triangles.size());
     gl::checkErrors("node '" + c.id() + "'");
     return layer;

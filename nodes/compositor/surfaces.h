@@ -11,6 +11,7 @@
 
 #include "nodes/compositor/clipping.h"
 #include "nodes/compositor/compositor.h"
+#include "nodes/compositor/importance.h"
 #include "runtime/gl/objects.h"
 #include "runtime/render/camera.h"
 #include "runtime/values/gpu_mesh.h"
@@ -34,10 +35,15 @@ public:
     bool closed = false;  // a closed mesh: capped where a clip cuts it
     std::shared_ptr<const GpuData> field;  // the vertices move along it with the time (surface.vert.glsl)
     float fieldAmount = 0.0f;
+    float fieldReach = 0.0f;  // mm: the most the field moves a vertex for times in [0, 1]
+    std::optional<Importance> importance;  // the mesh's shape is important
+    Sphere bound;                          // of the mesh where it rests
+    bool onTop = false;  // drawn over the compositor's picture without the depth test (contours through occluders)
     std::string nodeId;
     int triangles = 0;
 
     bool opaque() const { return opacity >= 1.0f; }
+    int rank() const { return importance ? importance->rank : kContextRank; }
 };
 
 // What one frame of surfaces leaves for the compositor to merge: premultiplied colour and
@@ -54,10 +60,17 @@ public:
     SurfacePass(std::vector<std::shared_ptr<const SurfaceLayer>> layers, int peels, Clipping clipping = {});
 
     bool empty() const { return layers_.empty(); }
+    bool hasOnTop() const { return onTop_; }
     int peels() const { return translucent_ ? peels_ : 0; }
     bool hasOpaque() const { return opaque_; }
-    // Draws every layer for the view at `time` into targets of `size`, kept between frames of one size.
-    const SurfaceTargets& render(const gl::Context& context, const View& view, glm::ivec2 size, double time) const;
+    // Draws every layer for the view at `time` into targets of `size`, kept between frames of one
+    // size; what the importance pass (rendered for this view) culls of each layer is not drawn.
+    const SurfaceTargets& render(const gl::Context& context, const View& view, glm::ivec2 size, double time,
+                                 const ImportancePass& importance = {}) const;
+    // The on-top layers, over what `target` holds, blended, without the depth test: after the
+    // compositor has drawn into it.
+    void drawOnTop(const gl::Context& context, const View& view, double time, const gl::Framebuffer& target,
+                   const ImportancePass& importance = {}) const;
     // Binds the last render's targets to a program that merges them (u_opaque_color,
     // u_opaque_depth, u_peel_color[k], u_peel_depth[k] for k < slots, u_peels) from texture
     // unit `firstUnit` on; returns the next free unit. Slots the pass does not draw get the
@@ -68,12 +81,14 @@ public:
 
 private:
     void drawLayers(const gl::Context& context, const View& view, double time, const gl::Framebuffer& target, bool opaque,
-                    const gl::Framebuffer* previousPeel) const;
+                    const gl::Framebuffer* previousPeel, const ImportancePass& importance) const;
+    void drawLayer(const gl::Context& context, const View& view, double time, const SurfaceLayer& layer, const gl::Framebuffer& target,
+                   bool opaque, const gl::Framebuffer* previousPeel, const ImportancePass& importance) const;
 
     std::vector<std::shared_ptr<const SurfaceLayer>> layers_;
     int peels_ = 0;
     Clipping clipping_;
-    bool opaque_ = false, translucent_ = false;
+    bool opaque_ = false, translucent_ = false, onTop_ = false;
     mutable SurfaceTargets targets_;
 };
 

@@ -1,5 +1,6 @@
 // shader.surface: a mesh and the surface fragments that colour it, as one layer on the GPU.
 #include <algorithm>
+#include <cmath>
 
 #include "nodes/compositor/compositor.h"
 #include "nodes/compositor/surfaces.h"
@@ -57,7 +58,9 @@ Outputs evaluate(NodeContext& c)
     if (c.has("field")) {
         layer->field = layer->gpu->upload(c.input("field"));
         layer->fieldAmount = static_cast<float>(c.number("field_amount"));
+        layer->fieldReach = std::abs(layer->fieldAmount) * static_cast<float>(c.inputAs<Field>("field").largest());
     }
+    layer->onTop = c.flag("on_top");
     return {{"surface", layer}};
 }
 

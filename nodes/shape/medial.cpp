@@ -1,5 +1,6 @@
 // shape.medial: a discrete medial model, fitted to a label or read from a Pablo .m3d file.
 #include "nodes/shape/fit_quality.h"
+#include "nodes/shape/importance.h"
 #include "nodes/shape/m3d.h"
 #include "nodes/shape/medial_fit.h"
 #include "runtime/model/medial_mesh.h"
@@ -88,6 +89,7 @@ Outputs evaluate(NodeContext& c)
     }
     if (model->name.empty()) model->name = c.id();
     auto surface = std::make_shared<Mesh>(model->surface(static_cast<float>(c.number("t")), c.integer("density")));
+    readImportance(c, *surface);
     return {{"medial", model}, {"surface", surface}};
 }
 

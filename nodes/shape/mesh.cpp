@@ -2,6 +2,7 @@
 // sidecars), or the surface of one label by marching cubes (nodes/shape/label_surface.h).
 #include <algorithm>
 
+#include "nodes/shape/importance.h"
 #include "nodes/shape/label_surface.h"
 #include "runtime/io/mesh_io.h"
 #include "runtime/model/mesh.h"
@@ -60,6 +61,7 @@ Outputs evaluate(NodeContext& c)
     }
     if (c.flag("close_holes")) closeMesh(c, *mesh);
     if (const auto motion = c.transform()) mesh->moveRigidly(*motion);
+    readImportance(c, *mesh);
     return {{"mesh", mesh}};
 }
 

@@ -1,4 +1,5 @@
 // shape.onion: a medial model's surface at one t, an onion-skin layer.
+#include "nodes/shape/importance.h"
 #include "runtime/engine/node_context.h"
 #include "runtime/model/medial.h"
 #include "runtime/model/mesh.h"
@@ -10,6 +11,7 @@ Outputs evaluate(NodeContext& c)
 {
     const auto& model = c.inputAs<MedialModel>("medial");
     auto surface = std::make_shared<Mesh>(model.surface(static_cast<float>(c.number("t")), c.integer("density")));
+    readImportance(c, *surface);
     return {{"mesh", surface}};
 }
 

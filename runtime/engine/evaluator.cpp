@@ -15,7 +15,7 @@ namespace fs = std::filesystem;
 
 namespace {
 // Part of every hash: results of another MGR version are never reused from disk.
-constexpr const char* kEvaluatorVersion = "mgr-eval-2 " MGR_VERSION;  // 2: image.phantom gained its mr output
+constexpr const char* kEvaluatorVersion = "mgr-eval-3 " MGR_VERSION;  // 3: meshes carry their importance
 }  // namespace
 
 std::vector<fs::path> nodeFiles(const Scene& scene, const NodeSpec& node, const SchemaRegistry& schemas)

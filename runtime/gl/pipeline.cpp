@@ -11,6 +11,9 @@ void apply(const Pipeline& p)
     if (p.blend == Blend::PremultipliedOver) {
         glEnable(GL_BLEND);
         glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    } else if (p.blend == Blend::Min) {
+        glEnable(GL_BLEND);
+        glBlendEquation(GL_MIN);
     } else {
         glDisable(GL_BLEND);
     }
@@ -61,6 +64,7 @@ void draw(const Context& context, const DrawCall& call)
         glDrawArraysInstanced(mode, 0, call.vertices, call.instances);
     }
     glBlendFunc(GL_ONE, GL_ZERO);
+    glBlendEquation(GL_FUNC_ADD);
     glDisable(GL_BLEND);
 }
 

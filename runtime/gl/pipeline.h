@@ -11,6 +11,7 @@ namespace mgr::gl {
 enum class Blend {
     Off,
     PremultipliedOver,  // back to front: dst = src + (1 - src.a) * dst
+    Min,                // dst = min(src, dst) per channel: a distance map's nearest
 };
 
 enum class Depth {

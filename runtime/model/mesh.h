@@ -4,10 +4,12 @@
 // (u, v, t) and the vertex's medial position (the spoke's tail).
 #include <glm/glm.hpp>
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "runtime/engine/port.h"
+#include "runtime/model/importance.h"
 #include "runtime/model/volume.h"
 
 namespace mgr {
@@ -19,6 +21,7 @@ public:
     std::vector<glm::uvec3> triangles;   // counter-clockwise seen from outside
     std::vector<glm::vec3> uvt;          // optional: (u, v, t) per vertex, t = 1 on a boundary
     std::vector<glm::vec3> medial;       // optional: the medial point each vertex's spoke starts at
+    std::optional<Importance> importance;  // the shape's `importance` block (docs/importance.md)
 
     static constexpr PortType kType{"mesh"};
     PortType type() const override { return kType; }

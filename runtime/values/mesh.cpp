@@ -34,6 +34,9 @@ void writeMeshRecord(std::ostream& out, const PortValue& value)
     putVector(out, m.triangles);
     putVector(out, m.uvt);
     putVector(out, m.medial);
+    std::vector<double> importance;  // empty, or rank, keeps its interior, zoom
+    if (m.importance) importance = {double(m.importance->rank), m.importance->keepInterior ? 1.0 : 0.0, m.importance->zoom};
+    putVector(out, importance);
 }
 
 PortValuePtr readMeshRecord(std::istream& in)
@@ -44,6 +47,9 @@ PortValuePtr readMeshRecord(std::istream& in)
     m->triangles = getVector<glm::uvec3>(in);
     m->uvt = getVector<glm::vec3>(in);
     m->medial = getVector<glm::vec3>(in);
+    const auto importance = getVector<double>(in);
+    if (importance.size() == 3) m->importance = Importance{static_cast<int>(importance[0]), importance[1] != 0.0, importance[2]};
+    else if (!importance.empty()) throw IoError("corrupt cache file");
     const std::size_t n = m->positions.size();
     for (const auto& t : m->triangles)
         if (t.x >= n || t.y >= n || t.z >= n) throw IoError("corrupt cache file");

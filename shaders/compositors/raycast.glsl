@@ -3,7 +3,7 @@ name: raycast
 doc: Front-to-back ray casting through the primary volume's box, one sample every step mm.
 builtins: ray_builtins  # shaders/compositors/ray_builtins.yaml
 nodes: [compositor.raycast]
-requires: [clip]  # shaders/lib/clip.glsl: the compositor's planes and crop box
+requires: [clip, importance]  # shaders/lib: the compositor's planes and crop box; importance culling
 sinks:
   position: {type: vec3, after: warp, doc: "A warp fragment output (vec3): where each sample is really taken."}
   color: {type: vec4, after: shade, doc: "The fragment output (vec4) that is each sample's colour and opacity."}
@@ -122,6 +122,12 @@ void main()
     int nextLayer = 0;
 #endif
     float t = tStart + jitter(uvec2(gl_FragCoord.xy)) * u_jitter * u_step;
+#ifdef MGR_IMPORTANCE
+    // The culled stretch a ray starts in (the camera inside an importance shadow, as it is on
+    // its axis) is crossed testing importance alone; later culled samples are skipped one by one.
+    MgrImportanceRay importanceRay = mgr_importance_ray(origin, dir);
+    for (int i = 0; i < u_max_steps && t < tEnd && mgr_importance_kept_along(importanceRay, t) <= 0.0; ++i) t += u_step;
+#endif
     vec3 brickOrigin = (u_box_world_to_tex * vec4(origin, 1.0)).xyz * u_brick_scale;
     vec3 brickDir = (u_box_world_to_tex * vec4(dir, 0.0)).xyz * u_brick_scale;
     ivec3 lastBrick = ivec3(-1);
@@ -153,6 +159,12 @@ void main()
             }
         }
         vec3 ray_position = origin + t * dir;
+#ifdef MGR_IMPORTANCE
+        // Inside an important shape's importance shadow (docs/importance.md): not drawn.
+        float kept = mgr_importance_kept_along(importanceRay, t);
+        if (kept <= 0.0) continue;
+        float lit = mgr_light_factor(ray_position);
+#endif
         vec3 ray_unwarped = ray_position;
         float ray_time = u_time;
         vec3 ray_direction = dir;
@@ -165,6 +177,10 @@ void main()
 #pragma mgr_stage(fetch)
 #pragma mgr_stage(classify)
 #pragma mgr_stage(shade)
+#ifdef MGR_IMPORTANCE
+        ray_color.a *= kept;
+        ray_color.rgb *= lit;
+#endif
 #ifndef MGR_SINK_accumulated
         // Opacity correction: ray_color.a is the opacity of u_unit mm of material.
         float alpha = ray_color.a > 0.0 ? 1.0 - pow(1.0 - min(ray_color.a, 1.0), u_step / u_unit) : 0.0;

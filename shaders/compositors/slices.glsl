@@ -7,7 +7,7 @@ doc: >
   ray. No composite stage (the blending is the composite) and no depth.
 builtins: ray_builtins  # shaders/compositors/ray_builtins.yaml
 nodes: [compositor.slices]
-requires: [clip]  # shaders/lib/clip.glsl: the compositor's planes and crop box
+requires: [clip, importance]  # shaders/lib: the compositor's planes and crop box; importance culling
 sinks:
   position: {type: vec3, after: warp, doc: "A warp fragment output (vec3): where each sample is really taken."}
   color: {type: vec4, after: shade, doc: "The fragment output (vec4) that is each sample's colour and opacity."}
@@ -110,6 +110,12 @@ void main()
 #pragma mgr_stage(fetch)
 #pragma mgr_stage(classify)
 #pragma mgr_stage(shade)
+#ifdef MGR_IMPORTANCE
+    // Inside an important shape's importance shadow (docs/importance.md): not drawn. The
+    // seed's Program 17 stencils each plane; here each plane's fragment asks the same question.
+    ray_color.a *= mgr_importance_kept(v_world);
+    ray_color.rgb *= mgr_light_factor(v_world);
+#endif
     float alpha = 1.0 - pow(1.0 - clamp(ray_color.a, 0.0, 1.0), ray_step / u_unit);
     o_color = vec4(ray_color.rgb * alpha, alpha);  // premultiplied: blended ONE, ONE_MINUS_SRC_ALPHA
 #ifdef MGR_SURFACES

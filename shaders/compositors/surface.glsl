@@ -8,7 +8,7 @@ doc: >
   pixel behind the opaque surfaces' depth is discarded.
 builtins: surface_builtins  # shaders/compositors/surface_builtins.yaml
 nodes: [shader.surface]
-requires: [clip, layer]  # shaders/lib: the compositor's clips; peeling and opacity
+requires: [clip, layer, importance]  # shaders/lib: the compositor's clips; peeling and opacity; importance culling
 sinks:
   color: {type: vec4, after: composite, doc: "The surface fragment output (vec4) that is each pixel's colour and opacity, not premultiplied."}
 needs: [color]
@@ -32,6 +32,9 @@ layout(location = 0) out vec4 o_color;
 void main()
 {
     if (mgr_clipped(v_position)) discard;
+    // Inside the importance shadow of a shape of a lower rank (docs/importance.md): culled.
+    float kept = mgr_importance_kept(v_position);
+    if (kept <= 0.0) discard;
     vec3 ray_position = v_position;
     vec3 ray_eye = u_eye;
     float ray_time = u_time;
@@ -67,6 +70,7 @@ void main()
 #pragma mgr_stage(attributes)
 #pragma mgr_stage(shade)
 #pragma mgr_stage(composite)
-    o_color = mgr_layer_color(ray_color);
+    o_color = mgr_layer_color(ray_color) * kept;
+    o_color.rgb *= mgr_light_factor(ray_position);
     if (o_color.a <= 0.0) discard;
 }
