@@ -325,3 +325,41 @@ TEST_CASE("importance: an important shape that is not closed, a bad rank, a flas
     CHECK(shadow.nodeId() == "view");
     CHECK(shadow.message().find("needs important shapes") != std::string::npos);
 }
+
+TEST_CASE("importance: an on-top contour layer is seen through an opaque surface in front of it, and only where |n . v| is small")
+{
+    TempDir dir;
+    // A sphere at the origin (the one outlined) behind a larger one toward the camera (-y).
+    const fs::path labels = writeSpheres(dir / "labels.nrrd", 8, {0, -22, 0}, 9.5);
+    auto scene = [&](const std::string& onTop) {
+        return "mgr: 1\nnodes:\n"
+               "  labels: {type: image.labels, file: " + labels.string() + "}\n"
+               "  target: {type: shape.mesh, labels: labels, label: 1}\n"
+               "  wall: {type: shape.mesh, labels: labels, label: 2}\n"
+               "  red: {type: shader.fragment, file: " + fragment("surface_color") + ", params: {rgba: [1, 0, 0, 1]}}\n"
+               "  blank: {type: shader.fragment, file: " + fragment("surface_color") + ", params: {rgba: [0, 0, 0, 0]}}\n"
+               "  outline: {type: shader.fragment, file: " + fragment("surface_contour") + ", inputs: {color: blank.color},"
+               " params: {line: [0, 0, 1, 1], fill: 0, threshold: 0.3}}\n"
+               "  front: {type: shader.surface, mesh: wall, color: red.color}\n"
+               "  lines: {type: shader.surface, mesh: target, color: outline.outlined, on_top: " + onTop + "}\n"
+               "  view: {type: compositor.surface, surfaces: [front, lines]}\n";
+    };
+    const FrameRequest r = request();
+    auto top = loadYaml(scene("true")), hidden = loadYaml(scene("false"));
+    const Frame a = renderView(*top, "view", r), b = renderView(*hidden, "view", r);
+    int lineInside = 0, lineHidden = 0, lineCentre = 0;
+    const glm::ivec2 centre = pixelOf(*top, {0, 0, 0}, r);
+    const double radius = pixelOf(*top, {8, 0, 0}, r).x - centre.x;  // the outlined sphere's radius on screen
+    for (int y = 0; y < kSize; ++y)
+        for (int x = 0; x < kSize; ++x) {
+            const size_t at = 4 * static_cast<size_t>(y * kSize + x);
+            const double rho = glm::length(glm::dvec2(x - centre.x, y - centre.y)) / radius;
+            const bool blueA = a.rgba[at + 2] > 0.5f, blueB = b.rgba[at + 2] > 0.5f;
+            lineInside += blueA && rho < 1.1;
+            lineHidden += blueB;
+            lineCentre += blueA && rho < 0.8;  // |n . v| > 0.6 there on a sphere: no line
+        }
+    CHECK(lineInside > 30);      // the outline shows through the red sphere in front
+    CHECK(lineHidden == 0);      // drawn with the depth test it is hidden
+    CHECK(lineCentre == 0);
+}
