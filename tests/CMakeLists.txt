@@ -39,6 +39,10 @@ add_test(NAME cli.viewer_session
 add_test(NAME cli.viewer_slices
   COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/viewer_slices_test.sh $<TARGET_FILE:mgr>
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+# Ctrl + drag and Ctrl + wheel move and scale a flashlight; the saved scene has its new place.
+add_test(NAME cli.viewer_flashlight
+  COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/viewer_flashlight_test.sh $<TARGET_FILE:mgr>
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 # The same with a surface layer: the window matches the render, a surface fragment edit reloads.
 add_test(NAME cli.viewer_surfaces
   COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/viewer_surfaces_test.sh $<TARGET_FILE:mgr>

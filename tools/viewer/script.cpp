@@ -11,7 +11,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::set<std::string> kKinds{"frames", "idle", "set", "write", "replace", "camera", "drag", "slice_drag", "screenshot", "capture", "save", "expect", "stats", "quit"};
+const std::set<std::string> kKinds{"frames", "idle", "set", "write", "replace", "camera", "drag", "slice_drag", "flashlight", "screenshot", "capture", "save", "expect", "stats", "quit"};
 
 void require(bool ok, const SourceMark& mark, const std::string& message)
 {
@@ -44,6 +44,9 @@ void checkArgs(const Action& a, const SourceMark& mark)
         require(v.is_object() && v.contains("x") && isNumber(v["x"]) && v.contains("y") && isNumber(v["y"]) && v.contains("pixels") &&
                     isNumber(v["pixels"]),
                 mark, "slice_drag: expected {x: FRACTION, y: FRACTION, pixels: UPWARD}");
+    if (a.kind == "flashlight")
+        require(v.is_object() && !v.empty() && optional(v, "dx", isNumber) && optional(v, "dy", isNumber) && optional(v, "wheel", isNumber),
+                mark, "flashlight: expected {dx: PIXELS, dy: PIXELS, wheel: STEPS}");
     if (a.kind == "drag")
         require(v.is_object() && v.contains("frames") && isCount(v["frames"]) && v["frames"].get<int>() > 0 &&
                     optional(v, "azimuth", isNumber),

@@ -13,6 +13,8 @@
 //   - drag: {frames: N, azimuth: DEG}   orbit with the mouse held: draft frames; prints fps
 //   - slice_drag: {x: X, y: Y, pixels: P}   drag P pixels up at (X, Y), fractions of the window:
 //                               in a slice view, its plane moves as a mouse drag moves it
+//   - flashlight: {dx: PX, dy: PX, wheel: STEPS}   Ctrl + drag and Ctrl + wheel: the scene's
+//                               first shape.flashlight moves in the view plane and scales
 //   - screenshot: OUT.png       the picture at full quality (relative to the script)
 //   - capture: OUT.png          the window as shown, panels included
 //   - save: OUT.yaml            write the scene with the edits to a new file

@@ -47,6 +47,7 @@ glm::ivec2 parseWindowSize(const std::string& text)
 
 const char* kHelp =
     "Mouse: left drag orbits, right drag (or shift + left) pans, wheel zooms.\n"
+    "  Ctrl + left drag moves the scene's flashlight in the view plane, Ctrl + wheel scales it.\n"
     "Keys:\n"
     "  ?, F1      this help\n"
     "  Tab        show or hide the panels\n"
@@ -83,6 +84,7 @@ private:
     bool interacting() const;
     void handleMouse();
     bool dragSlice(glm::dvec2 pixel, double upward);  // false: no slice there
+    bool moveFlashlight(glm::dvec2 pixels, double wheel);  // false: the scene has none
     void drawCursorPosition();
     void handleKeys();
     void renderPicture();
@@ -207,6 +209,48 @@ bool Viewer::dragSlice(glm::dvec2 pixel, double upward)
     return true;
 }
 
+// The scene's first shape.flashlight, with its centre and radius as edited so far.
+struct FlashlightGrip {
+    std::string id;
+    glm::dvec3 centre{0.0};
+    double radius = 1.0;
+};
+std::optional<FlashlightGrip> flashlightOf(const Scene& scene, const std::map<std::string, Json>& edits)
+{
+    for (const NodeSpec& n : scene.nodes) {
+        if (n.type != "shape.flashlight") continue;
+        auto value = [&](const std::string& key) {
+            const auto e = edits.find(n.id + "." + key);
+            return e != edits.end() ? e->second : n.params.at(key);
+        };
+        const Json c = value("center");
+        return FlashlightGrip{n.id, {c.at(0).get<double>(), c.at(1).get<double>(), c.at(2).get<double>()}, value("radius").get<double>()};
+    }
+    return std::nullopt;
+}
+
+// Moves the flashlight by `pixels` (x right, y down) in the view plane through its centre, so
+// that it follows the cursor, and scales its radius by 1.1 per wheel step.
+bool Viewer::moveFlashlight(glm::dvec2 pixels, double wheel)
+{
+    if (!live_.scene() || !live_.source()) return false;
+    const auto grip = flashlightOf(*live_.scene(), live_.edits());
+    if (!grip) return false;
+    const ImGuiIO& io = ImGui::GetIO();
+    const View v = makeView(camera_, live_.source()->bounds(), {io.DisplaySize.x, io.DisplaySize.y});
+    const glm::dvec3 forward = glm::normalize(v.target - v.eye);
+    const glm::dvec3 rightAxis = glm::normalize(glm::cross(forward, glm::dvec3(0, 0, 1)));
+    const glm::dvec3 up = glm::cross(rightAxis, forward);
+    const double depth = std::max(glm::dot(grip->centre - v.eye, forward), 1e-3);
+    const double perPixel = 2.0 * depth * std::tan(glm::radians(camera_.fov) / 2) / std::max(io.DisplaySize.y, 1.0f);
+    if (pixels != glm::dvec2(0.0)) {
+        const glm::dvec3 c = grip->centre + rightAxis * (pixels.x * perPixel) - up * (pixels.y * perPixel);
+        edit(grip->id + ".center", Json::array({c.x, c.y, c.z}));
+    }
+    if (wheel != 0) edit(grip->id + ".radius", std::clamp(grip->radius * std::pow(1.1, wheel), 0.1, 10000.0));
+    return true;
+}
+
 void Viewer::handleMouse()
 {
     const ImGuiIO& io = ImGui::GetIO();
@@ -214,6 +258,11 @@ void Viewer::handleMouse()
     if (io.WantCaptureMouse) return;
     const bool left = ImGui::IsMouseDown(ImGuiMouseButton_Left), right = ImGui::IsMouseDown(ImGuiMouseButton_Right);
     const ImVec2 d = io.MouseDelta;
+    if (io.KeyCtrl && ((left && (d.x != 0 || d.y != 0)) || io.MouseWheel != 0) &&
+        moveFlashlight(left ? glm::dvec2(d.x, d.y) : glm::dvec2(0.0), io.MouseWheel)) {
+        dragging_ = left;
+        return;
+    }
     if (!left) sliceDrag_.reset(), sliceDragged_ = 0;
     if (left && live_.source() && (sliceDrag_ || ImGui::IsMouseClicked(ImGuiMouseButton_Left))) {
         const glm::dvec2 at(io.MousePos.x, io.MousePos.y);
@@ -541,6 +590,10 @@ bool Viewer::stepAction(const Action& a)
         }
         sliceDrag_.reset();
         sliceDragged_ = 0;
+    }
+    if (a.kind == "flashlight" && !moveFlashlight({a.args.value("dx", 0.0), a.args.value("dy", 0.0)}, a.args.value("wheel", 0.0))) {
+        std::cerr << options_.script << ":" << a.line << ": the scene has no shape.flashlight\n";
+        exitCode_ = 1;
     }
     if (a.kind == "camera") {
         camera_.azimuth = a.args.value("azimuth", camera_.azimuth);

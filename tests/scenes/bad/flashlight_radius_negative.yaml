@@ -1,0 +1,5 @@
+# expect: 5: radius
+mgr: 1
+nodes:
+  torch: {type: shape.flashlight, center: [0, 0, 0],
+    radius: -5}

@@ -1,0 +1,10 @@
+# expect: 10: is not closed: an important shape must be closed
+# stage: evaluate
+mgr: 1
+nodes:
+  p: {type: image.phantom, kind: ellipsoid, size: [24, 24, 24], ellipsoid: {radii: [6, 5, 4]}}
+  value: {type: shader.fragment, file: ../../../shaders/fragments/sample.glsl, inputs: {volume: p.intensity}}
+  gray: {type: shader.fragment, file: ../../../shaders/fragments/grayscale.glsl, inputs: {level: value.value}}
+  leaf: {type: shape.mesh, file: fixtures/open_triangle.obj}
+  view: {type: compositor.raycast, volume: p.intensity, color: gray.color,
+    important: [leaf]}
