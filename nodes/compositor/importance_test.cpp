@@ -363,3 +363,42 @@ TEST_CASE("importance: an on-top contour layer is seen through an opaque surface
     CHECK(lineHidden == 0);      // drawn with the depth test it is hidden
     CHECK(lineCentre == 0);
 }
+
+TEST_CASE("importance: a shape whose surface intersects itself culls in front of the whole of it")
+{
+    // The seed's counting rule (item 8) must hold with self-intersections; here one mesh holds two
+    // overlapping closed spheres, and the maps keep the nearest and farthest of both.
+    TempDir dir;
+    std::string obj;
+    int base = 1;
+    for (const glm::dvec3 c : {glm::dvec3(-6, 0, 0), glm::dvec3(6, 0, 0)}) {
+        const int rings = 12, segments = 24;
+        for (int i = 0; i <= rings; ++i)
+            for (int j = 0; j < segments; ++j) {
+                const double theta = 3.14159265358979 * i / rings, phi = 2 * 3.14159265358979 * j / segments;
+                const glm::dvec3 p = c + 9.0 * glm::dvec3(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta));
+                obj += "v " + std::to_string(p.x) + " " + std::to_string(p.y) + " " + std::to_string(p.z) + "\n";
+            }
+        auto at = [&](int i, int j) { return base + i * segments + (j % segments); };
+        for (int i = 0; i < rings; ++i)
+            for (int j = 0; j < segments; ++j) {
+                obj += "f " + std::to_string(at(i, j)) + " " + std::to_string(at(i + 1, j)) + " " + std::to_string(at(i + 1, j + 1)) + "\n";
+                obj += "f " + std::to_string(at(i, j)) + " " + std::to_string(at(i + 1, j + 1)) + " " + std::to_string(at(i, j + 1)) + "\n";
+            }
+        base += (rings + 1) * segments;
+    }
+    writeText(dir / "pair.obj", obj);
+    const glm::dvec3 frontLeft{-8, -22, 2}, frontMiddle{0, -22, -2}, frontRight{8, -22, 2}, beside{30, -22, 0};
+    const fs::path fog = writeFog(dir / "fog.nrrd", {frontLeft, frontMiddle, frontRight, beside});
+    const std::string shape = "  pair: {type: shape.mesh, file: " + (dir / "pair.obj").string() + ", close_holes: true, importance: {}}\n";
+    auto plain = loadYaml(fogScene(fog, shape, ""));
+    auto culled = loadYaml(fogScene(fog, shape, ", important: [pair]"));
+    const FrameRequest r = request();
+    const Frame p = renderView(*plain, "view", r), c = renderView(*culled, "view", r);
+    for (const auto& m : {frontLeft, frontMiddle, frontRight}) {
+        CAPTURE(m.x);
+        CHECK(luminance(p, pixelOf(*plain, m, r)) > 0.25f);
+        CHECK(luminance(c, pixelOf(*culled, m, r)) < 0.1f);
+    }
+    CHECK(luminance(c, pixelOf(*culled, beside, r)) == doctest::Approx(luminance(p, pixelOf(*plain, beside, r))).epsilon(0.02));
+}

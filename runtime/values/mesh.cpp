@@ -48,8 +48,10 @@ PortValuePtr readMeshRecord(std::istream& in)
     m->uvt = getVector<glm::vec3>(in);
     m->medial = getVector<glm::vec3>(in);
     const auto importance = getVector<double>(in);
-    if (importance.size() == 3) m->importance = Importance{static_cast<int>(importance[0]), importance[1] != 0.0, importance[2]};
-    else if (!importance.empty()) throw IoError("corrupt cache file");
+    if (importance.size() == 3 && importance[0] >= 1.0 && importance[0] <= 1000.0 && importance[2] >= 0.0 && importance[2] <= 0.9)
+        m->importance = Importance{static_cast<int>(importance[0]), importance[1] != 0.0, importance[2]};
+    else if (!importance.empty())
+        throw IoError("corrupt cache file");
     const std::size_t n = m->positions.size();
     for (const auto& t : m->triangles)
         if (t.x >= n || t.y >= n || t.z >= n) throw IoError("corrupt cache file");

@@ -2,6 +2,10 @@
 
 #include <glm/glm.hpp>
 
+#include <cstring>
+#include <sstream>
+
+#include "runtime/engine/value_type.h"
 #include "runtime/model/importance.h"
 #include "runtime/model/mesh.h"
 #include "tests/support/harness.h"
@@ -78,4 +82,30 @@ TEST_CASE("importance: the shadow projection frames the sphere from the source")
     CHECK(std::abs(ndc(rim).x) > 0.95);
     CHECK(ndc(rim).z > -1.0);
     CHECK(ndc(rim).z < 1.0);
+}
+
+TEST_CASE("importance: a mesh's importance survives the disk cache's record, and a corrupt one is refused")
+{
+    const ValueTypeDef& def = valueType(Mesh::kType);
+    REQUIRE(def.codec);
+    Mesh m = octahedron({0, 0, 0}, 3);
+    m.importance = Importance{3, true, 0.25};
+    std::stringstream record;
+    def.codec->write(record, m);
+    const auto back = std::dynamic_pointer_cast<const Mesh>(def.codec->read(record));
+    REQUIRE(back);
+    REQUIRE(back->importance);
+    CHECK(back->importance->rank == 3);
+    CHECK(back->importance->keepInterior);
+    CHECK(back->importance->zoom == 0.25);
+    Mesh plain = octahedron({0, 0, 0}, 3);
+    std::stringstream none;
+    def.codec->write(none, plain);
+    CHECK_FALSE(std::dynamic_pointer_cast<const Mesh>(def.codec->read(none))->importance);
+    // A rank far past an int's range (a corrupt file) is refused, not cast.
+    std::string bytes = record.str();
+    const double huge = 1e300;
+    std::memcpy(bytes.data() + bytes.size() - 3 * sizeof(double), &huge, sizeof huge);
+    std::stringstream corrupt(bytes);
+    CHECK_THROWS_AS(def.codec->read(corrupt), IoError);
 }
