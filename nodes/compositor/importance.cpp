@@ -234,17 +234,50 @@ std::vector<std::string> ImportancePass::defines() const
     return {"MGR_IMPORTANCE " + std::to_string(shapes_.size()), "MGR_FLASHLIGHTS " + std::to_string(flashlights_.size())};
 }
 
+namespace {
+
+// The scene's node a reference ("node" or "node.port") names, or nullptr.
+const NodeSpec* referenced(const NodeContext& c, const Json& ref)
+{
+    if (!ref.is_string()) return nullptr;
+    const std::string text = ref.get<std::string>();
+    return c.scene().find(text.substr(0, text.find('.')));
+}
+
+Json listParam(const NodeContext& c, const std::string& key)
+{
+    const Json& params = c.node().params;
+    return params.contains(key) && params.at(key).is_array() ? params.at(key) : Json::array();
+}
+
+// The shape node a reference names: itself, or the one a shader.surface node draws.
+const NodeSpec* shapeOf(const NodeContext& c, const NodeSpec* node)
+{
+    if (node && node->type == "shader.surface" && node->params.contains("mesh")) return referenced(c, node->params.at("mesh"));
+    return node;
+}
+
+}  // namespace
+
 std::vector<std::string> importanceDefines(const NodeContext& c)
 {
-    // The dry pass has no values: the list's length stands for what it holds.
-    int shapes = 0, flashlights = 0;
-    for (size_t i = 0; i < c.inputCount("surfaces"); ++i) {
-        const auto* layer = dynamic_cast<const SurfaceLayer*>(c.input("surfaces", i).get());
-        shapes += layer && layer->importance;
+    // What importancePass will find, read from the scene's text: the dry pass has no values.
+    std::vector<const NodeSpec*> shapes;  // each once, as the pass counts meshes
+    int flashlights = 0;
+    auto add = [&](const NodeSpec* shape) {
+        if (std::find(shapes.begin(), shapes.end(), shape) == shapes.end()) shapes.push_back(shape);
+    };
+    for (const Json& ref : listParam(c, "surfaces")) {
+        const NodeSpec* shape = shapeOf(c, referenced(c, ref));
+        if (shape && shape->params.contains("importance")) add(shape);
     }
-    for (size_t i = 0; i < c.inputCount("important"); ++i) (dynamic_cast<const Flashlight*>(c.input("important", i).get()) ? flashlights : shapes) += 1;
-    if (!shapes && !flashlights) return {};
-    return {"MGR_IMPORTANCE " + std::to_string(std::min(shapes, kMaxImportant)),
+    for (const Json& ref : listParam(c, "important")) {
+        const NodeSpec* node = referenced(c, ref);
+        if (node && node->type == "shape.flashlight") ++flashlights;
+        else add(shapeOf(c, node));
+    }
+    if (shapes.empty() && !flashlights) return {};
+    return {"MGR_IMPORTANCE " + std::to_string(std::min(static_cast<int>(shapes.size()), kMaxImportant)),
             "MGR_FLASHLIGHTS " + std::to_string(std::min(flashlights, kMaxFlashlights))};
 }
 

@@ -402,3 +402,15 @@ TEST_CASE("importance: a shape whose surface intersects itself culls in front of
     }
     CHECK(luminance(c, pixelOf(*culled, beside, r)) == doctest::Approx(luminance(p, pixelOf(*plain, beside, r))).epsilon(0.02));
 }
+
+TEST_CASE("importance: mgr glsl shows the importance switches the render compiles with")
+{
+    // pelvis_importance draws each organ twice (tint and outline) and needs no data: two shapes.
+    const CommandResult r = runMgr("glsl " + (fs::path(MGR_SOURCE_DIR) / "scenes" / "pelvis_importance.yaml").string());
+    REQUIRE(r.code == 0);
+    CHECK(r.out.find("#define MGR_IMPORTANCE 2\n") != std::string::npos);
+    CHECK(r.out.find("#define MGR_FLASHLIGHTS 0\n") != std::string::npos);
+    auto f = loadFile(fs::path(MGR_SOURCE_DIR) / "scenes" / "pelvis_importance.yaml");
+    CHECK(f->evaluate("view")->describe().find("2 important shapes, a cast shadow") != std::string::npos);
+    CHECK(f->evaluate("slices")->describe().find("2 important shapes") != std::string::npos);
+}

@@ -33,7 +33,7 @@ public:
     std::string describe() const override
     {
         return std::to_string(planes) + (mode == Mode::Axis ? " axis-aligned" : " view-aligned") + " planes" +
-               (surfaces.empty() ? "" : ", " + surfaces.describe());
+               (surfaces.empty() ? "" : ", " + surfaces.describe()) + (importance.empty() ? "" : ", " + importance.describe());
     }
     Bounds bounds() const override { return boundsOf(drawn.frame); }
     Frame render(const FrameRequest& request) const override;
