@@ -230,8 +230,20 @@ int probeCommand(const SceneOptions& options, const std::string& node, const std
         throw SceneError({e.session->scene.path, 0, 0}, splitReference(node).first, "",
                          std::string("a ") + e.value->type().name() + " has no value at a point (probe volumes, labels, catalogs)");
     std::cout << "node:   " << node << " (" << e.value->type().name() << ")\n"
-              << "world:  " << vec3Text(world, ", ") << " mm\n"
+              << "world:  " << vec3Text(world, ", ") << " mm (LPS)\n"
               << probed;
+    if (const auto* volume = dynamic_cast<const Volume*>(e.value.get()); volume && !volume->containsIndex(volume->geometry.worldToIndex(world))) {
+        // Outside the grid is bad input: say where the grid is, and exit 2.
+        const Geometry& g = volume->geometry;
+        glm::dvec3 lo(1e300), hi(-1e300);
+        for (int k = 0; k < 8; ++k) {
+            const glm::dvec3 corner = g.indexToWorld(glm::dvec3((k & 1) ? g.size.x - 1 : 0, (k & 2) ? g.size.y - 1 : 0, (k & 4) ? g.size.z - 1 : 0));
+            lo = glm::min(lo, corner), hi = glm::max(hi, corner);
+        }
+        throw SceneError({"command line", 0, 0}, "", "--at", vec3Text(world, ", ") + " mm (LPS) lies outside the grid of '" + node + "': x " + formatNumber(lo.x) +
+                                           " .. " + formatNumber(hi.x) + ", y " + formatNumber(lo.y) + " .. " + formatNumber(hi.y) + ", z " +
+                                           formatNumber(lo.z) + " .. " + formatNumber(hi.z) + " mm");
+    }
     return 0;
 }
 

@@ -1,9 +1,12 @@
 // mgr: the command line (DESIGN.md "Command line"). Exit codes: 0 ok, 2 bad input, 1 failure.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <iostream>
+#include <optional>
 
 #include "runtime/base/limits.h"
+#include "runtime/base/text.h"
 #include "tools/cli/commands.h"
 #include "tools/cli/render_commands.h"
 #include "tools/viewer/viewer.h"
@@ -105,10 +108,22 @@ int main(int argc, char** argv)
     schemas->add_option("dir", schemaDir, "Output folder, normally schemas/fragments")->required();
 
     std::string imageA, imageB;
-    auto* compare = app.add_subcommand("compare", "Compare two images: SSIM, mean error, differing pixels");
+    std::optional<double> minSsim;
+    auto* compare = app.add_subcommand("compare", "Compare two images: SSIM (Wang et al.: 11 x 11 Gaussian window), mean error, differing pixels");
     compare->add_option("a", imageA, "First image")->required();
     compare->add_option("b", imageB, "Second image")->required();
+    compare->add_option("--min-ssim", minSsim, "Exit 1 when the SSIM is below this (for CI)")->check(CLI::Range(-1.0, 1.0));
 
+    // A command that is none of these: say which one was meant.
+    if (argc > 1 && argv[1][0] != '-') {
+        std::vector<std::string> names;
+        for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) names.push_back(sub->get_name());
+        if (std::find(names.begin(), names.end(), argv[1]) == names.end()) {
+            std::cerr << "mgr: '" << argv[1] << "' is not a command" << mgr::didYouMean(argv[1], names) << "; the commands are "
+                      << mgr::join(names, ", ") << " (mgr --help)\n";
+            return 2;
+        }
+    }
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -132,7 +147,7 @@ int main(int argc, char** argv)
         if (*glsl) return glslCommand(options, node);
         if (*view) return mgr::viewer::viewCommand(options, viewOptions);
         if (*schemas) return fragmentSchemasCommand(schemaDir);
-        if (*compare) return compareCommand(imageA, imageB);
+        if (*compare) return compareCommand(imageA, imageB, minSsim);
         return exportCommand(options, node, output);
     });
 }

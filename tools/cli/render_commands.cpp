@@ -239,13 +239,18 @@ int fragmentSchemasCommand(const std::string& dir)
     return 0;
 }
 
-int compareCommand(const std::string& a, const std::string& b)
+int compareCommand(const std::string& a, const std::string& b, std::optional<double> minSsim)
 {
+    ImageDifference d;
     try {
-        const ImageDifference d = compareFrames(readFrame(a), readFrame(b));
-        std::printf("ssim %.4f  mean error %.4f  differing pixels %.2f%%\n", d.ssim, d.meanError, 100.0 * d.differing);
+        d = compareFrames(readFrame(a), readFrame(b));
     } catch (const IoError& e) {
         throw commandLineError("", e.what());
+    }
+    std::printf("ssim %.4f  mean error %.4f  differing pixels %.2f%%\n", d.ssim, d.meanError, 100.0 * d.differing);
+    if (minSsim && d.ssim < *minSsim) {
+        std::fprintf(stderr, "mgr compare: ssim %.4f is below --min-ssim %.4f\n", d.ssim, *minSsim);
+        return 1;
     }
     return 0;
 }

@@ -1,4 +1,5 @@
 #pragma once
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,7 @@ int glslCommand(const SceneOptions& scene, const std::string& node);
 // Writes schemas/fragments/<name>.schema.json for every shaders/fragments/*.glsl.
 int fragmentSchemasCommand(const std::string& dir);
 // SSIM, mean error and differing pixels of two images.
-int compareCommand(const std::string& a, const std::string& b);
+// Prints SSIM, mean error and differing pixels; 1 when `minSsim` is given and the SSIM is below it.
+int compareCommand(const std::string& a, const std::string& b, std::optional<double> minSsim = std::nullopt);
 
 }  // namespace mgr::cli

@@ -1,11 +1,93 @@
 #include "tools/cli/session.h"
 
+#include <algorithm>
 #include <iostream>
+
+#include "runtime/base/text.h"
+#include "runtime/glsl/program_builder.h"
+#include "runtime/io/mesh_io.h"
+#include "runtime/io/volume_io.h"
 
 namespace mgr::cli {
 
+namespace fs = std::filesystem;
+
+namespace {
+
+bool endsWithAny(const std::string& name, const std::vector<std::string>& suffixes)
+{
+    std::string lower = name;
+    std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
+    return std::any_of(suffixes.begin(), suffixes.end(), [&](const std::string& s) {
+        return lower.size() >= s.size() && lower.compare(lower.size() - s.size(), s.size(), s) == 0;
+    });
+}
+
+// "a volume", "a mesh", "an image", "a folder", or "" for what may be a scene.
+std::string dataKind(const fs::path& file)
+{
+    std::error_code ec;
+    if (fs::is_directory(file, ec)) return "a folder (a DICOM series?)";
+    if (isVolumeFile(file)) return "a volume";
+    if (endsWithAny(file.filename().string(), meshReadExtensions())) return "a mesh";
+    if (endsWithAny(file.filename().string(), {".png", ".jpg", ".jpeg", ".exr", ".tif", ".tiff", ".bmp"})) return "an image";
+    return "";
+}
+
+// A YAML single-quoted scalar.
+std::string quoted(const std::string& text)
+{
+    std::string out = "'";
+    for (char ch : text) out += ch == '\'' ? std::string("''") : std::string(1, ch);
+    return out + "'";
+}
+
+}  // namespace
+
+bool isVolumeFile(const fs::path& file)
+{
+    return endsWithAny(file.filename().string(), {".nrrd", ".nhdr", ".nii", ".nii.gz", ".mha", ".mhd", ".hdr", ".img", ".dcm"});
+}
+
+void checkIsScene(const fs::path& file)
+{
+    const std::string kind = dataKind(file);
+    if (kind.empty()) return;
+    const std::string name = file.string();
+    throw SceneError({name, 0, 0}, "", "",
+                     "this is " + kind + ", not a scene: `mgr info " + name + "` describes it" +
+                         (kind == "a volume" ? ", `mgr view " + name + "` opens it in a default scene" : std::string()) +
+                         "; a scene is a .yaml file naming it (README, 'A scene')");
+}
+
+std::string defaultVolumeScene(const fs::path& volume)
+{
+    const Volume v = readVolume(volume);
+    double center = 0.5 * (v.range[0].min + v.range[0].max), width = std::max(v.range[0].max - v.range[0].min, 1.0);
+    if (v.window) center = v.window->center, width = v.window->width;
+    else if (v.units == "HU") center = 40, width = 400;
+    auto fragment = [](const char* name) { return quoted((shaderDir() / "fragments" / name).string()); };
+    const std::string file = quoted(fs::absolute(volume).string());
+    return "mgr: 1\n"
+           "doc: A default scene for one volume (mgr view VOLUME), ray cast in its window beside three slices.\n"
+           "nodes:\n"
+           "  volume: {type: image.volume, file: " + file + "}\n"
+           "  value: {type: shader.fragment, file: " + fragment("sample.glsl") + ", inputs: {volume: volume}}\n"
+           "  window: {type: shader.fragment, file: " + fragment("window.glsl") + ", inputs: {value: value.value}, params: {center: " +
+           formatNumber(center) + ", width: " + formatNumber(width) + "}}\n"
+           "  faint: {type: shader.fragment, file: " + fragment("grayscale.glsl") + ", inputs: {level: window.windowed}, params: {opacity: 0.05}}\n"
+           "  grey: {type: shader.fragment, file: " + fragment("grayscale.glsl") + ", inputs: {level: window.windowed}, params: {opacity: 1.0, ramp: false}}\n"
+           "  three_d: {type: compositor.raycast, volume: volume, color: faint.color}\n"
+           "  axial: {type: compositor.slice_view, volume: volume, orientation: axial, color: grey.color}\n"
+           "  coronal: {type: compositor.slice_view, volume: volume, orientation: coronal, color: grey.color}\n"
+           "  sagittal: {type: compositor.slice_view, volume: volume, orientation: sagittal, color: grey.color}\n"
+           "  four: {type: compositor.tiles, views: [three_d, axial, coronal, sagittal]}\n"
+           "output: {view: four}\n";
+}
+
 std::unique_ptr<Session> Session::open(const SceneOptions& options)
 {
+    checkIsScene(options.scene);
     auto s = std::make_unique<Session>();
     s->scene = loadScene(options.scene, LoadOptions{.overrides = options.overrides, .edits = {}}, s->schemas);
     s->graph = Graph::build(s->scene);

@@ -29,6 +29,15 @@ struct Session {
     void evaluate(const std::vector<std::string>& targets = {});
 };
 
+// A SceneError naming the file when it is data, not a scene: a volume, a mesh, an image or a
+// folder (which `mgr info` describes); nothing for a .yaml file or an unknown one.
+void checkIsScene(const std::filesystem::path& file);
+// Whether `file` is a volume by its name (NRRD, NIfTI, MetaImage, DICOM file).
+bool isVolumeFile(const std::filesystem::path& file);
+// A scene for looking at one volume: ray cast in its window beside axial, coronal and sagittal
+// slices (a four-up), for `mgr view VOLUME`.
+std::string defaultVolumeScene(const std::filesystem::path& volume);
+
 // Runs `body`, printing errors the way the CLI contract says: SceneError -> stderr, exit 2;
 // RuntimeError and anything else -> stderr, exit 1.
 int guarded(const std::function<int()>& body);

@@ -13,6 +13,8 @@
 #include <fstream>
 #include <iostream>
 
+#include <unistd.h>
+
 #include "runtime/base/limits.h"
 #include "runtime/engine/disk_cache.h"
 #include "runtime/gl/context.h"
@@ -692,8 +694,24 @@ int viewCommand(const cli::SceneOptions& scene, const ViewOptions& options)
 {
     if (!options.screenshot.empty() && options.frames <= 0)
         throw SceneError({"command line", 0, 0}, "", "--screenshot", "needs --frames N");
-    Viewer viewer(scene, options);
-    return viewer.run();
+    if (!cli::isVolumeFile(scene.scene)) {
+        cli::checkIsScene(scene.scene);
+        Viewer viewer(scene, options);
+        return viewer.run();
+    }
+    // A volume: shown in a default scene written to a folder of its own (Ctrl+S saves it elsewhere).
+    const fs::path dir = fs::temp_directory_path() / ("mgr-view-" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    const fs::path file = dir / (fs::path(scene.scene).stem().string() + ".yaml");
+    std::ofstream(file) << cli::defaultVolumeScene(scene.scene);
+    std::cerr << "mgr view: " << scene.scene << " is a volume; showing it in a default scene, " << file.string() << "\n";
+    cli::SceneOptions shown = scene;
+    shown.scene = file.string();
+    Viewer viewer(shown, options);
+    const int code = viewer.run();
+    std::error_code ec;
+    fs::remove_all(dir, ec);
+    return code;
 }
 
 }  // namespace mgr::viewer
