@@ -18,39 +18,60 @@ std::vector<double> luminance(const Frame& f)
     return out;
 }
 
-// SSIM over 8 x 8 windows stepped by 4, luminance in [0, 1]; C1, C2 as in the paper.
+// Filters `image` (w x h) by the separable 11-tap Gaussian of sigma 1.5 (Wang et al. 2004;
+// scikit-image's gaussian_weights: truncate 3.5 gives radius 5), where the window fits.
+std::vector<double> gaussian(const std::vector<double>& image, int w, int h)
+{
+    constexpr int r = 5;
+    double k[2 * r + 1], sum = 0;
+    for (int i = -r; i <= r; ++i) sum += k[i + r] = std::exp(-i * i / (2.0 * 1.5 * 1.5));
+    for (double& v : k) v /= sum;
+    std::vector<double> rows(image.size(), 0.0), out(image.size(), 0.0);
+    for (int y = 0; y < h; ++y)
+        for (int x = r; x < w - r; ++x) {
+            double v = 0;
+            for (int i = -r; i <= r; ++i) v += k[i + r] * image[static_cast<size_t>(y * w + x + i)];
+            rows[static_cast<size_t>(y * w + x)] = v;
+        }
+    for (int y = r; y < h - r; ++y)
+        for (int x = r; x < w - r; ++x) {
+            double v = 0;
+            for (int i = -r; i <= r; ++i) v += k[i + r] * rows[static_cast<size_t>((y + i) * w + x)];
+            out[static_cast<size_t>(y * w + x)] = v;
+        }
+    return out;
+}
+
+// Mean SSIM of luminance in [0, 1] (Wang et al. 2004): Gaussian-weighted local means,
+// variances and covariance (population, not sample: scikit-image's use_sample_covariance
+// false), K1 = 0.01, K2 = 0.03, L = 1, averaged over the pixels at least 5 from the border.
+// Images smaller than the window are compared as one window.
 double ssim(const Frame& a, const Frame& b)
 {
     const auto la = luminance(a), lb = luminance(b);
-    const int w = a.size.x, h = a.size.y, n = 8;
+    const int w = a.size.x, h = a.size.y;
     const double c1 = 0.01 * 0.01, c2 = 0.03 * 0.03;
+    auto index = [&](double ma, double mb, double va, double vb, double cov) {
+        return ((2 * ma * mb + c1) * (2 * cov + c2)) / ((ma * ma + mb * mb + c1) * (va + vb + c2));
+    };
+    if (w < 11 || h < 11) {
+        double ma = 0, mb = 0, aa = 0, bb = 0, ab = 0;
+        const double n = static_cast<double>(la.size());
+        for (size_t k = 0; k < la.size(); ++k) ma += la[k] / n, mb += lb[k] / n, aa += la[k] * la[k] / n, bb += lb[k] * lb[k] / n, ab += la[k] * lb[k] / n;
+        return n > 0 ? index(ma, mb, aa - ma * ma, bb - mb * mb, ab - ma * mb) : 1.0;
+    }
+    std::vector<double> aa(la.size()), bb(la.size()), ab(la.size());
+    for (size_t k = 0; k < la.size(); ++k) aa[k] = la[k] * la[k], bb[k] = lb[k] * lb[k], ab[k] = la[k] * lb[k];
+    const auto ma = gaussian(la, w, h), mb = gaussian(lb, w, h), maa = gaussian(aa, w, h), mbb = gaussian(bb, w, h), mab = gaussian(ab, w, h);
     double total = 0;
-    int windows = 0;
-    for (int y = 0; y + n <= h; y += 4)
-        for (int x = 0; x + n <= w; x += 4) {
-            double ma = 0, mb = 0, va = 0, vb = 0, cov = 0;
-            for (int j = 0; j < n; ++j)
-                for (int i = 0; i < n; ++i) {
-                    const size_t k = static_cast<size_t>((y + j) * w + x + i);
-                    ma += la[k];
-                    mb += lb[k];
-                }
-            ma /= n * n;
-            mb /= n * n;
-            for (int j = 0; j < n; ++j)
-                for (int i = 0; i < n; ++i) {
-                    const size_t k = static_cast<size_t>((y + j) * w + x + i);
-                    va += (la[k] - ma) * (la[k] - ma);
-                    vb += (lb[k] - mb) * (lb[k] - mb);
-                    cov += (la[k] - ma) * (lb[k] - mb);
-                }
-            va /= n * n - 1;
-            vb /= n * n - 1;
-            cov /= n * n - 1;
-            total += ((2 * ma * mb + c1) * (2 * cov + c2)) / ((ma * ma + mb * mb + c1) * (va + vb + c2));
-            ++windows;
+    int count = 0;
+    for (int y = 5; y < h - 5; ++y)
+        for (int x = 5; x < w - 5; ++x) {
+            const size_t k = static_cast<size_t>(y * w + x);
+            total += index(ma[k], mb[k], maa[k] - ma[k] * ma[k], mbb[k] - mb[k] * mb[k], mab[k] - ma[k] * mb[k]);
+            ++count;
         }
-    return windows ? total / windows : 1.0;
+    return total / count;
 }
 
 }  // namespace

@@ -7,7 +7,7 @@
 namespace mgr {
 
 struct ImageDifference {
-    double ssim = 0;        // mean structural similarity of luminance, 8 x 8 windows (Wang et al. 2004)
+    double ssim = 0;        // mean structural similarity of luminance: Wang et al. 2004's 11 x 11 Gaussian window, sigma 1.5
     double meanError = 0;   // mean absolute difference per RGB channel, in [0, 1]
     double differing = 0;   // fraction of pixels with any channel off by more than 4/255
 };
