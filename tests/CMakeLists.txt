@@ -39,6 +39,10 @@ add_test(NAME cli.viewer_session
 add_test(NAME cli.viewer_slices
   COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/viewer_slices_test.sh $<TARGET_FILE:mgr>
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+# `mgr view VOLUME` opens a default four-up scene.
+add_test(NAME cli.viewer_volume
+  COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/viewer_volume_test.sh $<TARGET_FILE:mgr>
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 # Ctrl + drag and Ctrl + wheel move and scale a flashlight; the saved scene has its new place.
 add_test(NAME cli.viewer_flashlight
   COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/viewer_flashlight_test.sh $<TARGET_FILE:mgr>

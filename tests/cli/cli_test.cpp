@@ -1,5 +1,9 @@
 #include <doctest/doctest.h>
 
+#include <cmath>
+
+#include "runtime/render/frame.h"
+
 #include "tests/support/harness.h"
 
 using namespace mgr;
@@ -79,6 +83,68 @@ TEST_CASE("cli: --set overrides and is validated; errors exit 2 and write nothin
     CHECK(bad.code == 2);
     CHECK(bad.err.find("error: node 'hi': threshold: expected at least 2 items, got 1") != std::string::npos);
     CHECK_FALSE(std::filesystem::exists(out));
+}
+
+TEST_CASE("cli: a mistyped command is named with the closest one, and data given as a scene says what it is")
+{
+    const CommandResult typo = runMgr("rendr x.yaml -o x.png");
+    CHECK(typo.code == 2);
+    CHECK(typo.err.find("'rendr' is not a command (did you mean 'render'?)") != std::string::npos);
+    CHECK(runMgr("frobnicate").err.find("did you mean") == std::string::npos);  // nothing close: no guess
+    CliScene s;
+    const std::string volume = (s.dir / "ct.nrrd").string();
+    for (const std::string command : {"render " + volume + " -o " + (s.dir / "x.png").string(), "validate " + volume, "bench " + volume}) {
+        CAPTURE(command);
+        const CommandResult r = runMgr(command);
+        CHECK(r.code == 2);
+        CHECK(r.err.find(volume + ": error: this is a volume, not a scene") != std::string::npos);
+        CHECK(r.err.find("mgr view " + volume + "` opens it in a default scene") != std::string::npos);
+    }
+    CHECK_FALSE(std::filesystem::exists(s.dir / "x.png"));
+    writeText(s.dir / "m.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    CHECK(runMgr("render " + (s.dir / "m.obj").string() + " -o y.png").err.find("this is a mesh, not a scene") != std::string::npos);
+}
+
+TEST_CASE("cli: probe outside the grid exits 2 and says where the grid is")
+{
+    CliScene s;
+    const CommandResult r = runMgr("probe " + s.scene + " --node ct --at 100,0,0 --no-cache");
+    CHECK(r.code == 2);
+    CHECK(r.out.find("value:  outside the grid") != std::string::npos);
+    CHECK(r.err.find("--at: 100, 0, 0 mm (LPS) lies outside the grid of 'ct': x -8 .. 6, y -8 .. 6, z -8 .. 6 mm") != std::string::npos);
+    CHECK(runMgr("probe " + s.scene + " --node ct --at 6,6,6 --no-cache").code == 0);  // the last voxel's centre is inside
+}
+
+TEST_CASE("cli: probe takes Slicer's RAS points with --ras and says LPS")
+{
+    CliScene s;
+    // RAS (-1, 0, 0) is LPS (1, 0, 0): between 100 and 200 HU.
+    const CommandResult r = runMgr("probe " + s.scene + " --node ct --at -1,0,0 --ras --no-cache");
+    CHECK(r.code == 0);
+    CHECK(r.out.find("world:  1, 0, 0 mm (LPS) = -1, 0, 0 mm (RAS)") != std::string::npos);
+    CHECK(r.out.find("value: 150 HU (linear)") != std::string::npos);
+    CHECK(runMgr("info " + (s.dir / "ct.nrrd").string()).out.find("origin:     -8, -8, -8 mm (LPS)") != std::string::npos);
+}
+
+TEST_CASE("cli: compare --min-ssim exits 1 below the threshold, 0 at or above it")
+{
+    TempDir dir;
+    Frame a, b;
+    a.size = b.size = {32, 32};
+    for (int i = 0; i < 32 * 32; ++i)
+        for (int c = 0; c < 4; ++c) {
+            a.rgba.push_back(c == 3 ? 1.0f : 0.5f + 0.4f * std::sin(i * 0.37f));
+            b.rgba.push_back(c == 3 ? 1.0f : 0.5f + 0.4f * std::sin(i * 0.37f + 1.0f));
+        }
+    writeFrame(a, dir / "a.png");
+    writeFrame(b, dir / "b.png");
+    const std::string files = (dir / "a.png").string() + " " + (dir / "b.png").string();
+    const CommandResult low = runMgr("compare " + files + " --min-ssim 0.9");
+    CHECK(low.code == 1);
+    CHECK(low.err.find("is below --min-ssim 0.9000") != std::string::npos);
+    CHECK(runMgr("compare " + files).code == 0);
+    CHECK(runMgr("compare " + (dir / "a.png").string() + " " + (dir / "a.png").string() + " --min-ssim 0.999").code == 0);
+    CHECK(runMgr("compare " + files + " --min-ssim 2").code == 2);  // not an SSIM
 }
 
 TEST_CASE("cli: info on the sample data")

@@ -34,7 +34,7 @@ void printGeometry(std::ostream& out, const Geometry& g)
 {
     out << "dimensions: " << g.size.x << " x " << g.size.y << " x " << g.size.z << "\n"
         << "spacing:    " << vec3Text(g.spacing) << " mm\n"
-        << "origin:     " << vec3Text(g.origin, ", ") << " mm\n"
+        << "origin:     " << vec3Text(g.origin, ", ") << " mm (LPS)\n"
         << "direction:  " << directionText(g.direction) << "\n";
 }
 
@@ -221,16 +221,18 @@ int infoCommand(const std::string& file, const SceneOptions& options, const Info
     }
 }
 
-int probeCommand(const SceneOptions& options, const std::string& node, const std::string& at)
+int probeCommand(const SceneOptions& options, const std::string& node, const std::string& at, bool ras)
 {
-    const glm::dvec3 world = parsePoint(at);
+    // Slicer's RAS is LPS with x and y negated.
+    const glm::dvec3 given = parsePoint(at);
+    const glm::dvec3 world = ras ? glm::dvec3(-given.x, -given.y, given.z) : given;
     const Evaluated e = evaluateOne(options, node);
     const std::string probed = e.value->probe(world.x, world.y, world.z);
     if (probed.empty())
         throw SceneError({e.session->scene.path, 0, 0}, splitReference(node).first, "",
                          std::string("a ") + e.value->type().name() + " has no value at a point (probe volumes, labels, catalogs)");
     std::cout << "node:   " << node << " (" << e.value->type().name() << ")\n"
-              << "world:  " << vec3Text(world, ", ") << " mm (LPS)\n"
+              << "world:  " << vec3Text(world, ", ") << " mm (LPS)" << (ras ? " = " + vec3Text(given, ", ") + " mm (RAS)" : std::string()) << "\n"
               << probed;
     if (const auto* volume = dynamic_cast<const Volume*>(e.value.get()); volume && !volume->containsIndex(volume->geometry.worldToIndex(world))) {
         // Outside the grid is bad input: say where the grid is, and exit 2.

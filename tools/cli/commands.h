@@ -14,7 +14,8 @@ struct InfoOptions {
     std::string table;    // names for those values
 };
 int infoCommand(const std::string& file, const SceneOptions& options, const InfoOptions& info);
-int probeCommand(const SceneOptions& options, const std::string& node, const std::string& at);
+// `ras`: the point is in RAS (3D Slicer's world), not MGR's LPS.
+int probeCommand(const SceneOptions& options, const std::string& node, const std::string& at, bool ras = false);
 int exportCommand(const SceneOptions& options, const std::string& node, const std::string& output);
 
 }  // namespace mgr::cli

@@ -54,7 +54,9 @@ int main(int argc, char** argv)
     auto* probe = app.add_subcommand("probe", "Print a node's value at a world point (mm)");
     probe->add_option("scene", options.scene, "Scene file")->required();
     probe->add_option("--node", node, "Node id, or id.port")->required();
-    probe->add_option("--at", at, "World point X,Y,Z in mm")->required();
+    bool ras = false;
+    probe->add_option("--at", at, "World point X,Y,Z in mm, LPS (MGR's, ITK's, DICOM's) unless --ras")->required();
+    probe->add_flag("--ras", ras, "--at is in RAS, 3D Slicer's world (x and y negated from LPS)");
     addSceneOptions(probe, options);
 
     std::string output;
@@ -141,7 +143,7 @@ int main(int argc, char** argv)
     if (*validate) return validateCommand(scenes, options);
     return guarded([&] {
         if (*info) return infoCommand(file, options, infoOptions);
-        if (*probe) return probeCommand(options, node, at);
+        if (*probe) return probeCommand(options, node, at, ras);
         if (*render) return renderCommand(options, renderOptions);
         if (*bench) return benchCommand(options, benchOptions);
         if (*glsl) return glslCommand(options, node);
