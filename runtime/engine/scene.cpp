@@ -117,6 +117,13 @@ SceneError schemaError(const Scene& scene, const NodeSpec* node, const SchemaPro
         nodeId = full[1];
         field = join({full.begin() + 2, full.end()}, ".");
     }
+    // The output block's keys a --set (or a viewer edit) wrote: blame that, not the file.
+    if (!full.empty() && full[0] == "output") {
+        const std::vector<std::string> rest(full.begin() + 1, full.end());
+        for (const auto& o : scene.overrides)
+            if (o.nodeId == "output" && (isPrefix(o.path, rest) || isPrefix(rest, o.path)))
+                return SceneError(overrideMark(o.origin, o.text), nodeId, field, p.message);
+    }
     return SceneError(markAt(scene.root, full, scene.path), nodeId, field, p.message);
 }
 

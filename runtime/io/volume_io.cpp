@@ -68,6 +68,29 @@ void registerFactories()
 }
 
 
+// An ITK exception's description without its class names, object addresses and library
+// prefixes ("ITK ERROR: NrrdImageIO(0x55..): Write: ...", "[nrrd] nrrdSave: ..."): the last
+// line, which says what went wrong.
+std::string itkWords(const std::string& description)
+{
+    std::string text = description;
+    while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
+    const size_t lastLine = text.rfind('\n');
+    if (lastLine != std::string::npos) text = text.substr(lastLine + 1);
+    for (const std::string prefix : {"ITK ERROR: ", "[nrrd] "}) {
+        if (text.rfind(prefix, 0) == 0) text = text.substr(prefix.size());
+    }
+    // "Class(0x1234): rest" and "function: rest" lose their heads.
+    const size_t paren = text.find("(0x");
+    if (paren != std::string::npos) {
+        const size_t colon = text.find("): ", paren);
+        if (colon != std::string::npos) text = text.substr(colon + 3);
+    }
+    const size_t word = text.find(": ");
+    if (word != std::string::npos && text.find(' ') > word) text = text.substr(word + 2);
+    return text;
+}
+
 // The format a file claims by its name, for a message when no reader accepts it.
 std::string claimedFormat(const fs::path& path)
 {
@@ -694,7 +717,7 @@ void writeVolume(const Volume& volume, const fs::path& path)
             io->WriteImageInformation();
             io->Write(volume.data.data());
         } catch (const itk::ExceptionObject& e) {
-            throw IoError(quoted(path) + ": cannot write: " + e.GetDescription());
+            throw IoError(quoted(path) + ": cannot write: " + itkWords(e.GetDescription()));
         }
     });
 }

@@ -105,6 +105,28 @@ TEST_CASE("cli: a mistyped command is named with the closest one, and data given
     CHECK(runMgr("render " + (s.dir / "m.obj").string() + " -o y.png").err.find("this is a mesh, not a scene") != std::string::npos);
 }
 
+TEST_CASE("cli: a missing file is worded alike everywhere, a --set typo in the output block blames the command line, and a missing output folder is named before any work")
+{
+    CliScene s;
+    const std::string missing = (s.dir / "none.yaml").string();
+    for (const std::string command : {"validate " + missing, "info " + missing, "render " + missing + " -o x.png", "info " + (s.dir / "none.nrrd").string()}) {
+        CAPTURE(command);
+        const CommandResult r = runMgr(command);
+        CHECK(r.code == 2);
+        CHECK(r.err.find("': no such file or folder") != std::string::npos);
+    }
+    const CommandResult typo = runMgr("info " + s.scene + " --set output.camera.azimut=90 --no-cache");
+    CHECK(typo.code == 2);
+    CHECK(typo.err.find("command line (--set output.camera.azimut=90): error: output.camera.azimut: unknown key 'azimut' (did you mean 'azimuth'?)") !=
+          std::string::npos);
+    const std::string nowhere = (s.dir / "no" / "such" / "hi.nrrd").string();
+    const CommandResult exported = runMgr("export " + s.scene + " --node hi -o " + nowhere + " --no-cache");
+    CHECK(exported.code == 2);
+    CHECK(exported.err.find("command line: error: -o: '" + nowhere + "': the folder '" + (s.dir / "no" / "such").string() + "' does not exist") !=
+          std::string::npos);
+    CHECK(exported.err.find("ITK") == std::string::npos);
+}
+
 TEST_CASE("cli: probe outside the grid exits 2 and says where the grid is")
 {
     CliScene s;

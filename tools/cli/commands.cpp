@@ -251,6 +251,7 @@ int probeCommand(const SceneOptions& options, const std::string& node, const std
 
 int exportCommand(const SceneOptions& options, const std::string& node, const std::string& output)
 {
+    checkOutputFolder(output, "-o");
     const Evaluated e = evaluateOne(options, node);
     const ValueTypeDef& def = valueType(e.value->type());
     if (!def.exporter)

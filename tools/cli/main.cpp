@@ -38,7 +38,7 @@ int main(int argc, char** argv)
     SceneOptions options;
     std::vector<std::string> scenes;
     auto* validate = app.add_subcommand("validate", "Check scenes: schema, references, port types, cycles, files");
-    validate->add_option("scenes", scenes, "Scene files")->required()->check(CLI::ExistingFile);
+    validate->add_option("scenes", scenes, "Scene files")->required();
     addSceneOptions(validate, options);
 
     std::string file;

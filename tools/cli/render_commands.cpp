@@ -130,6 +130,7 @@ int renderCommand(const SceneOptions& sceneOptions, const RenderOptions& options
     if (output.extension() != ".png" && output.extension() != ".exr" && !video)
         throw commandLineError("-o", "write a .png or .exr, or a video (.mp4, .webm, .mkv, .gif), not '" + options.output + "'");
     if (!(options.fps > 0 && options.fps <= 240)) throw commandLineError("--fps", "expected a frame rate in (0, 240]");
+    checkOutputFolder(output, "-o");
     auto s = Session::open(sceneOptions);
     const std::string view = outputView(s->scene, options.view);
     FrameRequest base = outputRequest(s->scene);

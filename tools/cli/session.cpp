@@ -51,6 +51,8 @@ bool isVolumeFile(const fs::path& file)
 
 void checkIsScene(const fs::path& file)
 {
+    std::error_code ec;
+    if (!fs::exists(file, ec)) throw SceneError({file.string(), 0, 0}, "", "", "'" + file.string() + "': no such file or folder");
     const std::string kind = dataKind(file);
     if (kind.empty()) return;
     const std::string name = file.string();
@@ -58,6 +60,16 @@ void checkIsScene(const fs::path& file)
                      "this is " + kind + ", not a scene: `mgr info " + name + "` describes it" +
                          (kind == "a volume" ? ", `mgr view " + name + "` opens it in a default scene" : std::string()) +
                          "; a scene is a .yaml file naming it (README, 'A scene')");
+}
+
+void checkOutputFolder(const fs::path& output, const std::string& option)
+{
+    const fs::path folder = output.parent_path();
+    std::error_code ec;
+    if (folder.empty() || fs::is_directory(folder, ec)) return;
+    throw SceneError({"command line", 0, 0}, "", option,
+                     "'" + output.string() + "': the folder '" + folder.string() + "' does not exist" +
+                         (fs::exists(folder, ec) ? " (it is a file)" : "") + "; make it first");
 }
 
 std::string defaultVolumeScene(const fs::path& volume)

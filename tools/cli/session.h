@@ -38,6 +38,10 @@ bool isVolumeFile(const std::filesystem::path& file);
 // slices (a four-up), for `mgr view VOLUME`.
 std::string defaultVolumeScene(const std::filesystem::path& volume);
 
+// A SceneError for the command line's `option` when `output`'s folder does not exist: before any
+// work, instead of the writer's own words after it.
+void checkOutputFolder(const std::filesystem::path& output, const std::string& option);
+
 // Runs `body`, printing errors the way the CLI contract says: SceneError -> stderr, exit 2;
 // RuntimeError and anything else -> stderr, exit 1.
 int guarded(const std::function<int()>& body);
