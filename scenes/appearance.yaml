@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/editor.schema.json
 mgr: 1
 doc: >
   The seed's appearance methods one view each (docs/appearance.md; mgr render --view NAME), on

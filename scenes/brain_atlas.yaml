@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/editor.schema.json
 mgr: 1
 doc: >
   Atlas-like appearance from a sparse segmentation (the seed's Figs. 61, 70, 71): Colin27's T1

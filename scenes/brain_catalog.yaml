@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/editor.schema.json
 mgr: 1
 doc: >
   Model-guided coordinates on real anatomy: the left caudate fitted as a tube and the left

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/editor.schema.json
 mgr: 1
 doc: >
   Deep grey matter as the seed draws it inside anatomy: the left caudate (a tube) and the left

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/editor.schema.json
 mgr: 1
 doc: >
   The InVesalius cranium CT (int16 HU) ray cast with a skin-and-bone transfer function and

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/editor.schema.json
 mgr: 1
 doc: >
   The CT head cut open as the seed draws it (issue: planes and clipping): a sagittal plane

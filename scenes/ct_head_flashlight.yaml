@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/editor.schema.json
 mgr: 1
 doc: >
   The importance flashlight on the unsegmented Cranium CT (docs/importance.md; the seed's

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/editor.schema.json
 mgr: 1
 doc: >
   Importance (docs/importance.md; the seed's Fig. 106 on the Cranium CT): the head seen from

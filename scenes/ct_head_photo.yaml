@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/editor.schema.json
 mgr: 1
 doc: >
   Photo mapping (docs/appearance.md, Photo mapping; the seed's Figs. 85, 87 and 91): the

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/editor.schema.json
 mgr: 1
 doc: >
   Ranked, dynamic importance on the analytic pelvis (docs/importance.md; the seed's Figs. 112-114

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/editor.schema.json
 mgr: 1
 doc: >
   Another modality inside a label (the seed's Program 28 and Fig. 60; vignette V1's CT/MR

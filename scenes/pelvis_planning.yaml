@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/editor.schema.json
 mgr: 1
 doc: >
   Radiotherapy planning over time on the analytic pelvis (the seed's planning vignettes,

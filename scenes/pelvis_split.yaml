@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/editor.schema.json
 mgr: 1
 doc: >
   The clam-shell split (the seed's Program 14) on the analytic pelvis: the body is cut by the

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/editor.schema.json
 mgr: 1
 doc: >
   The analytic pelvis phantom (image.phantom): CT-like HU rendered with a soft-tissue and bone

@@ -169,6 +169,23 @@ TEST_CASE("cli: compare --min-ssim exits 1 below the threshold, 0 at or above it
     CHECK(runMgr("compare " + files + " --min-ssim 2").code == 2);  // not an SSIM
 }
 
+TEST_CASE("cli: bash completion is made from the command definitions, and completes commands and each command's options")
+{
+    const CommandResult script = runMgr("completion bash");
+    REQUIRE(script.code == 0);
+    TempDir dir;
+    writeText(dir / "completion.bash", script.out);
+    auto complete = [&](const std::string& words, int at) {
+        return runCommand("bash -c 'source " + (dir / "completion.bash").string() + "; COMP_WORDS=(" + words + "); COMP_CWORD=" +
+                          std::to_string(at) + "; _mgr; echo \"${COMPREPLY[*]}\"'").out;
+    };
+    CHECK(complete("mgr ren", 1) == "render\n");
+    CHECK(complete("mgr compare --mi", 2) == "--min-ssim\n");
+    CHECK(complete("mgr probe --r", 2) == "--ras\n");
+    CHECK(complete("mgr s", 1).find("schema") != std::string::npos);
+    CHECK(runMgr("completion zsh").code == 2);
+}
+
 TEST_CASE("cli: info on the sample data")
 {
     if (!haveSampleData()) {

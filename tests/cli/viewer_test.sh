@@ -66,7 +66,9 @@ set +e
 code=$?
 set -e
 [ "$code" = 2 ] || { echo "FAIL: a broken scene gave exit code $code, not 2"; exit 1; }
-grep -q "broken.yaml:19:" err.txt || { echo "FAIL: the error does not name the line"; cat err.txt; exit 1; }
+# The unclosed row is reported on the line after it.
+line=$(( $(grep -n -F -- '- [1200, 1.00, 1.00, 0.95, 0.80' broken.yaml | cut -d: -f1) + 1 ))
+grep -q "broken.yaml:$line:" err.txt || { echo "FAIL: the error does not name line $line"; cat err.txt; exit 1; }
 [ ! -e none.png ] || { echo "FAIL: a screenshot was written for a broken scene"; exit 1; }
 
 "$mgr" view scene.yaml --size 320x240 --no-cache --script script.yaml 2>stderr.txt || {

@@ -24,6 +24,42 @@ void addSceneOptions(CLI::App* command, SceneOptions& options)
     command->add_flag("--no-cache", options.noCache, "Do not read or write the disk cache");
 }
 
+// The option names a command takes (long and short), and whether it takes positionals.
+std::string optionWords(const CLI::App& command)
+{
+    std::vector<std::string> words;
+    for (const CLI::Option* o : command.get_options()) {
+        for (const auto& n : o->get_lnames()) words.push_back("--" + n);
+        for (const auto& n : o->get_snames()) words.push_back("-" + n);
+    }
+    return mgr::join(words, " ");
+}
+
+// A bash completion function for `mgr`, from the commands and options defined above: commands
+// first, then each command's options; files elsewhere.
+std::string bashCompletion(const CLI::App& app)
+{
+    std::vector<std::string> names;
+    std::string cases;
+    for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+        names.push_back(sub->get_name());
+        cases += "    " + sub->get_name() + ") opts=\"" + optionWords(*sub) + "\" ;;\n";
+    }
+    return "# bash completion for mgr, made by `mgr completion bash`: eval \"$(mgr completion bash)\"\n"
+           "_mgr() {\n"
+           "  local cur=${COMP_WORDS[COMP_CWORD]} opts\n"
+           "  if [ \"$COMP_CWORD\" -eq 1 ]; then\n"
+           "    COMPREPLY=($(compgen -W \"" + mgr::join(names, " ") + " " + optionWords(app) + "\" -- \"$cur\"))\n"
+           "    return\n"
+           "  fi\n"
+           "  case \"${COMP_WORDS[1]}\" in\n" + cases +
+           "    *) opts=\"\" ;;\n"
+           "  esac\n"
+           "  if [[ $cur == -* ]]; then COMPREPLY=($(compgen -W \"$opts\" -- \"$cur\")); else COMPREPLY=($(compgen -f -- \"$cur\")); fi\n"
+           "}\n"
+           "complete -o filenames -F _mgr mgr\n";
+}
+
 }  // namespace
 
 int main(int argc, char** argv)
@@ -109,12 +145,20 @@ int main(int argc, char** argv)
     auto* schemas = app.add_subcommand("fragment-schemas", "Write the schema of every built-in fragment (for editors and CI)");
     schemas->add_option("dir", schemaDir, "Output folder, normally schemas/fragments")->required();
 
+    std::string schemaOut;
+    auto* schema = app.add_subcommand("schema", "Print one JSON Schema of scenes with every node type's parameters (for editors: a YAML language server)");
+    schema->add_option("-o,--output", schemaOut, "Write it to this file instead (schemas/editor.schema.json in the repository)");
+
     std::string imageA, imageB;
     std::optional<double> minSsim;
     auto* compare = app.add_subcommand("compare", "Compare two images: SSIM (Wang et al.: 11 x 11 Gaussian window), mean error, differing pixels");
     compare->add_option("a", imageA, "First image")->required();
     compare->add_option("b", imageB, "Second image")->required();
     compare->add_option("--min-ssim", minSsim, "Exit 1 when the SSIM is below this (for CI)")->check(CLI::Range(-1.0, 1.0));
+
+    std::string shell;
+    auto* completion = app.add_subcommand("completion", "Print a shell completion script, made from these commands' definitions: eval \"$(mgr completion bash)\"");
+    completion->add_option("shell", shell, "The shell (bash)")->required()->check(CLI::IsMember({"bash"}));
 
     // A command that is none of these: say which one was meant.
     if (argc > 1 && argv[1][0] != '-') {
@@ -141,6 +185,10 @@ int main(int argc, char** argv)
         mgr::setMemoryBudget(*bytes);
     }
     if (*validate) return validateCommand(scenes, options);
+    if (*completion) {
+        std::cout << bashCompletion(app);
+        return 0;
+    }
     return guarded([&] {
         if (*info) return infoCommand(file, options, infoOptions);
         if (*probe) return probeCommand(options, node, at, ras);
@@ -149,6 +197,7 @@ int main(int argc, char** argv)
         if (*glsl) return glslCommand(options, node);
         if (*view) return mgr::viewer::viewCommand(options, viewOptions);
         if (*schemas) return fragmentSchemasCommand(schemaDir);
+        if (*schema) return schemaCommand(schemaOut);
         if (*compare) return compareCommand(imageA, imageB, minSsim);
         return exportCommand(options, node, output);
     });

@@ -13,6 +13,7 @@
 #include "runtime/glsl/program_builder.h"
 #include "runtime/engine/node_context.h"
 #include "runtime/base/paths.h"
+#include "runtime/engine/editor_schema.h"
 #include "runtime/render/image_compare.h"
 #include "runtime/render/output.h"
 #include "runtime/render/video.h"
@@ -237,6 +238,19 @@ int fragmentSchemasCommand(const std::string& dir)
             throw SceneError({entry.path().string(), 0, 0}, "", "", e.what());
         }
     }
+    return 0;
+}
+
+int schemaCommand(const std::string& output)
+{
+    const std::string text = editorSchema().dump(1) + "\n";
+    if (output.empty()) {
+        std::cout << text;
+        return 0;
+    }
+    checkOutputFolder(output, "-o");
+    writeFileAtomically(output, text);
+    std::cout << "wrote " << output << "\n";
     return 0;
 }
 

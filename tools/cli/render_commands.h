@@ -33,6 +33,9 @@ int glslCommand(const SceneOptions& scene, const std::string& node);
 // Writes schemas/fragments/<name>.schema.json for every shaders/fragments/*.glsl.
 int fragmentSchemasCommand(const std::string& dir);
 // SSIM, mean error and differing pixels of two images.
+// The editor schema (runtime/engine/editor_schema.h) to stdout, or to `output`.
+int schemaCommand(const std::string& output);
+
 // Prints SSIM, mean error and differing pixels; 1 when `minSsim` is given and the SSIM is below it.
 int compareCommand(const std::string& a, const std::string& b, std::optional<double> minSsim = std::nullopt);
 
