@@ -466,10 +466,39 @@ TEST_CASE("nodes/shape.mesh: garbage and truncated files are errors, not crashes
     CHECK_THROWS_WITH_AS(readMesh(dir / "nocounts.off"), doctest::Contains("ends before the 'VERTICES FACES EDGES' line"), IoError);
 }
 
+TEST_CASE("nodes/shape.mesh: STL (binary and ASCII) and OBJ are written as well as read")
+{
+    TempDir dir;
+    const Mesh original = octahedron();
+    for (const auto& [name, encoding] : std::vector<std::pair<std::string, MeshEncoding>>{
+             {"binary.stl", MeshEncoding::Binary}, {"ascii.stl", MeshEncoding::Ascii}, {"mesh.obj", MeshEncoding::Binary}}) {
+        CAPTURE(name);
+        writeMesh(original, dir / name, encoding);
+        const Mesh back = readMesh(dir / name);
+        REQUIRE(back.triangles.size() == original.triangles.size());
+        // STL repeats each corner per face; positions agree whatever the indexing.
+        for (size_t t = 0; t < back.triangles.size(); ++t)
+            for (int k = 0; k < 3; ++k) {
+                const glm::vec3 a = back.positions[back.triangles[t][k]];
+                bool found = false;
+                for (const auto& p : original.positions) found = found || glm::length(a - p) < 1e-6f;
+                CHECK(found);
+            }
+        CHECK(std::abs(back.area() - original.area()) < 1e-4 * original.area());
+    }
+    std::ifstream ascii(dir / "ascii.stl");
+    std::string first;
+    std::getline(ascii, first);
+    CHECK(first.rfind("solid", 0) == 0);
+    std::ifstream obj(dir / "mesh.obj");
+    std::string text((std::istreambuf_iterator<char>(obj)), {});
+    CHECK(text.find("\nf ") != std::string::npos);
+}
+
 TEST_CASE("nodes/shape.mesh: writeMesh refuses unknown formats and leaves nothing behind on failure")
 {
     TempDir dir;
-    CHECK_THROWS_WITH_AS(writeMesh(octahedron(), dir / "x.obj"), doctest::Contains("supported: .ply, .gltf, .glb"), IoError);
+    CHECK_THROWS_WITH_AS(writeMesh(octahedron(), dir / "x.off"), doctest::Contains("supported: .ply, .stl, .obj, .gltf, .glb"), IoError);
     CHECK_THROWS_AS(writeMesh(octahedron(), dir / "missing" / "x.ply"), IoError);
     CHECK_THROWS_AS(writeMesh(octahedron(), dir / "missing" / "x.glb"), IoError);
     CHECK(fs::is_empty(dir.path()));

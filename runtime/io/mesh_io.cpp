@@ -81,7 +81,7 @@ const std::vector<std::string>& meshReadExtensions()
 
 const std::vector<std::string>& meshWriteExtensions()
 {
-    static const std::vector<std::string> kExtensions{".ply", ".gltf", ".glb"};
+    static const std::vector<std::string> kExtensions{".ply", ".stl", ".obj", ".gltf", ".glb"};
     return kExtensions;
 }
 
@@ -127,8 +127,8 @@ void writeMesh(const Mesh& mesh, const fs::path& path, MeshEncoding encoding)
         withNormals.computeNormals();
         out = &withNormals;
     }
-    if (ext == ".ply") writeWithOpenMesh(*out, path, encoding);
-    else writeGltf(*out, path, ext);
+    if (ext == ".gltf" || ext == ".glb") writeGltf(*out, path, ext);
+    else writeWithOpenMesh(*out, path, ext == ".obj" ? MeshEncoding::Ascii : encoding);  // OBJ is text only
 }
 
 }  // namespace mgr

@@ -24,7 +24,7 @@ Mesh readMesh(const std::filesystem::path& path);
 // PLY only: glTF is binary (.glb) or JSON with embedded buffers (.gltf) by its extension.
 enum class MeshEncoding { Binary, Ascii };
 
-// Writes by extension: .ply (positions, normals) or .gltf/.glb (positions, normals, and the
+// Writes by extension: .ply, .stl (binary or ASCII), .obj (ASCII) (positions, normals) or .gltf/.glb (positions, normals, and the
 // (u, v, t) and medial positions as the application attributes _UVT and _MEDIAL). Through a
 // temporary file and a rename: a failed write leaves no file. Normals are computed first when
 // the mesh has none.

@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "runtime/engine/scene_error.h"
+#include "runtime/io/mesh_io.h"
 #include "runtime/base/paths.h"
 #include "runtime/base/text.h"
 
@@ -310,8 +311,14 @@ void writeWithOpenMesh(const Mesh& mesh, const fs::path& path, MeshEncoding enco
         if (om.add_face(handles[t.x], handles[t.y], handles[t.z]).is_valid()) continue;
         om.add_face(addVertex(t.x), addVertex(t.y), addVertex(t.z));
     }
-    OpenMesh::IO::Options options = OpenMesh::IO::Options::VertexNormal;
+    // STL carries face normals only (OpenMesh computes them); PLY and OBJ take the vertices'.
+    const bool stl = meshExtension(path) == ".stl";
+    OpenMesh::IO::Options options = stl ? OpenMesh::IO::Options::Default : OpenMesh::IO::Options::VertexNormal;
     if (encoding == MeshEncoding::Binary) options += OpenMesh::IO::Options::Binary;
+    if (stl) {
+        om.request_face_normals();
+        om.update_face_normals();
+    }
     writeThroughTemporary(path, [&](const fs::path& temp) {
         // 9 significant digits: a float survives the ASCII round trip exactly.
         if (!OpenMesh::IO::write_mesh(om, temp.string(), options, 9))

@@ -96,7 +96,7 @@ int main(int argc, char** argv)
     addSceneOptions(probe, options);
 
     std::string output;
-    auto* exportCmd = app.add_subcommand("export", "Write a node's output to a file: volumes .nrrd .nii.gz .mha, images .png .exr, meshes .ply .gltf .glb");
+    auto* exportCmd = app.add_subcommand("export", "Write a node's output to a file: volumes .nrrd .nii.gz .mha, images .png .exr, meshes .ply .stl .obj .gltf .glb");
     exportCmd->add_option("scene", options.scene, "Scene file")->required();
     exportCmd->add_option("--node", node, "Node id, or id.port")->required();
     exportCmd->add_option("-o,--output", output, "Output file")->required();
