@@ -48,4 +48,22 @@ assert centre[0] > 5, centre           # moved right (+x seen from the front, az
 assert abs(centre[2] + 40) < 1, centre  # a horizontal drag keeps the height
 assert abs(radius - 30 * 1.1 ** 3) < 0.1, radius
 PY
-echo "viewer session with a flashlight: all checks passed"
+# The camera panel's standard views: L puts the camera on the patient's left (azimuth 90), as
+# `mgr render` does with that azimuth; the field of view is the panel's too.
+cat >"$work/views.yaml" <<'YAML'
+- idle: true
+- view: L
+- camera: {fov: 40}
+- idle: true
+- screenshot: left.png
+- view: S
+- idle: true
+- screenshot: top.png
+- quit: true
+YAML
+"$mgr" view scene.yaml --size 320x240 --no-cache --script views.yaml 2>stderr.txt || { cat stderr.txt; echo "the camera session failed"; exit 1; }
+"$mgr" render scene.yaml --size 320x240 --no-cache -o left_render.png --set output.camera.azimuth=90 --set output.camera.fov=40
+"$mgr" compare left.png left_render.png --min-ssim 0.98 || { echo "FAIL: the L view is not the render from the left"; exit 1; }
+"$mgr" render scene.yaml --size 320x240 --no-cache -o top_render.png --set output.camera.elevation=89 --set output.camera.fov=40
+"$mgr" compare top.png top_render.png --min-ssim 0.98 || { echo "FAIL: the S view is not the render from above"; exit 1; }
+echo "viewer session with a flashlight and the camera panel: all checks passed"

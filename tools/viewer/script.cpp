@@ -11,7 +11,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::set<std::string> kKinds{"frames", "idle", "set", "write", "replace", "camera", "drag", "slice_drag", "flashlight", "screenshot", "capture", "save", "expect", "stats", "quit"};
+const std::set<std::string> kKinds{"frames", "idle", "set", "write", "replace", "camera", "drag", "slice_drag", "flashlight", "view", "screenshot", "capture", "save", "expect", "stats", "quit"};
 
 void require(bool ok, const SourceMark& mark, const std::string& message)
 {
@@ -30,7 +30,8 @@ void checkArgs(const Action& a, const SourceMark& mark)
     if (a.kind == "screenshot" || a.kind == "save" || a.kind == "capture") require(v.is_string(), mark, a.kind + ": expected a file name");
     if (a.kind == "set" || a.kind == "camera" || a.kind == "expect") require(v.is_object(), mark, a.kind + ": expected a mapping");
     if (a.kind == "camera")
-        require(optional(v, "azimuth", isNumber) && optional(v, "elevation", isNumber) && optional(v, "distance", isNumber), mark,
+        require(optional(v, "azimuth", isNumber) && optional(v, "elevation", isNumber) && optional(v, "distance", isNumber) &&
+                    optional(v, "fov", isNumber), mark,
                 "camera: azimuth, elevation and distance are numbers");
     if (a.kind == "expect")
         require(optional(v, "error", [](const Json& x) { return x.is_boolean(); }) &&
@@ -44,6 +45,8 @@ void checkArgs(const Action& a, const SourceMark& mark)
         require(v.is_object() && v.contains("x") && isNumber(v["x"]) && v.contains("y") && isNumber(v["y"]) && v.contains("pixels") &&
                     isNumber(v["pixels"]),
                 mark, "slice_drag: expected {x: FRACTION, y: FRACTION, pixels: UPWARD}");
+    if (a.kind == "view")
+        require(v.is_string(), mark, "view: expected one of A, P, L, R, S, I");
     if (a.kind == "flashlight")
         require(v.is_object() && !v.empty() && optional(v, "dx", isNumber) && optional(v, "dy", isNumber) && optional(v, "wheel", isNumber),
                 mark, "flashlight: expected {dx: PIXELS, dy: PIXELS, wheel: STEPS}");

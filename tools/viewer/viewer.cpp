@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <iostream>
 
 #include <unistd.h>
@@ -87,6 +88,8 @@ private:
     void handleMouse();
     bool dragSlice(glm::dvec2 pixel, double upward);  // false: no slice there
     bool moveFlashlight(glm::dvec2 pixels, double wheel);  // false: the scene has none
+    bool standardView(const std::string& side);  // A, P, L, R, S, I; false for another
+    void drawCameraPanel();
     void drawCursorPosition();
     void handleKeys();
     void renderPicture();
@@ -409,6 +412,33 @@ void Viewer::drawCursorPosition()
     ImGui::End();
 }
 
+// The radiologist's six views: the camera anterior (A, the default azimuth 0), posterior,
+// on the patient's left or right, above (S) or below (I); the target and distance stay.
+bool Viewer::standardView(const std::string& side)
+{
+    static const std::map<std::string, std::pair<double, double>> kViews{
+        {"A", {0, 0}}, {"P", {180, 0}}, {"L", {90, 0}}, {"R", {-90, 0}}, {"S", {0, 89}}, {"I", {0, -89}}};
+    const auto it = kViews.find(side);
+    if (it == kViews.end()) return false;
+    camera_.azimuth = it->second.first;
+    camera_.elevation = it->second.second;
+    dirty_ = true;
+    return true;
+}
+
+void Viewer::drawCameraPanel()
+{
+    if (!ImGui::CollapsingHeader("camera", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    for (const char* side : {"A", "P", "L", "R", "S", "I"}) {
+        if (ImGui::SmallButton(side)) standardView(side);
+        ImGui::SameLine();
+    }
+    if (ImGui::SmallButton("reset")) camera_ = sceneCamera_, dirty_ = true;
+    ImGui::Text("azimuth %.0f, elevation %.0f", camera_.azimuth, camera_.elevation);
+    float fov = static_cast<float>(camera_.fov);
+    if (ImGui::SliderFloat("field of view", &fov, 5.0f, 90.0f, "%.0f deg")) camera_.fov = fov, dirty_ = true, lastEdit_ = Clock::now();
+}
+
 void Viewer::drawPanels()
 {
     ImGui::SetNextWindowPos({10, 10}, ImGuiCond_FirstUseEver);
@@ -430,6 +460,7 @@ void Viewer::drawPanels()
         ImGui::SameLine();
         if (ImGui::SmallButton("revert")) live_.clearEdits(), live_.reload();
     }
+    drawCameraPanel();
     ImGui::Separator();
     for (const Edit& e : drawControls(live_.controls(), live_.edits())) edit(e.key, e.value);
     ImGui::PopItemWidth();
@@ -597,10 +628,15 @@ bool Viewer::stepAction(const Action& a)
         std::cerr << options_.script << ":" << a.line << ": the scene has no shape.flashlight\n";
         exitCode_ = 1;
     }
+    if (a.kind == "view" && !standardView(a.args.get<std::string>())) {
+        std::cerr << options_.script << ":" << a.line << ": the views are A, P, L, R, S and I\n";
+        exitCode_ = 1;
+    }
     if (a.kind == "camera") {
         camera_.azimuth = a.args.value("azimuth", camera_.azimuth);
         camera_.elevation = a.args.value("elevation", camera_.elevation);
         if (a.args.contains("distance")) camera_.distance = a.args["distance"].get<double>();
+        if (a.args.contains("fov")) camera_.fov = a.args["fov"].get<double>();
         dirty_ = true;
     }
     if (a.kind == "screenshot") screenshot(at(a.args.get<std::string>()));
