@@ -470,8 +470,10 @@ TEST_CASE("nodes/shape.mesh: STL (binary and ASCII) and OBJ are written as well 
 {
     TempDir dir;
     const Mesh original = octahedron();
-    for (const auto& [name, encoding] : std::vector<std::pair<std::string, MeshEncoding>>{
+    for (const auto& file : std::vector<std::pair<std::string, MeshEncoding>>{
              {"binary.stl", MeshEncoding::Binary}, {"ascii.stl", MeshEncoding::Ascii}, {"mesh.obj", MeshEncoding::Binary}}) {
+        const std::string& name = file.first;
+        const MeshEncoding encoding = file.second;
         CAPTURE(name);
         writeMesh(original, dir / name, encoding);
         const Mesh back = readMesh(dir / name);
