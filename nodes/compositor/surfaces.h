@@ -66,11 +66,11 @@ public:
     // Draws every layer for the view at `time` into targets of `size`, kept between frames of one
     // size; what the importance pass (rendered for this view) culls of each layer is not drawn.
     const SurfaceTargets& render(const gl::Context& context, const View& view, glm::ivec2 size, double time,
-                                 const ImportancePass& importance = {}) const;
+                                 const ImportancePass& importance) const;
     // The on-top layers, over what `target` holds, blended, without the depth test: after the
     // compositor has drawn into it.
     void drawOnTop(const gl::Context& context, const View& view, double time, const gl::Framebuffer& target,
-                   const ImportancePass& importance = {}) const;
+                   const ImportancePass& importance) const;
     // Binds the last render's targets to a program that merges them (u_opaque_color,
     // u_opaque_depth, u_peel_color[k], u_peel_depth[k] for k < slots, u_peels) from texture
     // unit `firstUnit` on; returns the next free unit. Slots the pass does not draw get the

@@ -118,7 +118,7 @@ float mgr_importance_kept_along(MgrImportanceRay r, float t)
     float kept = 1.0;
     for (int k = 0; k < MGR_IMPORTANCE; ++k) {
         vec4 p = r.clip0[k] + t * r.clipStep[k];  // u_imp_view_projection maps to texels: no bias here
-        vec2 texel = p.xy / p.w;
+        vec2 texel = p.xy / max(p.w, 1e-6);  // behind the source (w <= 0) is outside anyway
         bool inMap = p.w > 0.0 && all(greaterThanEqual(texel, vec2(0.0))) && all(lessThan(texel, vec2(MGR_IMPORTANCE_MAP_SIZE)));
         vec2 m = texelFetch(u_imp_map[k], ivec2(clamp(texel, vec2(0.0), vec2(MGR_IMPORTANCE_MAP_SIZE - 1.0))), 0).rg;
         float surface = u_imp_keep[k] != 0 ? -m.g : m.r;
