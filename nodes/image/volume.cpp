@@ -21,6 +21,8 @@ RawLayout rawLayout(const NodeContext& c)
     return layout;
 }
 
+std::string series(const NodeContext& c) { return c.has("series") ? c.text("series") : std::string(); }
+
 // Window and units from the scene win over what the file says.
 void applyOverrides(const NodeContext& c, Volume& v)
 {
@@ -41,9 +43,9 @@ void check(NodeContext& c)
     }
     try {
         if (c.has("raw")) rawDataOffset(c.file("file"), rawLayout(c));
-        else readVolumeInfo(c.file("file"));
+        else readVolumeInfo(c.file("file"), series(c));
     } catch (const IoError& e) {
-        throw c.error("file", e.what());
+        throw c.error(c.has("series") ? "series" : "file", e.what());
     }
 }
 
@@ -51,9 +53,9 @@ Outputs evaluate(NodeContext& c)
 {
     auto volume = std::make_shared<Volume>();
     try {
-        *volume = c.has("raw") ? readRawVolume(c.file("file"), rawLayout(c)) : readVolume(c.file("file"));
+        *volume = c.has("raw") ? readRawVolume(c.file("file"), rawLayout(c)) : readVolume(c.file("file"), series(c));
     } catch (const IoError& e) {
-        throw c.error("file", e.what());
+        throw c.error(c.has("series") ? "series" : "file", e.what());
     }
     applyOverrides(c, *volume);
     return {{"volume", volume}};

@@ -1,6 +1,7 @@
 #include <doctest/doctest.h>
 
 #include "runtime/io/volume_io.h"
+#include "tests/support/dicom_series.h"
 #include "tests/support/harness.h"
 
 using namespace mgr;
@@ -69,4 +70,28 @@ TEST_CASE("nodes/image.volume: the cranium CT is 256 x 256 x 108 at 0.957 mm, in
     CHECK(ct->range[0].min == doctest::Approx(-1024));  // air, as scanners store it
     CHECK(ct->range[0].max > 1500);                      // cortical bone and teeth
     CHECK(ct->range[0].max < 3072);
+}
+
+TEST_CASE("nodes/image.volume: 'series' picks one DICOM series of a folder; without it, several are an error")
+{
+    TempDir dir;
+    Geometry g;
+    g.size = {4, 4, 3};
+    g.spacing = {1, 1, 2};
+    for (int n : {1, 2}) {
+        const Volume v = makeVolume(g, ScalarType::I16, [n](int i, int, int) { return 100 * n + i; });
+        writeDicomSeries(v, dir / "study" / std::to_string(n),
+                         {.uid = "1.2.3." + std::to_string(n), .description = "series " + std::to_string(n), .number = n});
+    }
+    const std::string head = "mgr: 1\nnodes:\n  ct:\n    type: image.volume\n    file: " + (dir / "study").string() + "\n";
+    writeText(dir / "s.yaml", head + "    series: series 2\n");
+    CHECK(loadFile(dir / "s.yaml")->evaluateAs<Volume>("ct")->range[0].min == doctest::Approx(200));
+    const SceneError none = expectSceneError(head);
+    CHECK(none.field() == "file");
+    CHECK(none.line() == 5);
+    CHECK(none.message().find("2 DICOM series here") != std::string::npos);
+    const SceneError wrong = expectSceneError(head + "    series: '3'\n");
+    CHECK(wrong.field() == "series");
+    CHECK(wrong.line() == 6);
+    CHECK(wrong.message().find("#2 1.2.3.2 'series 2'") != std::string::npos);
 }

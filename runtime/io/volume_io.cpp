@@ -1,10 +1,10 @@
 #include "runtime/io/volume_io.h"
 
+#include "runtime/io/dicom_series.h"
 #include "runtime/io/nifti_header.h"
 
 #include <itkGDCMImageIO.h>
 #include <itkGDCMImageIOFactory.h>
-#include <itkGDCMSeriesFileNames.h>
 #include <itkImage.h>
 #include <itkImageIOFactory.h>
 #include <itkImageSeriesReader.h>
@@ -472,16 +472,17 @@ itk::ImageIOBase::Pointer openImageIo(const fs::path& path)
     return io;
 }
 
-std::vector<std::string> seriesFiles(const fs::path& dir)
+// The chosen series of a folder or DICOMDIR.
+DicomSeries pickSeries(const fs::path& where, const std::string& choice)
 {
-    registerFactories();
-    auto names = itk::GDCMSeriesFileNames::New();
-    names->SetUseSeriesDetails(true);
-    names->SetDirectory(dir.string());
-    const auto& uids = names->GetSeriesUIDs();
-    if (uids.empty()) throw IoError(quoted(dir) + ": the folder holds no DICOM series");
-    // Several series in one folder: the first, as GDCM orders them (documented in docs/io.md).
-    return names->GetFileNames(uids.front());
+    return chooseSeries(findDicomSeries(where), choice, where);
+}
+
+std::vector<std::string> fileNames(const DicomSeries& series)
+{
+    std::vector<std::string> names;
+    for (const auto& file : series.files) names.push_back(file.string());
+    return names;
 }
 
 template <class T> Volume readSeriesAs(const std::vector<std::string>& files, VolumeInfo info)
@@ -500,13 +501,13 @@ template <class T> Volume readSeriesAs(const std::vector<std::string>& files, Vo
     return v;
 }
 
-Volume readSeries(const fs::path& dir)
+Volume readSeries(const DicomSeries& series, const fs::path& where)
 {
-    const auto files = seriesFiles(dir);
+    const auto files = fileNames(series);
     VolumeInfo info = infoFromIo(*openImageIo(files.front()), files.front());
     info.geometry.size.z = static_cast<int>(files.size());
-    if (info.components != 1) throw IoError(quoted(dir) + ": multi-component DICOM series are not supported");
-    checkVolumeSize(info.geometry.size, 1, info.scalar, quoted(dir));
+    if (info.components != 1) throw IoError(quoted(where) + ": multi-component DICOM series are not supported");
+    checkVolumeSize(info.geometry.size, 1, info.scalar, quoted(where));
     return visitScalar(info.scalar, [&](auto t) { return readSeriesAs<typename decltype(t)::type>(files, info); });
 }
 
@@ -597,37 +598,95 @@ std::string layoutText(const glm::ivec3& size, int components, ScalarType scalar
            std::to_string(components) + " " + scalarName(scalar);
 }
 
-VolumeInfo readVolumeInfo(const fs::path& path)
+namespace {
+
+// A folder or a DICOMDIR: a DICOM series to choose from.
+bool isSeriesSource(const fs::path& path)
+{
+    std::error_code ec;
+    return fs::is_directory(path, ec) || isDicomdir(path);
+}
+
+void checkExists(const fs::path& path)
 {
     std::error_code ec;
     if (!fs::exists(path, ec)) throw IoError(quoted(path) + ": no such file or folder");
     if (!fs::is_directory(path, ec)) checkRegularFile(path, UINT64_MAX);
+}
+
+VolumeInfo seriesInfo(const DicomSeries& series)
+{
+    const std::string first = series.files.front().string();
+    VolumeInfo info = infoFromIo(*openImageIo(first), first);
+    info.geometry.size.z = static_cast<int>(series.files.size());
+    if (series.positions.size() > 1)  // one file's header does not know the step
+        info.geometry.spacing.z = (series.positions.back() - series.positions.front()) / double(series.positions.size() - 1);
+    info.files = series.files.size();
+    info.format = "DICOM series";
+    info.series = series.summary();
+    return info;
+}
+
+Volume readSeriesDirect(const DicomSeries& series, const fs::path& where)
+{
+    try {
+        gdcmWarnings().str("");
+        gdcm::Trace::WarningOn();  // GDCMImageIO may have turned them off; checkGdcmWarnings needs them
+        Volume v = readSeries(series, where);
+        checkGdcmWarnings(where);
+        v.computeRange();
+        return v;
+    } catch (const itk::ExceptionObject& e) {
+        throw IoError(quoted(where) + ": cannot read the series' voxels (truncated or corrupt?): " + e.GetDescription());
+    }
+}
+
+}  // namespace
+
+VolumeInfo readVolumeInfo(const fs::path& path, const std::string& series)
+{
+    checkExists(path);
+    if (isSeriesSource(path)) {
+        const DicomSeries chosen = pickSeries(path, series);
+        if (chosen.files.size() == 1) {  // one slice, or one multi-frame file
+            VolumeInfo info = readVolumeInfo(chosen.files.front());
+            info.series = chosen.summary();
+            return info;
+        }
+        rehearseDicom(path, [&] { seriesInfo(chosen); });
+        return seriesInfo(chosen);
+    }
+    if (!series.empty()) throw IoError(quoted(path) + ": 'series' picks a DICOM series from a folder or a DICOMDIR, and this is one file");
     if (mayBeDicom(path)) rehearseDicom(path, [&] { readInfoDirect(path); });
     return readInfoDirect(path);
 }
 
-Volume readVolume(const fs::path& path)
+Volume readVolume(const fs::path& path, const std::string& series)
 {
-    std::error_code ec;
-    if (!fs::exists(path, ec)) throw IoError(quoted(path) + ": no such file or folder");
-    if (!fs::is_directory(path, ec)) checkRegularFile(path, UINT64_MAX);
+    checkExists(path);
+    if (isSeriesSource(path)) {
+        const DicomSeries chosen = pickSeries(path, series);
+        if (chosen.files.size() == 1) return readVolume(chosen.files.front());
+        rehearseDicom(path, [&] { readSeriesDirect(chosen, path); });
+        return readSeriesDirect(chosen, path);
+    }
+    if (!series.empty()) throw IoError(quoted(path) + ": 'series' picks a DICOM series from a folder or a DICOMDIR, and this is one file");
     if (mayBeDicom(path)) rehearseDicom(path, [&] { readVolumeDirect(path); });
     return readVolumeDirect(path);
+}
+
+std::vector<std::string> listDicomSeries(const fs::path& path)
+{
+    std::vector<std::string> lines;
+    if (!isSeriesSource(path)) return lines;
+    for (const auto& s : findDicomSeries(path)) lines.push_back(s.summary());
+    return lines;
 }
 
 namespace {
 
 VolumeInfo readInfoDirect(const fs::path& path)
 {
-    std::error_code ec;
-    if (fs::is_directory(path, ec)) {
-        const auto files = seriesFiles(path);
-        VolumeInfo info = infoFromIo(*openImageIo(files.front()), files.front());
-        info.geometry.size.z = static_cast<int>(files.size());
-        info.files = files.size();
-        info.format = "DICOM series";
-        return info;
-    }
     auto io = openImageIo(path);
     VolumeInfo info = infoFromIo(*io, path);
     info.format = formatName(*io);
@@ -651,15 +710,8 @@ void applyNiftiOrientation(const fs::path& path, VolumeInfo& info)
 Volume readVolumeDirect(const fs::path& path)
 {
     try {
-        std::error_code ec;
         gdcmWarnings().str("");
         gdcm::Trace::WarningOn();  // GDCMImageIO may have turned them off; checkGdcmWarnings needs them
-        if (fs::is_directory(path, ec)) {
-            Volume v = readSeries(path);
-            checkGdcmWarnings(path);
-            v.computeRange();
-            return v;
-        }
         const VolumeInfo info = readInfoDirect(path);
         auto io = openImageIo(path);
         Volume v = Volume::allocate(info.geometry, info.scalar, info.components);

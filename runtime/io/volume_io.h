@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "runtime/model/volume.h"
 
@@ -21,15 +22,21 @@ struct VolumeInfo {
     std::optional<Window> window;  // from the file's own metadata, when it has one
     std::optional<double> doseScaling;  // DICOM RT dose: Gy per stored unit (3004,000E)
     std::string orientation;  // NIfTI: which transform placed the grid (sform, qform or neither)
+    std::string series;       // DICOM: the series read, as DicomSeries::summary() words it
     std::uint64_t dataBytes() const;
 };
 
 // Header only. Throws IoError naming the file: unreadable, unknown format, more than 3-D,
-// truncated (expected vs actual bytes), or too large to load.
-VolumeInfo readVolumeInfo(const std::filesystem::path& path);
+// truncated (expected vs actual bytes), or too large to load. A folder or a DICOMDIR holds
+// DICOM series: `series` picks one (UID, description or number; see chooseSeries), and may be
+// empty only when there is one.
+VolumeInfo readVolumeInfo(const std::filesystem::path& path, const std::string& series = {});
 
 // The whole volume, in its native voxel type; range computed.
-Volume readVolume(const std::filesystem::path& path);
+Volume readVolume(const std::filesystem::path& path, const std::string& series = {});
+
+// The DICOM series of a folder or DICOMDIR, one summary line each; empty for other files.
+std::vector<std::string> listDicomSeries(const std::filesystem::path& path);
 
 // Writes by extension (.nrrd, .nhdr, .nii, .nii.gz, .mha, .mhd) through a temporary file and a
 // rename; a failed write leaves no file. The window, if any, is stored as metadata.

@@ -24,7 +24,7 @@ std::string joined(const glm::dvec3& v)
 }
 }  // namespace
 
-void writeDicomSeries(const Volume& volume, const fs::path& dir)
+void writeDicomSeries(const Volume& volume, const fs::path& dir, const DicomSeriesOptions& options)
 {
     using Image3 = itk::Image<std::int16_t, 3>;
     using Image2 = itk::Image<std::int16_t, 2>;
@@ -40,8 +40,10 @@ void writeDicomSeries(const Volume& volume, const fs::path& dir)
         auto& d = storage[static_cast<std::size_t>(k)];
         itk::EncapsulateMetaData<std::string>(d, "0008|0060", "CT");
         itk::EncapsulateMetaData<std::string>(d, "0020|000d", "1.2.826.0.1.3680043.2.1125.1");
-        itk::EncapsulateMetaData<std::string>(d, "0020|000e", "1.2.826.0.1.3680043.2.1125.1.2");
-        itk::EncapsulateMetaData<std::string>(d, "0008|0018", "1.2.826.0.1.3680043.2.1125.1.2." + std::to_string(k + 1));
+        itk::EncapsulateMetaData<std::string>(d, "0020|000e", options.uid);
+        itk::EncapsulateMetaData<std::string>(d, "0008|103e", options.description);
+        itk::EncapsulateMetaData<std::string>(d, "0020|0011", std::to_string(options.number));
+        itk::EncapsulateMetaData<std::string>(d, "0008|0018", options.uid + "." + std::to_string(k + 1));
         itk::EncapsulateMetaData<std::string>(d, "0020|0013", std::to_string(k + 1));
         itk::EncapsulateMetaData<std::string>(d, "0020|0032", joined(g.indexToWorld({0, 0, k})));
         itk::EncapsulateMetaData<std::string>(
@@ -52,7 +54,7 @@ void writeDicomSeries(const Volume& volume, const fs::path& dir)
         itk::EncapsulateMetaData<std::string>(d, "0028|1053", "1");
         dictionaries.push_back(&d);
         // Reverse name order: the reader must sort by position, not by file name.
-        files.push_back((dir / ("slice" + std::to_string(1000 - k) + ".dcm")).string());
+        files.push_back((dir / (options.prefix + std::to_string(1000 - k) + ".dcm")).string());
     }
     auto io = itk::GDCMImageIO::New();
     io->KeepOriginalUIDOn();
@@ -62,6 +64,7 @@ void writeDicomSeries(const Volume& volume, const fs::path& dir)
     writer->SetFileNames(files);
     writer->SetMetaDataDictionaryArray(&dictionaries);
     writer->Update();
+    if (options.skipSlice >= 0) fs::remove(files[static_cast<std::size_t>(options.skipSlice)]);
 }
 
 }  // namespace mgr::test

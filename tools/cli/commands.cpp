@@ -123,12 +123,19 @@ int describeFile(std::ostream& out, const fs::path& path, const InfoOptions& opt
         out << "format:     2D image\n" << "image:      " << image.describe() << "\n";
         return 0;
     }
-    const VolumeInfo info = readVolumeInfo(path);
+    const auto series = listDicomSeries(path);
+    if (series.size() > 1) {
+        out << "series:     " << series.size() << " DICOM series (pick one with --series, or 'series:' in a scene)\n";
+        for (const auto& line : series) out << "  " << line << "\n";
+        if (options.series.empty()) return 0;
+    }
+    const VolumeInfo info = readVolumeInfo(path, options.series);
     out << "format:     " << info.format << (info.files > 1 ? " (" + std::to_string(info.files) + " files)" : "")
               << "\n";
+    if (!info.series.empty()) out << "series:     " << info.series << "\n";
     if (!info.orientation.empty()) out << "placed by:  " << info.orientation << "\n";
     Labels v;
-    static_cast<Volume&>(v) = readVolume(path);
+    static_cast<Volume&>(v) = readVolume(path, options.series);
     printVolume(out, v);
     if (!options.table.empty()) v.table = readLabelTable(options.table);
     if (options.labels || !options.table.empty()) printLabelCounts(out, v);

@@ -12,6 +12,7 @@ struct InfoOptions {
     bool dot = false;     // a scene's graph as Graphviz
     bool labels = false;  // count the label values of an integer volume
     std::string table;    // names for those values
+    std::string series;   // a folder's or DICOMDIR's DICOM series to describe
 };
 int infoCommand(const std::string& file, const SceneOptions& options, const InfoOptions& info);
 // `ras`: the point is in RAS (3D Slicer's world), not MGR's LPS.

@@ -80,10 +80,11 @@ int main(int argc, char** argv)
     std::string file;
     InfoOptions infoOptions;
     auto* info = app.add_subcommand("info", "Describe a volume, label table, 2D image, or a scene's evaluated nodes");
-    info->add_option("file", file, "Image file, DICOM folder, label table (.txt, .lut) or scene (.yaml)")->required();
+    info->add_option("file", file, "Image file, DICOM folder or DICOMDIR, label table (.txt, .lut) or scene (.yaml)")->required();
     info->add_flag("--dot", infoOptions.dot, "For a scene: print its graph in Graphviz format");
     info->add_flag("--labels", infoOptions.labels, "For an integer volume: count each label value");
     info->add_option("--table", infoOptions.table, "Label table naming those values (implies --labels)");
+    info->add_option("--series", infoOptions.series, "For a DICOM folder or DICOMDIR: the series to describe (UID, description or number)");
     addSceneOptions(info, options);
 
     std::string node, at;

@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "runtime/base/paths.h"
+#include "runtime/io/dicom_series.h"
 #include "runtime/io/volume_io.h"
 #include "runtime/engine/scene_error.h"
 #include "tests/support/dicom_series.h"
@@ -234,6 +235,87 @@ TEST_CASE("runtime/io: a DICOM series folder is sorted by position and keeps its
     checkSameGeometry(r.geometry, v.geometry);
     CHECK(r.at(r.index(3, 2, 4)) == doctest::Approx(3 + 20 + 400 - 1000));
     CHECK(r.units == "HU");
+}
+
+namespace {
+Volume smallCt(int slices)
+{
+    Geometry g;
+    g.size = {6, 5, slices};
+    g.spacing = {0.7, 0.7, 2.0};
+    g.origin = {-10, -5, 20};
+    return makeVolume(g, ScalarType::I16, [](int i, int j, int k) { return i + 10 * j + 100 * k - 1000; });
+}
+}  // namespace
+
+TEST_CASE("runtime/io: a folder tree with two series: listed, an error without a choice, picked by UID, description or number")
+{
+    TempDir dir;
+    writeDicomSeries(smallCt(4), dir / "study" / "a", {.uid = "1.2.3.4.1", .description = "T1 axial", .number = 3});
+    writeDicomSeries(smallCt(7), dir / "study" / "b" / "deeper", {.uid = "1.2.3.4.2", .description = "CT soft", .number = 7});
+    writeText(dir / "study" / "notes.txt", "not DICOM\n");  // skipped, not an error
+    writeText(dir / "study" / "a" / "DICM", std::string(200, '\0'));  // zero-filled: skipped
+
+    const auto listing = listDicomSeries(dir / "study");
+    REQUIRE(listing.size() == 2);
+    CHECK(listing[0].find("#3 1.2.3.4.1 'T1 axial' CT, 4 files, 6 x 5") == 0);
+    CHECK(listing[1].find("#7 1.2.3.4.2 'CT soft' CT, 7 files") == 0);
+
+    CHECK_THROWS_WITH_AS(readVolumeInfo(dir / "study"),
+                         doctest::Contains("2 DICOM series here; pick one with 'series:'"), IoError);
+    CHECK(readVolume(dir / "study", "T1 axial").geometry.size.z == 4);
+    CHECK(readVolume(dir / "study", "7").geometry.size.z == 7);
+    const Volume b = readVolume(dir / "study", "1.2.3.4.2");
+    checkSameGeometry(b.geometry, smallCt(7).geometry);
+    CHECK(b.at(b.index(2, 1, 6)) == doctest::Approx(2 + 10 + 600 - 1000));
+    CHECK(readVolumeInfo(dir / "study", "CT soft").series.find("1.2.3.4.2") != std::string::npos);
+    CHECK_THROWS_WITH_AS(readVolumeInfo(dir / "study", "T2"), doctest::Contains("no DICOM series is 'T2'"), IoError);
+    // A folder with one series needs no choice; a file takes none.
+    CHECK(readVolumeInfo(dir / "study" / "a").files == 4);
+    CHECK_THROWS_WITH_AS(readVolumeInfo(dir / "study" / "notes.txt", "7"), doctest::Contains("this is one file"), IoError);
+    CHECK_THROWS_WITH_AS(readVolumeInfo(dir / "study" / "b" / "nothing"), doctest::Contains("no such file"), IoError);
+}
+
+TEST_CASE("runtime/io: a gap or two slices at one position in a series are errors that name the files")
+{
+    TempDir dir;
+    writeDicomSeries(smallCt(6), dir / "gap", {.skipSlice = 3});
+    CHECK_THROWS_WITH_AS(readVolume(dir / "gap"), doctest::Contains("uneven slice spacing"), IoError);
+    CHECK_THROWS_WITH_AS(readVolumeInfo(dir / "gap"), doctest::Contains("'slice998.dcm' and 'slice996.dcm' are 4 mm apart, the series' other slices 2 mm"), IoError);
+    CHECK(listDicomSeries(dir / "gap").front().find("not one volume") != std::string::npos);
+
+    // The same series written twice under other names: every position holds two slices.
+    writeDicomSeries(smallCt(3), dir / "twice", {.prefix = "a"});
+    writeDicomSeries(smallCt(3), dir / "twice", {.prefix = "b"});
+    CHECK_THROWS_WITH_AS(readVolumeInfo(dir / "twice"), doctest::Contains("lie at the same position"), IoError);
+
+    // Two slices have one step: nothing to compare, so they read.
+    writeDicomSeries(smallCt(2), dir / "two");
+    CHECK(readVolumeInfo(dir / "two").geometry.spacing.z == doctest::Approx(2.0));
+    CHECK(readVolume(dir / "two").geometry.spacing.z == doctest::Approx(2.0));
+}
+
+TEST_CASE("runtime/io: pydicom's DICOMDIR and its folder list the same 13 series; a localizer and a gap are named")
+{
+    if (!haveSampleData()) {
+        MESSAGE("skipped: run tools/fetch-data.sh");
+        return;
+    }
+    const fs::path root = fs::path(MGR_DATA_DIR) / "dicom" / "test_files" / "dicomdirtests";
+    CHECK(isDicomdir(root / "DICOMDIR"));
+    CHECK_FALSE(isDicomdir(root / "98892003" / "MR2" / "4950"));
+    const auto fromDicomdir = listDicomSeries(root / "DICOMDIR");
+    const auto fromFolder = listDicomSeries(root);
+    CHECK(fromDicomdir.size() == 13);
+    CHECK(fromFolder.size() == 13);
+    const Volume ct = readVolume(root / "DICOMDIR", "SmartScore - Gated 0.5 sec");
+    CHECK(ct.geometry.size == glm::ivec3(16, 16, 5));
+    CHECK(ct.geometry.spacing.z == doctest::Approx(2.5));
+    CHECK(ct.units == "HU");
+    // ITK alone reads 'Routine Brain' with a 68 mm spacing and a warning.
+    CHECK_THROWS_WITH_AS(readVolumeInfo(root, "Routine Brain"), doctest::Contains("202.5 mm apart"), IoError);
+    CHECK_THROWS_WITH_AS(readVolumeInfo(root, "700"), doctest::Contains("oriented differently"), IoError);
+    CHECK_THROWS_WITH_AS(readVolumeInfo(root, "FAST LOCALIZER"), doctest::Contains("several DICOM series are"), IoError);
 }
 
 TEST_CASE("runtime/io: real DICOM from pydicom's test files")
