@@ -2,6 +2,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "runtime/base/paths.h"
 #include "runtime/io/label_table.h"
 #include "runtime/io/volume_io.h"
 #include "runtime/engine/node_context.h"
@@ -52,29 +53,66 @@ LabelTable loadTable(const NodeContext& c, const Labels* labels)
     return table;
 }
 
+std::optional<int> layerOf(const NodeContext& c)
+{
+    return c.has("layer") ? std::optional<int>(c.integer("layer")) : std::nullopt;
+}
+
+// A volume with one component, or a segmentation's layers.
+void checkLayout(const NodeContext& c, const VolumeInfo& info)
+{
+    if (info.segments.empty() && c.has("layer"))
+        throw c.error("layer", "'layer' picks a layer of a 3D Slicer segmentation, and " + quoted(c.file("file")) +
+                                   " has no Segment keys");
+    if (info.segments.empty() && info.components != 1)
+        throw c.error("file", "a label volume has one component, this one has " + std::to_string(info.components));
+    for (const auto& s : info.segments)
+        if (s.layer >= info.components)
+            throw c.error("file", "segment '" + s.name + "' is in layer " + std::to_string(s.layer) + ", and " +
+                                      quoted(c.file("file")) + " has " + std::to_string(info.components) +
+                                      (info.components == 1 ? " layer" : " layers"));
+    if (c.has("layer") && c.integer("layer") >= info.components)
+        throw c.error("layer", "layer " + std::to_string(c.integer("layer")) + " asked for; " + quoted(c.file("file")) +
+                                   " has " + std::to_string(info.components) + (info.components == 1 ? " layer" : " layers"));
+}
+
 void check(NodeContext& c)
 {
     try {
-        const VolumeInfo info = readVolumeInfo(c.file("file"));
-        if (info.components != 1) throw c.error("file", "a label volume has one component");
+        checkLayout(c, readVolumeInfo(c.file("file")));
     } catch (const IoError& e) {
         throw c.error("file", e.what());
     }
     loadTable(c, nullptr);
 }
 
+// The file's labels; a segmentation's segments give the names and colours.
+void readLabels(NodeContext& c, Labels& labels)
+{
+    const VolumeInfo info = readVolumeInfo(c.file("file"));
+    checkLayout(c, info);
+    Volume volume = readVolume(c.file("file"));
+    if (info.segments.empty()) {
+        static_cast<Volume&>(labels) = std::move(volume);
+        return;
+    }
+    std::vector<std::string> overlaps;
+    labels = labelsFromSegments(volume, info.segments, layerOf(c), quoted(c.file("file")), overlaps);
+    labels.notes = std::move(overlaps);
+}
+
 Outputs evaluate(NodeContext& c)
 {
     auto labels = std::make_shared<Labels>();
     try {
-        static_cast<Volume&>(*labels) = readVolume(c.file("file"));
+        readLabels(c, *labels);
     } catch (const IoError& e) {
         throw c.error("file", e.what());
     }
     makeIntegral(c, *labels);
     if (const auto motion = c.transform()) moveRigidly(*labels, *motion);
     labels->window.reset();
-    labels->table = loadTable(c, labels.get());
+    if (c.has("table") || c.has("lut") || labels->table.entries.empty()) labels->table = loadTable(c, labels.get());
     return {{"labels", labels}};
 }
 

@@ -1,5 +1,7 @@
 #include <doctest/doctest.h>
 
+#include "runtime/io/segmentation.h"
+#include "runtime/io/volume_io.h"
 #include "tests/support/harness.h"
 
 using namespace mgr;
@@ -92,4 +94,116 @@ TEST_CASE("nodes/image.labels: a transform moves the grid about the given center
     CHECK(a->at(a->index(1, 2, 0)) == 9);
     CHECK(glm::length(b->geometry.origin - glm::dvec3(0, -2, 5)) < 1e-9);
     CHECK(b->geometry.direction == g.direction);
+}
+
+namespace {
+// A 3D Slicer segmentation as Slicer writes one with overlapping segments: the first axis is
+// the layer ("kinds: list domain domain domain"), segments named by Segment<N>_* keys.
+// Layer 0: 'liver left' (x < 2) and 'liver right' (x >= 2); layer 1: 'tumor', a 2 x 2 x 1
+// block that overlaps both.
+void writeTwoLayerSegmentation(const std::filesystem::path& file, const std::string& extraKeys = "")
+{
+    std::string header = "NRRD0004\ntype: unsigned char\ndimension: 4\nspace: left-posterior-superior\n"
+                         "sizes: 2 4 4 3\nspace directions: none (1,0,0) (0,1,0) (0,0,2)\n"
+                         "kinds: list domain domain domain\nencoding: raw\nspace origin: (10,20,30)\n"
+                         "Segment0_ID:=Segment_1\nSegment0_Name:=liver left\nSegment0_Color:=1 0 0\n"
+                         "Segment0_Layer:=0\nSegment0_LabelValue:=1\n"
+                         "Segment1_ID:=Segment_2\nSegment1_Name:=liver right\nSegment1_Color:=0 1 0\n"
+                         "Segment1_Layer:=0\nSegment1_LabelValue:=2\n"
+                         "Segment2_ID:=Segment_3\nSegment2_Name:=tumor\nSegment2_Color:=0 0 1\n"
+                         "Segment2_Layer:=1\nSegment2_LabelValue:=1\n" +
+                         extraKeys + "\n";
+    std::string voxels;
+    for (int k = 0; k < 3; ++k)
+        for (int j = 0; j < 4; ++j)
+            for (int i = 0; i < 4; ++i) {
+                voxels += static_cast<char>(i < 2 ? 1 : 2);
+                voxels += static_cast<char>(k == 1 && j >= 1 && j <= 2 && i >= 1 && i <= 2 ? 1 : 0);
+            }
+    writeText(file, header + voxels);
+}
+}  // namespace
+
+TEST_CASE("nodes/image.labels: a two-layer Slicer segmentation: names, colours, merged values, overlaps warned, one layer alone")
+{
+    TempDir dir;
+    writeTwoLayerSegmentation(dir / "liver.seg.nrrd");
+    writeText(dir / "s.yaml", "mgr: 1\nnodes:\n  all: {type: image.labels, file: liver.seg.nrrd}\n"
+                              "  tumor: {type: image.labels, file: liver.seg.nrrd, layer: 1}\n");
+    auto f = loadFile(dir / "s.yaml");
+    auto all = f->evaluateAs<Labels>("all");
+    // The tumor's value 1 is taken by 'liver left' in layer 0: it becomes 3.
+    REQUIRE(all->table.entries.size() == 3);
+    CHECK(all->table.find(1)->name == "liver left");
+    CHECK(all->table.find(2)->color == glm::vec4(0, 1, 0, 1));
+    CHECK(all->table.find(3)->name == "tumor");
+    CHECK(all->at(all->index(1, 1, 1)) == 3);  // the later layer wins
+    CHECK(all->at(all->index(0, 1, 1)) == 1);
+    CHECK(all->at(all->index(3, 0, 2)) == 2);
+    const auto counts = all->histogram();
+    REQUIRE(counts.size() == 3);
+    CHECK(counts[2] == std::pair<int, std::size_t>{3, 4});
+    REQUIRE(all->warnings().size() == 2);
+    CHECK(all->warnings()[0].find("'liver left' (layer 0) and 'tumor' (layer 1) overlap in 2 voxels") != std::string::npos);
+    CHECK(all->geometry.origin == glm::dvec3(10, 20, 30));
+    CHECK(all->geometry.spacing.z == doctest::Approx(2));
+
+    auto tumor = f->evaluateAs<Labels>("tumor");
+    REQUIRE(tumor->table.entries.size() == 1);
+    CHECK(tumor->table.find(1)->name == "tumor");
+    CHECK(tumor->histogram().back() == std::pair<int, std::size_t>{1, 4});
+    CHECK(tumor->warnings().empty());
+}
+
+TEST_CASE("nodes/image.labels: a label volume written as .seg.nrrd reads back with the same values, names and colours")
+{
+    if (!haveSampleData()) {
+        MESSAGE("skipped: run tools/fetch-data.sh");
+        return;
+    }
+    TempDir dir;
+    const auto cranium = std::filesystem::path(MGR_DATA_DIR) / "cranium";
+    writeText(dir / "s.yaml", "mgr: 1\nnodes:\n  atlas: {type: image.labels, file: " + (cranium / "labels.nrrd").string() +
+                                  ", table: " + (cranium / "labels.txt").string() + "}\n");
+    auto atlas = loadFile(dir / "s.yaml")->evaluateAs<Labels>("atlas");
+    writeVolume(*atlas, dir / "a.seg.nrrd", segmentKeys(*atlas));
+    writeText(dir / "back.yaml", "mgr: 1\nnodes:\n  back: {type: image.labels, file: a.seg.nrrd}\n");
+    auto back = loadFile(dir / "back.yaml")->evaluateAs<Labels>("back");
+    CHECK(back->histogram() == atlas->histogram());
+    REQUIRE(back->table.entries.size() == atlas->histogram().size() - 1);  // every value but 0
+    for (const auto& [value, count] : atlas->histogram()) {
+        if (value == 0) continue;
+        CAPTURE(value);
+        REQUIRE(back->table.find(value));
+        CHECK(back->table.find(value)->name == atlas->table.nameOf(value));
+        const glm::vec4 a = atlas->table.colorOf(value), b = back->table.find(value)->color;
+        CHECK(glm::length(a - b) < 1e-4f);
+    }
+    CHECK(readVolumeInfo(dir / "a.seg.nrrd").segments.size() == back->table.entries.size());
+}
+
+TEST_CASE("nodes/image.labels: segmentation errors: a bad key, a segment beyond the layers, a layer the file lacks")
+{
+    TempDir dir;
+    writeTwoLayerSegmentation(dir / "bad.seg.nrrd", "Segment3_Name:=extra\nSegment3_Layer:=one\n");
+    writeTwoLayerSegmentation(dir / "beyond.seg.nrrd", "Segment3_Name:=lost\nSegment3_Layer:=4\n");
+    writeTwoLayerSegmentation(dir / "ok.seg.nrrd");
+    Geometry g;
+    g.size = {2, 2, 2};
+    writeVolumeFile(dir / "plain.nrrd", g, ScalarType::U8, [](int i, int, int) { return i; });
+    auto errorOf = [&](const std::string& node) {
+        return expectSceneError("mgr: 1\nnodes:\n  seg:\n    type: image.labels\n" + node);
+    };
+    const SceneError bad = errorOf("    file: " + (dir / "bad.seg.nrrd").string() + "\n");
+    CHECK(bad.line() == 5);
+    CHECK(bad.message().find("Segment3_Layer is 'one', not a whole number") != std::string::npos);
+    const SceneError beyond = errorOf("    file: " + (dir / "beyond.seg.nrrd").string() + "\n");
+    CHECK(beyond.message().find("segment 'lost' is in layer 4, and") != std::string::npos);
+    const SceneError layer = errorOf("    file: " + (dir / "ok.seg.nrrd").string() + "\n    layer: 2\n");
+    CHECK(layer.field() == "layer");
+    CHECK(layer.line() == 6);
+    CHECK(layer.message().find("has 2 layers") != std::string::npos);
+    const SceneError plain = errorOf("    file: " + (dir / "plain.nrrd").string() + "\n    layer: 0\n");
+    CHECK(plain.field() == "layer");
+    CHECK(plain.message().find("has no Segment keys") != std::string::npos);
 }

@@ -190,6 +190,10 @@ void readMetadata(const itk::MetaDataDictionary& dict, VolumeInfo& info)
     info.units = metaString(dict, "units");
     if (metaString(dict, "0008|0060") == "RTDOSE") readDoseMetadata(dict, info);
     if (info.units.empty() && metaString(dict, "0008|0060") == "CT") info.units = "HU";
+    std::map<std::string, std::string> segmentKeys;
+    for (const auto& key : dict.GetKeys())
+        if (key.rfind("Segment", 0) == 0) segmentKeys[key] = metaString(dict, key);
+    info.segments = parseSegments(segmentKeys, "segmentation");
 }
 
 VolumeInfo infoFromIo(itk::ImageIOBase& io, const fs::path& path)
@@ -204,8 +208,6 @@ VolumeInfo infoFromIo(itk::ImageIOBase& io, const fs::path& path)
                       itk::ImageIOBase::GetComponentTypeAsString(io.GetComponentType()));
     info.scalar = *scalar;
     info.components = static_cast<int>(io.GetNumberOfComponents());
-    if (info.components < 1 || info.components > 4)
-        throw IoError(quoted(path) + ": " + std::to_string(info.components) + " components per voxel (at most 4)");
     for (unsigned axis = 0; axis < 3; ++axis) {
         const bool present = axis < dims;
         if (present && io.GetDimensions(axis) > static_cast<itk::SizeValueType>(std::numeric_limits<int>::max()))
@@ -223,6 +225,11 @@ VolumeInfo infoFromIo(itk::ImageIOBase& io, const fs::path& path)
     } catch (const IoError& e) {
         throw IoError(quoted(path) + ": " + e.what());
     }
+    // A segmentation's layers are its components; anything else has 1-4 (grey, RGB(A), vectors).
+    const int most = info.segments.empty() ? 4 : 64;
+    if (info.components < 1 || info.components > most)
+        throw IoError(quoted(path) + ": " + std::to_string(info.components) + " components per voxel (at most " +
+                      std::to_string(most) + (info.segments.empty() ? "" : " layers in a segmentation") + ")");
     return info;
 }
 
@@ -736,7 +743,7 @@ Volume readVolumeDirect(const fs::path& path)
 
 }  // namespace
 
-void writeVolume(const Volume& volume, const fs::path& path)
+void writeVolume(const Volume& volume, const fs::path& path, const std::map<std::string, std::string>& keys)
 {
     registerFactories();
     auto io = itk::ImageIOFactory::CreateImageIO(path.c_str(), itk::IOFileModeEnum::WriteMode);
@@ -759,6 +766,7 @@ void writeVolume(const Volume& volume, const fs::path& path)
         itk::EncapsulateMetaData<std::string>(dict, "window_width", std::to_string(volume.window->width));
     }
     if (!volume.units.empty()) itk::EncapsulateMetaData<std::string>(dict, "units", volume.units);
+    for (const auto& [key, value] : keys) itk::EncapsulateMetaData<std::string>(dict, key, value);
     io->SetMetaDataDictionary(dict);
     itk::ImageIORegion region(3);  // MetaImage writes only its IO region
     for (unsigned a = 0; a < 3; ++a) region.SetSize(a, static_cast<itk::SizeValueType>(volume.geometry.size[static_cast<int>(a)]));

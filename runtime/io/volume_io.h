@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "runtime/io/segmentation.h"
 #include "runtime/model/volume.h"
 
 namespace mgr {
@@ -23,6 +24,7 @@ struct VolumeInfo {
     std::optional<double> doseScaling;  // DICOM RT dose: Gy per stored unit (3004,000E)
     std::string orientation;  // NIfTI: which transform placed the grid (sform, qform or neither)
     std::string series;       // DICOM: the series read, as DicomSeries::summary() words it
+    std::vector<Segment> segments;  // 3D Slicer's Segment<N>_* keys (a .seg.nrrd); its layers are the components
     std::uint64_t dataBytes() const;
 };
 
@@ -39,8 +41,10 @@ Volume readVolume(const std::filesystem::path& path, const std::string& series =
 std::vector<std::string> listDicomSeries(const std::filesystem::path& path);
 
 // Writes by extension (.nrrd, .nhdr, .nii, .nii.gz, .mha, .mhd) through a temporary file and a
-// rename; a failed write leaves no file. The window, if any, is stored as metadata.
-void writeVolume(const Volume& volume, const std::filesystem::path& path);
+// rename; a failed write leaves no file. The window, if any, is stored as metadata, and so are
+// `keys` (NRRD key/value pairs, MetaImage fields).
+void writeVolume(const Volume& volume, const std::filesystem::path& path,
+                 const std::map<std::string, std::string>& keys = {});
 
 enum class ByteOrder { Little, Big };
 

@@ -189,6 +189,8 @@ glm::vec4 paletteColor(int value);
 class Labels : public Volume {
 public:
     LabelTable table;
+    std::vector<std::string> notes;  // what reading it decided for the user (overlapping segments)
+    std::vector<std::string> warnings() const override { return notes; }
 
     static constexpr PortType kType{"labels"};
     PortType type() const override { return kType; }

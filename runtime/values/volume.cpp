@@ -110,6 +110,13 @@ const std::vector<std::string> kVolumeFiles{".nrrd", ".nhdr", ".nii", ".nii.gz",
 
 void exportVolume(const PortValue& v, const std::filesystem::path& file) { writeVolume(static_cast<const Volume&>(v), file); }
 
+// A .seg.nrrd gets 3D Slicer's segment keys: names, colours, values, extents.
+void exportLabels(const PortValue& v, const std::filesystem::path& file)
+{
+    const auto& labels = static_cast<const Labels&>(v);
+    writeVolume(labels, file, isSegmentationFile(file) ? segmentKeys(labels) : std::map<std::string, std::string>{});
+}
+
 // A field's three components, as RGB32F, RGB16F or RGB8 (with a scale and offset) whatever its file held.
 std::shared_ptr<const GpuData> uploadField(const PortValue& value)
 {
@@ -171,7 +178,7 @@ const ValueTypeRegistration labelsType{ValueTypeDef{
                             readTable(in, v->table);
                             return v;
                         }},
-    .exporter = ValueExport{kVolumeFiles, exportVolume},
+    .exporter = ValueExport{kVolumeFiles, exportLabels},
     .gpu = GpuBinding{"usampler3D", "MgrVolume", "values/volume.glsl", uploadAny},
 }};
 

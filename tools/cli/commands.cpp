@@ -9,6 +9,7 @@
 #include "runtime/io/image2d_io.h"
 #include "runtime/io/label_table.h"
 #include "runtime/io/mesh_io.h"
+#include "runtime/base/paths.h"
 #include "runtime/io/volume_io.h"
 #include "runtime/base/text.h"
 #include "runtime/engine/value_type.h"
@@ -99,6 +100,19 @@ int infoScene(const SceneOptions& options, bool dot)
     return 0;
 }
 
+// A 3D Slicer segmentation's segments, by layer and value.
+void printSegments(std::ostream& out, const VolumeInfo& info)
+{
+    if (info.segments.empty()) return;
+    out << "segments:   " << info.segments.size() << " in " << info.components << (info.components == 1 ? " layer" : " layers")
+        << " (3D Slicer segmentation)\n";
+    for (const auto& s : info.segments) {
+        out << "  layer " << s.layer << " value " << std::setw(3) << s.labelValue << "  " << s.name;
+        if (s.color) out << std::fixed << std::setprecision(2) << "  rgb " << s.color->r << " " << s.color->g << " " << s.color->b << std::defaultfloat;
+        out << "\n";
+    }
+}
+
 int describeFile(std::ostream& out, const fs::path& path, const InfoOptions& options)
 {
     const std::string ext = path.extension().string();
@@ -137,6 +151,12 @@ int describeFile(std::ostream& out, const fs::path& path, const InfoOptions& opt
     Labels v;
     static_cast<Volume&>(v) = readVolume(path, options.series);
     printVolume(out, v);
+    printSegments(out, info);
+    if (!info.segments.empty() && (options.labels || !options.table.empty())) {
+        std::vector<std::string> overlaps;  // counted as image.labels merges the layers
+        v = labelsFromSegments(v, info.segments, std::nullopt, mgr::quoted(path), overlaps);
+        for (const auto& line : overlaps) out << "note:       " << line << "\n";
+    }
     if (!options.table.empty()) v.table = readLabelTable(options.table);
     if (options.labels || !options.table.empty()) printLabelCounts(out, v);
     return 0;
