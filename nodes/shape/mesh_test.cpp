@@ -354,6 +354,24 @@ TEST_CASE("nodes/shape.mesh: glTF round trip (.gltf and .glb) keeps normals, _UV
     CHECK(std::string(magic, 4) == "glTF");
 }
 
+TEST_CASE("nodes/shape.mesh: glTF is written in metres with +Y up: the node maps superior to +Y, anterior to +Z, left to +X")
+{
+    TempDir dir;
+    writeMesh(octahedron(), dir / "o.gltf");
+    std::ifstream in(dir / "o.gltf");
+    const Json gltf = Json::parse(in);
+    const Json& matrix = gltf["nodes"][0]["matrix"];
+    REQUIRE(matrix.size() == 16);
+    glm::dmat4 m;
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r) m[c][r] = matrix[static_cast<std::size_t>(c * 4 + r)].get<double>();
+    const auto toGltf = [&](glm::dvec3 lps) { return glm::dvec3(m * glm::dvec4(lps, 1.0)); };
+    CHECK(glm::length(toGltf({0, 0, 1000}) - glm::dvec3(0, 1, 0)) < 1e-12);   // 1 m superior: up
+    CHECK(glm::length(toGltf({0, -1000, 0}) - glm::dvec3(0, 0, 1)) < 1e-12);  // 1 m anterior: the front
+    CHECK(glm::length(toGltf({1000, 0, 0}) - glm::dvec3(1, 0, 0)) < 1e-12);   // 1 m left: +X
+    CHECK(glm::determinant(glm::dmat3(m)) > 0);  // a rotation and a scale: the winding stays
+}
+
 TEST_CASE("nodes/shape.mesh: glTF node transforms, 16-bit indices and a mesh without normals")
 {
     TempDir dir;
@@ -378,10 +396,11 @@ TEST_CASE("nodes/shape.mesh: glTF node transforms, 16-bit indices and a mesh wit
                {"bufferView": 1, "componentType": 5123, "count": 3, "type": "SCALAR"}]})");
     const Mesh m = readMesh(dir / "tri.gltf");
     REQUIRE(m.positions.size() == 3);
-    CHECK(m.positions[1] == glm::vec3(12, 0, 0));
-    CHECK(m.positions[2] == glm::vec3(10, 2, 0));
-    CHECK(m.area() == doctest::Approx(2.0));
-    CHECK(m.normals[0] == glm::vec3(0, 0, 1));  // computed: none in the file
+    // glTF's metres, +Y up, front +Z, in LPS millimetres: (X, Y, Z) m -> (1000 X, -1000 Z, 1000 Y) mm.
+    CHECK(glm::length(m.positions[1] - glm::vec3(12000, 0, 0)) < 1e-3f);
+    CHECK(glm::length(m.positions[2] - glm::vec3(10000, 0, 2000)) < 1e-3f);
+    CHECK(m.area() == doctest::Approx(2.0e6));
+    CHECK(glm::length(m.normals[0] - glm::vec3(0, -1, 0)) < 1e-6f);  // computed (none in the file): glTF's +Z is anterior
 
     // An accessor that claims more than its buffer view holds is refused, not read past.
     std::string text;
@@ -495,6 +514,61 @@ TEST_CASE("nodes/shape.mesh: STL (binary and ASCII) and OBJ are written as well 
     std::ifstream obj(dir / "mesh.obj");
     std::string text((std::istreambuf_iterator<char>(obj)), {});
     CHECK(text.find("\nf ") != std::string::npos);
+}
+
+namespace {
+// A mesh whose every vertex lies in the octant x, y, z > 0, to see a flip of x and y.
+Mesh offsetOctahedron()
+{
+    Mesh m = octahedron();
+    for (auto& p : m.positions) p += glm::vec3(10, 20, 30);
+    return m;
+}
+
+std::string readBytes(const fs::path& file)
+{
+    std::ifstream in(file, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), {});
+}
+}  // namespace
+
+TEST_CASE("nodes/shape.mesh: 3D Slicer's SPACE=RAS tag in STL, PLY and OBJ headers flips x and y; MGR's STL says LPS")
+{
+    TempDir dir;
+    const Mesh original = offsetOctahedron();
+    writeMesh(original, dir / "lps.stl");
+    const std::string binary = readBytes(dir / "lps.stl");
+    CHECK(binary.rfind("SPACE=LPS", 0) == 0);
+    const Mesh lps = readMesh(dir / "lps.stl");
+    CHECK(lps.boundsMin().x > 0);
+
+    // The same facets, tagged RAS as Slicer writes them.
+    std::string ras = binary;
+    const std::string tag = "SPACE=RAS";
+    std::copy(tag.begin(), tag.end(), ras.begin());
+    writeText(dir / "ras.stl", ras);
+    writeMesh(original, dir / "plain.ply", MeshEncoding::Ascii);
+    std::string ply = readBytes(dir / "plain.ply");
+    ply.insert(ply.find('\n', ply.find("format")) + 1, "comment SPACE=RAS\n");
+    writeText(dir / "ras.ply", ply);
+    writeMesh(original, dir / "plain.obj");
+    writeText(dir / "ras.obj", "# SPACE=RAS\n" + readBytes(dir / "plain.obj"));
+    writeMesh(original, dir / "ascii.stl", MeshEncoding::Ascii);
+    std::string ascii = readBytes(dir / "ascii.stl");
+    ascii.insert(ascii.find('\n'), " SPACE=RAS");
+    writeText(dir / "ras-ascii.stl", ascii);
+    for (const char* name : {"ras.stl", "ras.ply", "ras.obj", "ras-ascii.stl"}) {
+        CAPTURE(name);
+        const Mesh m = readMesh(dir / name);
+        CHECK(m.boundsMin().x == doctest::Approx(-12).epsilon(1e-5));
+        CHECK(m.boundsMax().y == doctest::Approx(-18).epsilon(1e-5));
+        CHECK(m.boundsMin().z == doctest::Approx(28).epsilon(1e-5));
+        double volume = 0;
+        for (const auto& t : m.triangles)
+            volume += glm::dot(m.positions[t.x], glm::cross(m.positions[t.y], m.positions[t.z])) / 6.0;
+        CHECK(volume > 0);  // still wound outward
+    }
+    CHECK(readMesh(dir / "plain.ply").boundsMin().x == doctest::Approx(8).epsilon(1e-5));
 }
 
 TEST_CASE("nodes/shape.mesh: writeMesh refuses unknown formats and leaves nothing behind on failure")

@@ -180,6 +180,19 @@ void GltfReader::addMesh(int index, const glm::dmat4& transform)
     for (const auto& p : model_.meshes[static_cast<std::size_t>(index)].primitives) addPrimitive(p, transform);
 }
 
+// glTF's world is in metres with +Y up and the front facing +Z (glTF 2.0, 3.4); MGR's is LPS
+// millimetres. Up is superior, the front anterior, so glTF's +X is the patient's left:
+// glTF (X, Y, Z) = (L, S, A) / 1000 = (x, z, -y) / 1000.
+glm::dmat4 gltfFromLps()
+{
+    glm::dmat4 m(0.0);
+    m[0] = {0.001, 0, 0, 0};   // LPS x (left) -> glTF +X
+    m[1] = {0, 0, -0.001, 0};  // LPS y (posterior) -> glTF -Z
+    m[2] = {0, 0.001, 0, 0};   // LPS z (superior) -> glTF +Y
+    m[3] = {0, 0, 0, 1};
+    return m;
+}
+
 // The node's local transform: its matrix, else translation * rotation * scale.
 glm::dmat4 localTransform(const tinygltf::Node& n)
 {
@@ -225,9 +238,9 @@ Mesh GltfReader::read()
     if (!model_.scenes.empty()) {
         const std::size_t scene = model_.defaultScene >= 0 ? static_cast<std::size_t>(model_.defaultScene) : 0;
         if (scene >= model_.scenes.size()) throw error("the default scene does not exist");
-        for (int node : model_.scenes[scene].nodes) addNode(node, glm::dmat4(1.0), 0);
+        for (int node : model_.scenes[scene].nodes) addNode(node, glm::inverse(gltfFromLps()), 0);
     } else {
-        for (std::size_t i = 0; i < model_.meshes.size(); ++i) addMesh(static_cast<int>(i), glm::dmat4(1.0));
+        for (std::size_t i = 0; i < model_.meshes.size(); ++i) addMesh(static_cast<int>(i), glm::inverse(gltfFromLps()));
     }
     if (mesh_.triangles.empty()) throw error("no triangle primitives");
     if (!allNormals_) mesh_.normals.clear();
@@ -312,8 +325,12 @@ tinygltf::Model gltfModel(const Mesh& mesh)
     tinygltf::Mesh gltfMesh;
     gltfMesh.primitives.push_back(primitive);
     model.meshes.push_back(gltfMesh);
+    // The vertices stay in LPS millimetres, exact; the node places them in glTF's world.
     tinygltf::Node node;
     node.mesh = 0;
+    const glm::dmat4 toGltf = gltfFromLps();
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r) node.matrix.push_back(toGltf[c][r]);  // column-major, as glm
     model.nodes.push_back(node);
     tinygltf::Scene scene;
     scene.nodes = {0};

@@ -222,6 +222,33 @@ void checkObjFaces(std::istream& in, const fs::path& path)
     }
 }
 
+// 3D Slicer's coordinate tag, "SPACE=RAS" or "SPACE=LPS", where each format has room for a
+// comment: a binary STL's 80-byte header, an ASCII STL's "solid" line, a PLY header's comment
+// lines, an OBJ's leading '#' lines. Files without one are LPS, as Slicer assumes since 4.11.
+bool declaresRas(const fs::path& path, const std::string& ext)
+{
+    std::ifstream in(path, std::ios::binary);
+    std::string head(4096, '\0');
+    in.read(head.data(), static_cast<std::streamsize>(head.size()));
+    head.resize(static_cast<std::size_t>(in.gcount()));
+    std::string comments;
+    if (ext == ".stl") comments = head.rfind("solid", 0) == 0 ? head.substr(0, head.find('\n')) : head.substr(0, 80);
+    std::istringstream lines(head);
+    for (std::string line; (ext == ".ply" || ext == ".obj") && std::getline(lines, line);) {
+        if (ext == ".ply" && line.rfind("end_header", 0) == 0) break;
+        if (ext == ".obj" && !line.empty() && line[0] != '#') break;
+        if ((ext == ".ply" && line.rfind("comment", 0) == 0) || ext == ".obj") comments += line + "\n";
+    }
+    return comments.find("SPACE=RAS") != std::string::npos;
+}
+
+// RAS to LPS: x and y change sign; a rotation, so the winding stays.
+void rasToLps(Mesh& m)
+{
+    for (auto* values : {&m.positions, &m.normals})
+        for (auto& v : *values) v = {-v.x, -v.y, v.z};
+}
+
 DeclaredCounts declaredCounts(const fs::path& path, const std::string& ext)
 {
     std::ifstream in(path, std::ios::binary);
@@ -289,8 +316,23 @@ Mesh readWithOpenMesh(const fs::path& path, const std::string& ext)
     if (!fileNormals) m.normals.clear();
     if (m.triangles.empty()) throw IoError(quoted(path) + ": no triangles" + messages.summary());
     fillMissingNormals(m);
+    if (declaresRas(path, ext)) rasToLps(m);
     return m;
 }
+
+namespace {
+
+// Slicer's tag in the 80-byte header (OpenMesh writes a fixed text there): MGR writes LPS.
+void tagBinaryStl(const fs::path& file)
+{
+    std::string header = "SPACE=LPS (millimetres), written by MGR";
+    header.resize(80, ' ');
+    std::fstream out(file, std::ios::binary | std::ios::in | std::ios::out);
+    out.write(header.data(), 80);
+    if (!out) throw IoError(quoted(file) + ": cannot write the STL header");
+}
+
+}  // namespace
 
 void writeWithOpenMesh(const Mesh& mesh, const fs::path& path, MeshEncoding encoding)
 {
@@ -323,6 +365,7 @@ void writeWithOpenMesh(const Mesh& mesh, const fs::path& path, MeshEncoding enco
         // 9 significant digits: a float survives the ASCII round trip exactly.
         if (!OpenMesh::IO::write_mesh(om, temp.string(), options, 9))
             throw IoError(quoted(path) + ": cannot write" + messages.summary());
+        if (stl && encoding == MeshEncoding::Binary) tagBinaryStl(temp);
     });
 }
 
