@@ -47,6 +47,10 @@ add_test(NAME cli.viewer_volume
 add_test(NAME cli.viewer_flashlight
   COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/viewer_flashlight_test.sh $<TARGET_FILE:mgr>
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+# The panels beside the picture, and the moved camera saved into the scene in place.
+add_test(NAME cli.viewer_layout
+  COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/viewer_layout_test.sh $<TARGET_FILE:mgr>
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 # The same with a surface layer: the window matches the render, a surface fragment edit reloads.
 add_test(NAME cli.viewer_surfaces
   COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/viewer_surfaces_test.sh $<TARGET_FILE:mgr>

@@ -1,4 +1,5 @@
 #include "runtime/engine/scene.h"
+#include "runtime/engine/scene_patch.h"
 
 #include <fstream>
 #include <sstream>
@@ -207,10 +208,23 @@ Scene loadScene(const fs::path& file, const LoadOptions& options, SchemaRegistry
     return parseScene(text, file.string(), file.parent_path().empty() ? fs::path(".") : file.parent_path(), options, schemas);
 }
 
-std::string editedSceneText(const std::string& text, const std::string& path, const std::vector<std::string>& edits)
+std::string editedSceneText(const std::string& text, const std::string& path, const std::vector<std::string>& edits,
+                            bool* inPlace)
 {
     YAML::Node root = parseYaml(text, path);
     for (const auto& e : edits) parseOverride(e, "viewer", root);
+    // Written into the text when that gives exactly the scene the edits make; else re-emitted.
+    const Json expected = yamlToJson(root, path);
+    if (const auto patched = patchSceneText(text, path, edits)) {
+        try {
+            if (yamlToJson(parseYaml(*patched, path), path) == expected) {
+                if (inPlace) *inPlace = true;
+                return *patched;
+            }
+        } catch (const SceneError&) {
+        }
+    }
+    if (inPlace) *inPlace = false;
     YAML::Emitter out;
     out << root;
     return std::string(out.c_str()) + "\n";

@@ -52,9 +52,12 @@ public:
 };
 
 Scene loadScene(const std::filesystem::path& file, const LoadOptions& options, SchemaRegistry& schemas);
-// The scene file's text with `edits` ("node.param=value") written into it, re-emitted (yaml-cpp
-// keeps no comments). Throws SceneError for malformed YAML or an edit naming no node.
-std::string editedSceneText(const std::string& text, const std::string& path, const std::vector<std::string>& edits);
+// The scene file's text with `edits` ("node.param=value") written into it: in place when each
+// edit can be (only the edited values change; comments, key order and layout stay), else
+// re-emitted by yaml-cpp, which keeps no comments. `inPlace` says which. Throws SceneError for
+// malformed YAML or an edit naming no node.
+std::string editedSceneText(const std::string& text, const std::string& path, const std::vector<std::string>& edits,
+                            bool* inPlace = nullptr);
 // `path` names the text in messages; `dir` is where relative file paths resolve.
 // A scene holds at most this many nodes (docs/hardening.md).
 constexpr size_t kMaxSceneNodes = 10000;

@@ -71,6 +71,9 @@ private:
         } else if (hint(*s) == "transform") {
             c.kind = ControlKind::Transform;
         } else if (s->value("type", "") == "object" && s->contains("properties")) {
+            // An optional block the scene leaves out, with fields it cannot do without (image.volume's
+            // raw layout): a control for one field would only make the scene invalid.
+            if (!jsonAt(node_.params, path) && s->contains("required") && !(*s)["required"].empty()) return;
             walk(path, out);
             return;
         } else if (s->contains("enum")) {
@@ -90,7 +93,10 @@ private:
         } else {
             c.kind = ControlKind::Text;
         }
-        if (c.kind == ControlKind::Text && c.value.is_null()) return;
+        // Nothing written and no default: text has nothing to show, and a number would show a 0
+        // the node never uses (image.labels' layer of a plain label map).
+        const bool numeric = c.kind == ControlKind::Number || c.kind == ControlKind::Integer;
+        if ((c.kind == ControlKind::Text || numeric) && c.value.is_null()) return;
         out.push_back(std::move(c));
     }
 

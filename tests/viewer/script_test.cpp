@@ -1,6 +1,7 @@
 #include <doctest/doctest.h>
 
 #include "tests/support/harness.h"
+#include "tools/viewer/panels.h"
 #include "tools/viewer/script.h"
 
 using namespace mgr;
@@ -53,4 +54,16 @@ TEST_CASE("tools/viewer/script: malformed scripts name the line")
     CHECK(errorOf("- camera: {azimuth: [1]}\n").find("camera: azimuth, elevation and distance are numbers") != std::string::npos);
     CHECK(errorOf("- expect: {error: maybe}\n").find("expect: {error") != std::string::npos);
     CHECK(errorOf("- frames: 10000000000\n").find("frames: expected a count") != std::string::npos);
+}
+
+TEST_CASE("tools/viewer/panels: long paths keep their end (the file name), with an ellipsis at the start")
+{
+    const auto chars = [](const std::string& s) { return static_cast<float>(s.size()); };
+    CHECK(viewer::elideStart("ct.nrrd", 20, chars) == "ct.nrrd");
+    const std::string path = "/home/someone/studies/2026/patient-17/ct.nrrd";
+    const std::string shown = viewer::elideStart(path, 20, chars);
+    CHECK(shown == "...atient-17/ct.nrrd");  // as much of the end as fits in 20
+    CHECK(shown.size() == 20);
+    CHECK(viewer::elideStart(path, 10, chars).ends_with("ct.nrrd"));
+    CHECK(viewer::elideStart("/x/\xc3\xa9t\xc3\xa9.nrrd", 9, chars).rfind("...", 0) == 0);
 }

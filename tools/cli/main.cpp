@@ -129,7 +129,7 @@ int main(int argc, char** argv)
     mgr::viewer::ViewOptions viewOptions;
     auto* view = app.add_subcommand("view", "Open the scene in a window with panels; reloads on every edit of its files");
     view->add_option("scene", options.scene, "Scene file")->required();
-    view->add_option("--size", viewOptions.size, "Window size WxH (default 800x600)");
+    view->add_option("--size", viewOptions.size, "Picture size WxH; the panels' column is added beside it (default 800x600)");
     view->add_option("--view", viewOptions.view, "The compositor to show (default: output.view, else the last)");
     view->add_option("--frames", viewOptions.frames, "Draw N frames, then exit");
     view->add_option("--screenshot", viewOptions.screenshot, "With --frames: write the last frame to this PNG or EXR");

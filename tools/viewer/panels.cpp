@@ -113,10 +113,15 @@ bool transformWidget(const Control& c, Json& value)
     return changed;
 }
 
+// Text (file paths above all) shown whole where it fits, else its end: the file name matters
+// more than the folders it is in. The full text is in the tooltip.
 bool textWidget(const Control& c, const Json& value)
 {
     const std::string text = value.is_string() ? value.get<std::string>() : value.dump();
-    ImGui::LabelText(c.key.c_str(), "%s", text.c_str());
+    const float width = ImGui::CalcItemWidth();
+    const std::string shown = elideStart(text, width, [](const std::string& s) { return ImGui::CalcTextSize(s.c_str()).x; });
+    ImGui::LabelText(c.key.c_str(), "%s", shown.c_str());
+    if (shown != text && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", text.c_str());
     return false;
 }
 
@@ -142,6 +147,18 @@ bool widget(const NodeControls& node, const Control& c, Json& value)
 }
 
 }  // namespace
+
+std::string elideStart(const std::string& text, float width, const std::function<float(const std::string&)>& measure)
+{
+    if (measure(text) <= width) return text;
+    const std::string dots = "...";
+    std::size_t cut = 0;
+    while (cut < text.size() && measure(dots + text.substr(cut)) > width) {
+        ++cut;
+        while (cut < text.size() && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) ++cut;  // whole UTF-8 characters
+    }
+    return dots + text.substr(cut);
+}
 
 std::vector<Edit> drawControls(const std::vector<NodeControls>& nodes, const std::map<std::string, Json>& edits)
 {

@@ -11,6 +11,8 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <iomanip>
+#include <sstream>
 #include <map>
 #include <iostream>
 
@@ -37,6 +39,8 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
 namespace {
+
+constexpr float kPanelWidth = 360.0f;  // window pixels; at most 60 % of a narrow window
 
 double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 
@@ -104,6 +108,11 @@ private:
     void screenshot(const fs::path& file);
     void captureWindow();
     void saveTo(const fs::path& file, bool backup);
+    std::vector<std::string> sceneEdits() const;
+    float panelWidth() const;
+    glm::dvec2 pictureOrigin() const;  // window pixels (ImGui's), top left
+    glm::ivec2 pictureSize() const;
+    glm::ivec2 pictureFramebufferSize() const;
     bool runScript();  // false: quit
     bool stepAction(const Action& a);
 
@@ -145,8 +154,9 @@ private:
 
 void Viewer::startUi()
 {
+    // --size is the picture's; the panels' column comes beside it.
     const glm::ivec2 size = parseWindowSize(options_.size);
-    gpu_ = GpuContext::openWindow(size.x, size.y, "mgr view: " + live_.path().string());
+    gpu_ = GpuContext::openWindow(size.x + static_cast<int>(kPanelWidth), size.y, "mgr view: " + live_.path().string());
     window_ = static_cast<GLFWwindow*>(gpu_->gl().nativeWindow());
     glfwSwapInterval(0);  // frame times are the renderer's, not the display's
     IMGUI_CHECKVERSION();
@@ -197,6 +207,30 @@ void Viewer::pollScene()
     dirty_ = true;
 }
 
+// The panels sit in a column on the left, the picture fills the rest of the window: nothing
+// covers it but the small overlays (status, errors, the cursor's position).
+float Viewer::panelWidth() const
+{
+    const float width = ImGui::GetIO().DisplaySize.x;
+    return showPanels_ ? std::min(kPanelWidth, 0.6f * width) : 0.0f;
+}
+
+glm::dvec2 Viewer::pictureOrigin() const { return {panelWidth(), 0.0}; }
+
+glm::ivec2 Viewer::pictureSize() const
+{
+    const ImGuiIO& io = ImGui::GetIO();
+    return glm::max(glm::ivec2(static_cast<int>(io.DisplaySize.x - panelWidth()), static_cast<int>(io.DisplaySize.y)), glm::ivec2(16));
+}
+
+glm::ivec2 Viewer::pictureFramebufferSize() const
+{
+    int width = 0, height = 0;
+    glfwGetFramebufferSize(window_, &width, &height);
+    const float scale = width / std::max(ImGui::GetIO().DisplaySize.x, 1.0f);  // HiDPI: framebuffer pixels per window pixel
+    return glm::max(glm::ivec2(width - static_cast<int>(panelWidth() * scale), height), glm::ivec2(16));
+}
+
 bool Viewer::interacting() const
 {
     return dragging_ || scriptDrag_ || playing_ || ImGui::IsAnyItemActive() || msSince(lastEdit_) < 300.0;
@@ -206,8 +240,7 @@ bool Viewer::interacting() const
 // the parameter that places its plane, as the panels would.
 bool Viewer::dragSlice(glm::dvec2 pixel, double upward)
 {
-    const ImGuiIO& io = ImGui::GetIO();
-    if (!sliceDrag_) sliceDrag_ = live_.source()->sliceAt(pixel, {io.DisplaySize.x, io.DisplaySize.y});
+    if (!sliceDrag_) sliceDrag_ = live_.source()->sliceAt(pixel, pictureSize());
     if (!sliceDrag_) return false;
     sliceDragged_ += upward;
     edit(sliceDrag_->key, sliceDrag_->value + sliceDragged_ * sliceDrag_->mmPerPixel);
@@ -241,13 +274,12 @@ bool Viewer::moveFlashlight(glm::dvec2 pixels, double wheel)
     if (!live_.scene() || !live_.source()) return false;
     const auto grip = flashlightOf(*live_.scene(), live_.edits());
     if (!grip) return false;
-    const ImGuiIO& io = ImGui::GetIO();
-    const View v = makeView(camera_, live_.source()->bounds(), {io.DisplaySize.x, io.DisplaySize.y});
+    const View v = makeView(camera_, live_.source()->bounds(), pictureSize());
     const glm::dvec3 forward = glm::normalize(v.target - v.eye);
     const glm::dvec3 rightAxis = glm::normalize(glm::cross(forward, glm::dvec3(0, 0, 1)));
     const glm::dvec3 up = glm::cross(rightAxis, forward);
     const double depth = std::max(glm::dot(grip->centre - v.eye, forward), 1e-3);
-    const double perPixel = 2.0 * depth * std::tan(glm::radians(camera_.fov) / 2) / std::max(io.DisplaySize.y, 1.0f);
+    const double perPixel = 2.0 * depth * std::tan(glm::radians(camera_.fov) / 2) / pictureSize().y;
     if (pixels != glm::dvec2(0.0)) {
         const glm::dvec3 c = grip->centre + rightAxis * (pixels.x * perPixel) - up * (pixels.y * perPixel);
         edit(grip->id + ".center", Json::array({c.x, c.y, c.z}));
@@ -270,10 +302,10 @@ void Viewer::handleMouse()
     }
     if (!left) sliceDrag_.reset(), sliceDragged_ = 0;
     if (left && live_.source() && (sliceDrag_ || ImGui::IsMouseClicked(ImGuiMouseButton_Left))) {
-        const glm::dvec2 at(io.MousePos.x, io.MousePos.y);
-        if ((sliceDrag_ || live_.source()->sliceAt(at, {io.DisplaySize.x, io.DisplaySize.y})) && !right && !io.KeyShift) {
+        const glm::dvec2 at = glm::dvec2(io.MousePos.x, io.MousePos.y) - pictureOrigin();
+        if ((sliceDrag_ || live_.source()->sliceAt(at, pictureSize())) && !right && !io.KeyShift) {
             if (d.y != 0) dragSlice(at, -d.y);
-            else if (!sliceDrag_) sliceDrag_ = live_.source()->sliceAt(at, {io.DisplaySize.x, io.DisplaySize.y});
+            else if (!sliceDrag_) sliceDrag_ = live_.source()->sliceAt(at, pictureSize());
             dragging_ = true;
             return;
         }
@@ -281,11 +313,11 @@ void Viewer::handleMouse()
     if ((left || right) && (d.x != 0 || d.y != 0)) {
         if (right || io.KeyShift) {
             // Pan in the view plane, scaled so the point under the cursor follows it.
-            const View v = makeView(camera_, live_.source()->bounds(), {io.DisplaySize.x, io.DisplaySize.y});
+            const View v = makeView(camera_, live_.source()->bounds(), pictureSize());
             const glm::dvec3 forward = glm::normalize(v.target - v.eye);
             const glm::dvec3 rightAxis = glm::normalize(glm::cross(forward, glm::dvec3(0, 0, 1)));
             const glm::dvec3 up = glm::cross(rightAxis, forward);
-            const double perPixel = 2.0 * glm::length(v.target - v.eye) * std::tan(glm::radians(camera_.fov) / 2) / io.DisplaySize.y;
+            const double perPixel = 2.0 * glm::length(v.target - v.eye) * std::tan(glm::radians(camera_.fov) / 2) / pictureSize().y;
             camera_.target = v.target - rightAxis * (d.x * perPixel) + up * (d.y * perPixel);
         } else {
             camera_.azimuth -= 0.4 * d.x;
@@ -295,7 +327,7 @@ void Viewer::handleMouse()
     }
     dragging_ = left || right;
     if (io.MouseWheel != 0) {
-        const View v = makeView(camera_, live_.source()->bounds(), {io.DisplaySize.x, io.DisplaySize.y});
+        const View v = makeView(camera_, live_.source()->bounds(), pictureSize());
         camera_.distance = glm::length(v.target - v.eye) * std::pow(0.9, io.MouseWheel);
         lastEdit_ = Clock::now();
         dirty_ = true;
@@ -325,7 +357,7 @@ void Viewer::handleKeys()
         camera_.azimuth += orbit;
         camera_.elevation = std::clamp(camera_.elevation + tilt, -89.0, 89.0);
         if (zoom != 1) {
-            const View v = makeView(camera_, live_.source()->bounds(), {io.DisplaySize.x, io.DisplaySize.y});
+            const View v = makeView(camera_, live_.source()->bounds(), pictureSize());
             camera_.distance = glm::length(v.target - v.eye) * zoom;
         }
         lastEdit_ = Clock::now();
@@ -339,16 +371,15 @@ void Viewer::renderPicture()
 {
     if (!live_.source()) return;
     const bool draft = interacting();
-    int width = 0, height = 0;
-    glfwGetFramebufferSize(window_, &width, &height);
-    if (final_ && shown_ && shown_->size() != glm::ivec2(width, height)) dirty_ = true;  // resized
+    const glm::ivec2 area = pictureFramebufferSize();
+    if (final_ && shown_ && shown_->size() != area) dirty_ = true;  // resized, or the panels shown or hidden
     if (!dirty_ && (final_ || draft)) return;
     FrameRequest r = base_;
     r.camera = camera_;
     r.draft = draft;
     r.stepScale = draft ? 2.0f : 1.0f;
     const float s = draft ? scale_ : 1.0f;
-    r.size = glm::max(glm::ivec2(glm::vec2(width, height) * s), glm::ivec2(16));
+    r.size = glm::max(glm::ivec2(glm::vec2(area) * s), glm::ivec2(16));
     const auto t0 = Clock::now();
     const Frame frame = live_.source()->render(r);
     frameMs_ = msSince(t0);
@@ -388,7 +419,8 @@ void Viewer::drawPicture()
     glClear(GL_COLOR_BUFFER_BIT);
     if (!shown_) return;
     const glm::ivec2 size = shown_->size();
-    glBlitNamedFramebuffer(shown_->id(), 0, 0, 0, size.x, size.y, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_LINEAR);
+    const int left = width - pictureFramebufferSize().x;  // right of the panels
+    glBlitNamedFramebuffer(shown_->id(), 0, 0, 0, size.x, size.y, left, 0, width, height, GL_COLOR_BUFFER_BIT, GL_LINEAR);
 }
 
 void Viewer::edit(const std::string& key, const Json& value)
@@ -402,11 +434,11 @@ void Viewer::edit(const std::string& key, const Json& value)
 void Viewer::drawCursorPosition()
 {
     const ImGuiIO& io = ImGui::GetIO();
-    if (!live_.source() || io.WantCaptureMouse || io.MousePos.x < 0 || io.MousePos.y < 0) return;
-    const glm::ivec2 size(io.DisplaySize.x, io.DisplaySize.y);
-    const auto world = live_.source()->worldAt({io.MousePos.x, io.MousePos.y}, size);
+    const glm::dvec2 at = glm::dvec2(io.MousePos.x, io.MousePos.y) - pictureOrigin();
+    if (!live_.source() || io.WantCaptureMouse || at.x < 0 || at.y < 0) return;
+    const auto world = live_.source()->worldAt(at, pictureSize());
     if (!world) return;
-    ImGui::SetNextWindowPos({10, io.DisplaySize.y - 10}, ImGuiCond_Always, {0, 1});
+    ImGui::SetNextWindowPos({panelWidth() + 10, io.DisplaySize.y - 10}, ImGuiCond_Always, {0, 1});
     ImGui::Begin("cursor", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoInputs | ImGuiWindowFlags_AlwaysAutoResize);
     ImGui::Text("%.1f, %.1f, %.1f mm (LPS)", world->x, world->y, world->z);
     ImGui::End();
@@ -441,9 +473,9 @@ void Viewer::drawCameraPanel()
 
 void Viewer::drawPanels()
 {
-    ImGui::SetNextWindowPos({10, 10}, ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize({400, std::max(ImGui::GetIO().DisplaySize.y - 20.0f, 200.0f)}, ImGuiCond_FirstUseEver);
-    ImGui::Begin("Scene");
+    ImGui::SetNextWindowPos({0, 0}, ImGuiCond_Always);
+    ImGui::SetNextWindowSize({panelWidth(), ImGui::GetIO().DisplaySize.y}, ImGuiCond_Always);
+    ImGui::Begin("Scene", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
     ImGui::PushItemWidth(ImGui::GetWindowWidth() * 0.5f);  // room for the parameter names
     ImGui::Text("%s", live_.path().filename().string().c_str());
     ImGui::SameLine();
@@ -453,8 +485,8 @@ void Viewer::drawPanels()
     if (ImGui::SliderFloat("time", &time, 0.0f, 1.0f)) base_.time = time, dirty_ = true, lastEdit_ = Clock::now();
     ImGui::SameLine();
     if (ImGui::SmallButton(playing_ ? "pause" : "play")) playing_ = !playing_;
-    if (!live_.edits().empty()) {
-        ImGui::Text("%zu edited parameters", live_.edits().size());
+    if (const auto edits = sceneEdits(); !edits.empty()) {
+        ImGui::Text("%zu edited values", edits.size());
         ImGui::SameLine();
         if (ImGui::SmallButton("save...")) askSave_ = true;
         ImGui::SameLine();
@@ -472,8 +504,8 @@ void Viewer::drawOverlay()
     const ImGuiIO& io = ImGui::GetIO();
     const std::string& error = live_.error();
     if (!error.empty()) {
-        ImGui::SetNextWindowPos({10, io.DisplaySize.y - 10}, ImGuiCond_Always, {0, 1});
-        ImGui::SetNextWindowSize({io.DisplaySize.x - 20, 0});
+        ImGui::SetNextWindowPos({panelWidth() + 10, io.DisplaySize.y - 10}, ImGuiCond_Always, {0, 1});
+        ImGui::SetNextWindowSize({io.DisplaySize.x - panelWidth() - 20, 0});
         ImGui::Begin("error", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoInputs | ImGuiWindowFlags_AlwaysAutoResize);
         ImGui::PushStyleColor(ImGuiCol_Text, IM_COL32(255, 110, 100, 255));
         ImGui::TextWrapped("%s", error.c_str());
@@ -496,13 +528,37 @@ void Viewer::drawOverlay()
     }
 }
 
+// The panel edits, and the camera where it moved from the scene's (only what changed).
+std::vector<std::string> Viewer::sceneEdits() const
+{
+    std::vector<std::string> edits = live_.editTexts();
+    auto number = [](double v) {
+        std::ostringstream out;
+        out << std::setprecision(6) << v;
+        return out.str();
+    };
+    auto add = [&](const char* key, double now, double before) {
+        if (std::abs(now - before) > 1e-9) edits.push_back(std::string("output.camera.") + key + "=" + number(now));
+    };
+    add("azimuth", camera_.azimuth, sceneCamera_.azimuth);
+    add("elevation", camera_.elevation, sceneCamera_.elevation);
+    add("fov", camera_.fov, sceneCamera_.fov);
+    if (camera_.distance && camera_.distance != sceneCamera_.distance)
+        edits.push_back("output.camera.distance=" + number(*camera_.distance));
+    if (camera_.target && camera_.target != sceneCamera_.target)
+        edits.push_back("output.camera.target=[" + number(camera_.target->x) + ", " + number(camera_.target->y) + ", " +
+                        number(camera_.target->z) + "]");
+    return edits;
+}
+
 void Viewer::saveTo(const fs::path& file, bool backup)
 {
     try {
-        const std::string text = editedSceneText(readFile(live_.path()), live_.path().string(), live_.editTexts());
+        bool inPlace = false;
+        const std::string text = editedSceneText(readFile(live_.path()), live_.path().string(), sceneEdits(), &inPlace);
         if (backup) fs::copy_file(live_.path(), fs::path(live_.path().string() + ".bak"), fs::copy_options::overwrite_existing);
         writeFileAtomically(file, text);
-        notice_ = "saved " + file.string();
+        notice_ = "saved " + file.string() + (inPlace ? "" : " (written again from its data: comments not kept)");
         std::cerr << "mgr view: " << notice_ << (backup ? " (the old file is " + live_.path().string() + ".bak)" : "") << "\n";
         if (fs::absolute(file).lexically_normal() == fs::absolute(live_.path()).lexically_normal()) live_.clearEdits();
     } catch (const std::exception& e) {
@@ -519,8 +575,8 @@ void Viewer::drawSaveDialog()
     if (askSave_) ImGui::OpenPopup("Save edits");
     askSave_ = false;
     if (!ImGui::BeginPopupModal("Save edits", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
-    ImGui::Text("%zu edited parameters.", live_.edits().size());
-    ImGui::TextUnformatted("The scene is written again from its data: comments and formatting are not kept.");
+    ImGui::Text("%zu edited values (panel edits and the camera).", sceneEdits().size());
+    ImGui::TextUnformatted("Only these values change in the file; its comments, order and layout stay.");
     const std::string overwrite = "Overwrite " + live_.path().filename().string() + " (backup .bak)";
     const std::string saveAs = "Save as " + editedName(live_.path()).filename().string();
     if (ImGui::Button(overwrite.c_str())) saveTo(live_.path(), true), ImGui::CloseCurrentPopup();
@@ -538,11 +594,9 @@ void Viewer::drawUi()
 
 Frame Viewer::finalFrame()
 {
-    int width = 0, height = 0;
-    glfwGetFramebufferSize(window_, &width, &height);
     FrameRequest r = base_;
     r.camera = camera_;
-    r.size = {width, height};
+    r.size = pictureFramebufferSize();
     return live_.source()->render(r);
 }
 
@@ -613,8 +667,7 @@ bool Viewer::stepAction(const Action& a)
         written_ = Clock::now();
     }
     if (a.kind == "slice_drag") {
-        const ImGuiIO& io = ImGui::GetIO();
-        const glm::dvec2 at(a.args["x"].get<double>() * io.DisplaySize.x, a.args["y"].get<double>() * io.DisplaySize.y);
+        const glm::dvec2 at = glm::dvec2(a.args["x"].get<double>(), a.args["y"].get<double>()) * glm::dvec2(pictureSize());
         sliceDrag_.reset();
         sliceDragged_ = 0;
         if (!live_.source() || !dragSlice(at, a.args["pixels"].get<double>())) {

@@ -8,7 +8,7 @@
 namespace mgr::viewer {
 
 struct ViewOptions {
-    std::string size = "800x600";  // the window, WxH
+    std::string size = "800x600";  // the picture, WxH; the window adds the panels' column
     std::string view;              // --view: the compositor; default output.view
     int frames = 0;                // > 0: draw this many frames, then exit
     std::string screenshot;        // with --frames: write the last frame here

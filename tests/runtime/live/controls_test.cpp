@@ -72,6 +72,14 @@ TEST_CASE("runtime/live/controls: widgets come from schemas and fragment headers
     CHECK(find(nodes, "ct", "window.center")->value == 40);
     CHECK(find(nodes, "ct", "file")->kind == ControlKind::Text);
     CHECK(find(nodes, "classify", "params.opacity")->kind == ControlKind::Number);
+    // What the node does not use is not offered: no raw layout for a NRRD file (its fields need
+    // raw.size, which the scene does not give), no value-less numbers.
+    for (const auto& n : nodes)
+        for (const auto& c : n.controls) {
+            CAPTURE(n.id + "." + c.key);
+            CHECK(c.key.rfind("raw.", 0) != 0);
+            CHECK_FALSE(((c.kind == ControlKind::Number || c.kind == ControlKind::Integer) && c.value.is_null()));
+        }
 }
 
 TEST_CASE("runtime/live/controls: colours from the schema's [0, 1] items and from the header's hint")
