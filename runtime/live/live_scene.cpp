@@ -117,6 +117,7 @@ void LiveScene::adopt(Attempt a)
             graph_ = std::move(a.graph);
             view_ = a.view;
             error_.clear();
+            histograms_.clear();
             ++generation_;
             lastReloadMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - asked_).count();
             return;
@@ -128,6 +129,25 @@ void LiveScene::adopt(Attempt a)
     }
     if (a.error != error_) std::cerr << "mgr view: " << a.error << (source_ ? " (showing the last good scene)" : "") << "\n";
     error_ = a.error;
+}
+
+const ValueHistogram* LiveScene::histogramFor(const std::string& nodeId) const
+{
+    if (const auto found = histograms_.find(nodeId); found != histograms_.end())
+        return found->second ? &*found->second : nullptr;
+    if (!graph_ || busy()) return nullptr;  // the worker owns the evaluator while a reload runs
+    std::optional<ValueHistogram>& slot = histograms_[nodeId];
+    const auto reference = volumeFeeding(*graph_, nodeId);
+    if (!reference) return nullptr;
+    try {
+        const auto volume = std::dynamic_pointer_cast<const Volume>(evaluator_->value(*reference));
+        if (!volume || volume->type() != Volume::kType) return nullptr;
+        slot = histogramOf(*volume);
+        slot->source = *reference;
+    } catch (const std::exception&) {
+        return nullptr;  // not evaluated for this view
+    }
+    return &*slot;
 }
 
 }  // namespace mgr

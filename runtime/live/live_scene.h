@@ -14,6 +14,7 @@
 
 #include "runtime/engine/evaluator.h"
 #include "runtime/live/controls.h"
+#include "runtime/live/histogram.h"
 #include "runtime/render/frame.h"
 
 namespace mgr {
@@ -59,6 +60,10 @@ public:
     const std::vector<std::filesystem::path>& files() const { return files_; }
     const std::filesystem::path& path() const { return options_.scene; }
 
+    // The histogram of the volume a node's values apply to (a transfer function's), for the
+    // last good scene; computed once per adopted scene. Null when no volume feeds it.
+    const ValueHistogram* histogramFor(const std::string& nodeId) const;
+
     // Panel edits, "node.key" -> value, applied over the file (as --set is); then reload().
     void setEdit(const std::string& key, const Json& value);
     void clearEdits() { edits_.clear(); }
@@ -87,6 +92,7 @@ private:
     std::vector<std::filesystem::path> files_;
     std::vector<NodeControls> controls_;
     std::map<std::string, Json> edits_;
+    mutable std::map<std::string, std::optional<ValueHistogram>> histograms_;  // of this generation
     int generation_ = 0;
     double lastReloadMs_ = 0;
 

@@ -67,3 +67,27 @@ TEST_CASE("tools/viewer/panels: long paths keep their end (the file name), with 
     CHECK(viewer::elideStart(path, 10, chars).ends_with("ct.nrrd"));
     CHECK(viewer::elideStart("/x/\xc3\xa9t\xc3\xa9.nrrd", 9, chars).rfind("...", 0) == 0);
 }
+
+TEST_CASE("tools/viewer/panels: transfer-function presets fit the curve's rows; axis ticks are round values")
+{
+    const Json bone = viewer::transferPreset("CT bone", 5, -1024, 3071);
+    REQUIRE(bone.size() >= 4);
+    for (std::size_t k = 0; k < bone.size(); ++k) {
+        CHECK(bone[k].size() == 5);
+        if (k > 0) CHECK(bone[k][0].get<double>() > bone[k - 1][0].get<double>());  // ordered by value
+        CHECK(bone[k][4].get<double>() >= 0);
+        CHECK(bone[k][4].get<double>() <= 1);
+    }
+    CHECK(bone[0][0] == -1000);  // in HU, whatever the data's range
+    const Json soft = viewer::transferPreset("CT soft tissue", 2, 0, 1);
+    CHECK(soft[0].size() == 2);  // [value, opacity]
+    const Json mr = viewer::transferPreset("MR", 5, 100, 900);
+    CHECK(mr.front()[0] == 100);  // spread over the data's range
+    CHECK(mr.back()[0] == 900);
+    CHECK(viewer::transferPreset("nonsense", 5, 0, 1).empty());
+    CHECK(viewer::transferPresets().size() == 3);
+
+    CHECK(viewer::axisTicks(-1000, 3000) == std::vector<double>{-1000, 0, 1000, 2000, 3000});
+    CHECK(viewer::axisTicks(0, 1) == std::vector<double>{0, 0.2, 0.4, 0.6000000000000001, 0.8, 1});
+    CHECK(viewer::axisTicks(5, 5).empty());
+}

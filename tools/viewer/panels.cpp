@@ -3,7 +3,9 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdio>
 
 namespace mgr::viewer {
 
@@ -125,7 +127,7 @@ bool textWidget(const Control& c, const Json& value)
     return false;
 }
 
-bool widget(const NodeControls& node, const Control& c, Json& value)
+bool widget(const NodeControls& node, const Control& c, Json& value, const HistogramLookup& histograms)
 {
     switch (c.kind) {
     case ControlKind::Number: return numberWidget(c, value);
@@ -139,7 +141,7 @@ bool widget(const NodeControls& node, const Control& c, Json& value)
     case ControlKind::Choice: return choiceWidget(c, value);
     case ControlKind::Color: return colorWidget(c, value);
     case ControlKind::Vector: return vectorWidget(c, value);
-    case ControlKind::Curve: return curveEditor(node.id + "." + c.key, value);
+    case ControlKind::Curve: return curveEditor(node.id + "." + c.key, value, histograms ? histograms(node.id) : nullptr);
     case ControlKind::Transform: return transformWidget(c, value);
     case ControlKind::Text: return textWidget(c, value);
     }
@@ -160,7 +162,8 @@ std::string elideStart(const std::string& text, float width, const std::function
     return dots + text.substr(cut);
 }
 
-std::vector<Edit> drawControls(const std::vector<NodeControls>& nodes, const std::map<std::string, Json>& edits)
+std::vector<Edit> drawControls(const std::vector<NodeControls>& nodes, const std::map<std::string, Json>& edits,
+                               const HistogramLookup& histograms)
 {
     std::vector<Edit> out;
     for (const auto& node : nodes) {
@@ -176,7 +179,7 @@ std::vector<Edit> drawControls(const std::vector<NodeControls>& nodes, const std
             const std::string key = node.id + "." + c.key;
             const auto edited = edits.find(key);
             Json value = edited != edits.end() ? edited->second : c.value;
-            if (widget(node, c, value)) out.push_back({key, value});
+            if (widget(node, c, value, histograms)) out.push_back({key, value});
             if (!c.doc.empty() && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", c.doc.c_str());
         }
         ImGui::PopID();
@@ -211,7 +214,83 @@ ImU32 rowColor(const Json& row)
 
 }  // namespace
 
-bool curveEditor(const std::string& id, Json& points)
+const std::vector<std::string>& transferPresets()
+{
+    static const std::vector<std::string> names{"CT bone", "CT soft tissue", "MR"};
+    return names;
+}
+
+Json transferPreset(const std::string& name, std::size_t rowSize, double lo, double hi)
+{
+    // value, r, g, b, opacity; MR's values are fractions of the data's range.
+    static const std::map<std::string, std::vector<std::array<double, 5>>> table{
+        {"CT bone", {{-1000, 0, 0, 0, 0}, {150, 0.55, 0.25, 0.15, 0}, {300, 0.9, 0.82, 0.7, 0.15}, {1200, 1, 1, 0.95, 0.8}, {3000, 1, 1, 1, 0.9}}},
+        {"CT soft tissue", {{-1000, 0, 0, 0, 0}, {-120, 0.6, 0.4, 0.3, 0}, {40, 0.85, 0.5, 0.4, 0.12}, {90, 0.95, 0.8, 0.7, 0.3}, {400, 1, 1, 1, 0.5}}},
+        {"MR", {{0, 0, 0, 0, 0}, {0.15, 0.3, 0.3, 0.35, 0}, {0.5, 0.8, 0.75, 0.7, 0.25}, {1, 1, 1, 1, 0.6}}},
+    };
+    Json rows = Json::array();
+    const auto found = table.find(name);
+    if (found == table.end()) return rows;
+    for (const auto& p : found->second) {
+        const double value = name == "MR" ? lo + p[0] * (hi - lo) : p[0];
+        Json row = Json::array({value});
+        if (rowSize >= 5)
+            for (int k = 1; k <= 3; ++k) row.push_back(p[static_cast<std::size_t>(k)]);
+        row.push_back(p[4]);
+        rows.push_back(row);
+    }
+    return rows;
+}
+
+std::vector<double> axisTicks(double lo, double hi, int count)
+{
+    std::vector<double> ticks;
+    if (!(hi > lo) || count < 1) return ticks;
+    const double raw = (hi - lo) / count;
+    const double decade = std::pow(10.0, std::floor(std::log10(raw)));
+    double step = decade;
+    for (double m : {1.0, 2.0, 5.0, 10.0})
+        if (m * decade >= raw) {
+            step = m * decade;
+            break;
+        }
+    for (double t = std::ceil(lo / step) * step; t <= hi + 1e-9 * step; t += step) ticks.push_back(std::abs(t) < 1e-12 * step ? 0.0 : t);
+    return ticks;
+}
+
+namespace {
+
+// The data's histogram behind the curve, each bin's height the log of its count.
+void drawHistogram(ImDrawList* draw, const CurveView& view, const ValueHistogram& h)
+{
+    const double most = *std::max_element(h.counts.begin(), h.counts.end());
+    if (most <= 0) return;
+    const double width = (h.hi - h.lo) / static_cast<double>(h.counts.size());
+    for (std::size_t b = 0; b < h.counts.size(); ++b) {
+        if (h.counts[b] <= 0) continue;
+        const float height = static_cast<float>(std::log1p(h.counts[b]) / std::log1p(most));
+        const ImVec2 a = view.toScreen(static_cast<float>(h.lo + width * b), height * view.top);
+        const ImVec2 z = view.toScreen(static_cast<float>(h.lo + width * (b + 1)), 0.0f);
+        draw->AddRectFilled({a.x, a.y}, {std::max(z.x, a.x + 1.0f), z.y}, IM_COL32(70, 75, 95, 255));
+    }
+}
+
+// Round values under the curve, with ticks.
+void drawAxis(ImDrawList* draw, const CurveView& view)
+{
+    char label[32];
+    for (double t : axisTicks(view.lo, view.hi)) {
+        const ImVec2 p = view.toScreen(static_cast<float>(t), 0.0f);
+        draw->AddLine(p, {p.x, p.y + 4}, IM_COL32(200, 200, 200, 255));
+        std::snprintf(label, sizeof label, "%g", t);
+        const float w = ImGui::CalcTextSize(label).x;
+        draw->AddText({std::clamp(p.x - w / 2, view.origin.x, view.origin.x + view.size.x - w), p.y + 5}, IM_COL32(200, 200, 200, 255), label);
+    }
+}
+
+}  // namespace
+
+bool curveEditor(const std::string& id, Json& points, const ValueHistogram* histogram)
 {
     if (!points.is_array() || points.empty()) return false;
     static std::map<std::string, int> selected;  // per curve
@@ -221,13 +300,19 @@ bool curveEditor(const std::string& id, Json& points)
     ImGui::TextUnformatted(id.c_str());
     float lo = rowValue(points.front()), hi = rowValue(points.back());
     for (const auto& row : points) lo = std::min(lo, rowValue(row)), hi = std::max(hi, rowValue(row));
+    if (histogram) lo = std::min(lo, static_cast<float>(histogram->lo)), hi = std::max(hi, static_cast<float>(histogram->hi));
     const float pad = std::max((hi - lo) * 0.05f, 1.0f);
     CurveView view{ImGui::GetCursorScreenPos(), {std::max(ImGui::GetContentRegionAvail().x, 120.0f), 140.0f}, lo - pad, hi + pad, 1.0f};
     const bool dragging = ImGui::IsMouseDown(ImGuiMouseButton_Left) && frozen.count(id);
     if (dragging) view = frozen[id];
     ImGui::InvisibleButton("curve", view.size, ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight);
+    const bool curveHovered = ImGui::IsItemHovered(), curveActive = ImGui::IsItemActive(), curveActivated = ImGui::IsItemActivated();
+    const bool curveRightClicked = ImGui::IsItemClicked(ImGuiMouseButton_Right);
+    ImGui::Dummy({view.size.x, ImGui::GetTextLineHeight() + 6});  // room for the axis' values
     ImDrawList* draw = ImGui::GetWindowDrawList();
     draw->AddRectFilled(view.origin, {view.origin.x + view.size.x, view.origin.y + view.size.y}, IM_COL32(30, 30, 34, 255));
+    if (histogram) drawHistogram(draw, view, *histogram);
+    drawAxis(draw, view);
     for (size_t k = 0; k + 1 < points.size(); ++k) {
         const ImVec2 a = view.toScreen(rowValue(points[k]), rowAlpha(points[k]));
         const ImVec2 b = view.toScreen(rowValue(points[k + 1]), rowAlpha(points[k + 1]));
@@ -245,9 +330,9 @@ bool curveEditor(const std::string& id, Json& points)
         draw->AddCircleFilled(p, static_cast<int>(k) == sel ? 6.0f : 4.5f, rowColor(points[k]));
         draw->AddCircle(p, static_cast<int>(k) == sel ? 6.0f : 4.5f, IM_COL32(255, 255, 255, 255));
     }
-    if (ImGui::IsItemActivated() && hover >= 0) sel = hover, frozen[id] = view;
+    if (curveActivated && hover >= 0) sel = hover, frozen[id] = view;
     if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) frozen.erase(id);
-    if (ImGui::IsItemActive() && frozen.count(id) && sel >= 0 && sel < static_cast<int>(points.size())) {
+    if (curveActive && frozen.count(id) && sel >= 0 && sel < static_cast<int>(points.size())) {
         float value = 0, alpha = 0;
         view.fromScreen(mouse, value, alpha);
         // Points stay in order: a point moves between its neighbours.
@@ -258,7 +343,7 @@ bool curveEditor(const std::string& id, Json& points)
         row[row.size() - 1] = alpha;
         changed = true;
     }
-    if (ImGui::IsItemHovered() && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left) && hover < 0) {
+    if (curveHovered && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left) && hover < 0) {
         float value = 0, alpha = 0;
         view.fromScreen(mouse, value, alpha);
         size_t at = 0;
@@ -270,7 +355,7 @@ bool curveEditor(const std::string& id, Json& points)
         sel = static_cast<int>(at);
         changed = true;
     }
-    if (ImGui::IsItemClicked(ImGuiMouseButton_Right) && hover >= 0 && points.size() > 2) {
+    if (curveRightClicked && hover >= 0 && points.size() > 2) {
         points.erase(points.begin() + hover);
         sel = std::min(sel, static_cast<int>(points.size()) - 1);
         changed = true;
@@ -282,6 +367,17 @@ bool curveEditor(const std::string& id, Json& points)
             changed = true;
         }
         ImGui::Text("point %d: value %.1f, opacity %.3f", sel, rowValue(points[sel]), rowAlpha(points[sel]));
+    }
+    if (histogram) ImGui::TextDisabled("histogram of %s (log counts)", histogram->source.c_str());
+    if (ImGui::BeginCombo("preset", "choose...")) {
+        for (const auto& name : transferPresets())
+            if (ImGui::Selectable(name.c_str())) {
+                const double dataLo = histogram ? histogram->lo : lo, dataHi = histogram ? histogram->hi : hi;
+                points = transferPreset(name, points[0].size(), dataLo, dataHi);
+                sel = 0;
+                changed = true;
+            }
+        ImGui::EndCombo();
     }
     ImGui::PopID();
     return changed;

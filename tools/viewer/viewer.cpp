@@ -494,7 +494,8 @@ void Viewer::drawPanels()
     }
     drawCameraPanel();
     ImGui::Separator();
-    for (const Edit& e : drawControls(live_.controls(), live_.edits())) edit(e.key, e.value);
+    const auto histograms = [this](const std::string& id) { return live_.histogramFor(id); };
+    for (const Edit& e : drawControls(live_.controls(), live_.edits(), histograms)) edit(e.key, e.value);
     ImGui::PopItemWidth();
     ImGui::End();
 }
