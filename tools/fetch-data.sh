@@ -122,15 +122,17 @@ if ! up_to_date python3-pydicom dicom "$key"; then
   finish python3-pydicom dicom "$key"
 fi
 
-# scikit-image's sample images: texture exemplars for texture.synthesis, and a face photo.
-key="recipe=$recipe"
+# scikit-image's sample images: texture exemplars for texture.synthesis, a face photo, and the
+# camera image of scikit-image's SSIM reference test (for mgr compare).
+skimage_files="brick.png grass.png gravel.png astronaut.png camera.png"
+key="recipe=$recipe files=$skimage_files"
 if ! up_to_date python3-skimage textures "$key"; then
   fetch python3-skimage
   src="$(find "$root" -type d -path '*/skimage/data' -print -quit)"
   [ -n "$src" ] || die "skimage/data is not in python3-skimage"
-  for png in brick grass gravel astronaut; do
-    [ -f "$src/$png.png" ] || die "$png.png is not in python3-skimage"
-    cp "$src/$png.png" "$staging/"
+  for file in $skimage_files; do
+    [ -f "$src/$file" ] || die "$file is not in python3-skimage"
+    cp "$src/$file" "$staging/"
   done
   finish python3-skimage textures "$key"
 fi
@@ -145,6 +147,6 @@ say "summary:"
   echo "  mricron: $(count mricron '*.nii.gz') volumes, $(count mricron '*.txt') label lists," \
     "$(count mricron/lut '*.lut') colour tables in lut/"
   echo "  dicom/test_files: $(find dicom/test_files -type f | wc -l) files"
-  echo "  textures: $(count textures '*.png') images (brick, grass, gravel: 512 x 512 grey exemplars; astronaut: a 512 x 512 RGB face photo)"
+  echo "  textures: $(count textures '*.png') images (brick, grass, gravel: 512 x 512 grey exemplars; astronaut: a 512 x 512 RGB face photo; camera: SSIM's reference image)"
   du -sh cranium mricron dicom textures | sed 's/^/  size: /'
 )

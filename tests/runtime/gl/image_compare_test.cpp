@@ -2,9 +2,14 @@
 
 #include <cmath>
 #include <functional>
+#include <algorithm>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <random>
 
 #include "runtime/render/image_compare.h"
+#include "tests/support/harness.h"
 
 using namespace mgr;
 
@@ -57,4 +62,74 @@ TEST_CASE("runtime/image_compare: SSIM falls as noise grows, and a one-pixel shi
     const Frame shifted = grey(64, 64, [](int x, int y) { return 0.5 + 0.25 * std::sin((x + 3) * 0.5) * std::sin(y * 0.35); });
     CHECK(compareFrames(a, brighter).ssim > 0.99);
     CHECK(compareFrames(a, shifted).ssim < compareFrames(a, brighter).ssim - 0.2);
+}
+
+namespace {
+
+// numpy's legacy RandomState: MT19937 seeded by init_genrand, doubles of 53 bits, and normals by
+// Marsaglia's polar method, the second of each pair kept for the next call (numpy's legacy_gauss).
+class NumpyLegacyNormal {
+public:
+    explicit NumpyLegacyNormal(std::uint32_t seed) : mt_(seed) {}
+    double operator()()
+    {
+        if (cached_) {
+            cached_ = false;
+            return gauss_;
+        }
+        double x1, x2, r2;
+        do {
+            x1 = 2.0 * uniform() - 1.0;
+            x2 = 2.0 * uniform() - 1.0;
+            r2 = x1 * x1 + x2 * x2;
+        } while (r2 >= 1.0 || r2 == 0.0);
+        const double f = std::sqrt(-2.0 * std::log(r2) / r2);
+        gauss_ = f * x1;
+        cached_ = true;
+        return f * x2;
+    }
+
+private:
+    double uniform()
+    {
+        const std::uint32_t a = mt_() >> 5, b = mt_() >> 6;
+        return (a * 67108864.0 + b) / 9007199254740992.0;
+    }
+    std::mt19937 mt_;
+    bool cached_ = false;
+    double gauss_ = 0.0;
+};
+
+}  // namespace
+
+// scikit-image's reference pair and value: its camera image and a noisy copy, against IPOL's
+// imdiff (Getreuer 2011, an implementation independent of scikit-image's), computed for the
+// camera image Debian's python3-skimage 0.19 ships ("Values for current data.camera()",
+// skimage/metrics/tests/test_structural_similarity.py, test_gaussian_structural_similarity_vs_IPOL).
+// The older mssim_matlab_output.npz (0.3273, Wang's MATLAB code) was computed for the camera
+// image scikit-image replaced in 0.18, so it no longer applies (docs/rendering.md).
+TEST_CASE("runtime/image_compare: SSIM matches IPOL's imdiff on scikit-image's camera and its noisy copy")
+{
+    if (!mgr::test::haveSampleData()) {
+        MESSAGE("skipped: run tools/fetch-data.sh");
+        return;
+    }
+    const Frame camera = readFrame(std::filesystem::path(MGR_DATA_DIR) / "textures" / "camera.png");
+    REQUIRE(camera.size == glm::ivec2(512, 512));
+    // scikit-image's test pair: np.random.seed(5); clip(cam + 20 * randn(512, 512), 0, 255) as uint8.
+    NumpyLegacyNormal randn(5);
+    CHECK(randn() == doctest::Approx(0.44122749));  // numpy: RandomState(5).randn(3)
+    CHECK(randn() == doctest::Approx(-0.33087015));
+    randn = NumpyLegacyNormal(5);
+    Frame noisy = camera;
+    for (std::size_t i = 0; i < static_cast<std::size_t>(512 * 512); ++i) {
+        const double value = std::clamp(std::round(camera.rgba[4 * i] * 255.0) + 20.0 * randn(), 0.0, 255.0);
+        const float grey = static_cast<float>(std::trunc(value) / 255.0);  // numpy's astype(uint8) truncates
+        for (int c = 0; c < 3; ++c) noisy.rgba[4 * i + c] = grey;
+    }
+    const double ipol = 0.357959091663361;
+    const double ssim = compareFrames(camera, noisy).ssim;
+    MESSAGE("MGR " << ssim << ", IPOL imdiff " << ipol);
+    CHECK(ssim == doctest::Approx(ipol).epsilon(1e-4));  // scikit-image asserts 3 decimals
+    CHECK(compareFrames(noisy, camera).ssim == doctest::Approx(ssim));  // symmetric
 }
