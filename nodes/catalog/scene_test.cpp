@@ -96,7 +96,7 @@ TEST_CASE("nodes/catalog.scene: medial points have t near 0, boundary points t n
     }
 }
 
-TEST_CASE("nodes/catalog.scene: u grows along the object; a slab's sides are the two halves of v")
+TEST_CASE("nodes/catalog.scene: u grows along the object, a slab's sides are the two halves of v")
 {
     const ModelInverse slab(*built().scene->evaluateAs<MedialModel>("slab"), 4);
     float previous = -1;

@@ -117,7 +117,7 @@ std::string sphereShape(const fs::path& labels, const std::string& importance)
 
 }  // namespace
 
-TEST_CASE("importance: a voxel between the shape and the camera inside its frustum is culled; behind it or outside the frustum it is drawn")
+TEST_CASE("importance: a voxel between the shape and the camera inside its frustum is culled, behind it or outside the frustum it is drawn")
 {
     TempDir dir;
     const fs::path fog = writeFog(dir / "fog.nrrd", {kInFront, kBehind, kBeside, kInside});
@@ -175,7 +175,7 @@ TEST_CASE("importance: the hole grows as the source zooms toward the centre")
     CHECK(last > 0);
 }
 
-TEST_CASE("importance: rank 1 is drawn whole; a rank-2 surface is culled inside rank 1's shadow, and swapping the ranks swaps them")
+TEST_CASE("importance: rank 1 is drawn whole, a rank-2 surface is culled inside rank 1's shadow, and swapping the ranks swaps them")
 {
     TempDir dir;
     // A sphere at the origin and a smaller one in front of it (toward the camera at -y), off to +x.

@@ -7,7 +7,7 @@
 using namespace mgr;
 using namespace mgr::test;
 
-TEST_CASE("nodes/image.colorize: the windowed grey times each label's colour mixed toward white; unlabelled voxels grey")
+TEST_CASE("nodes/image.colorize: the windowed grey times each label's colour mixed toward white, unlabelled voxels grey")
 {
     auto f = loadYaml("mgr: 1\nnodes:\n"
                       "  p: {type: image.phantom, kind: ellipsoid, size: [32, 24, 16], spacing: [2, 2, 2], ellipsoid: {radii: [20, 12, 8], value: 300}}\n"

@@ -55,7 +55,7 @@ TEST_CASE("nodes/image.field: displacements in mm from NRRD, NIfTI and MetaImage
     }
 }
 
-TEST_CASE("nodes/image.field: an ImMap h-field holds destinations in voxels; the identity is subtracted")
+TEST_CASE("nodes/image.field: an ImMap h-field holds destinations in voxels, the identity is subtracted")
 {
     TempDir dir;
     // Every voxel goes one voxel along i and two back along k: 2 mm in x, -8 mm in z.

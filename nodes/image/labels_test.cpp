@@ -76,7 +76,7 @@ TEST_CASE("nodes/image.labels: a lut without a table colours the values present,
     CHECK(atlas->table.nameOf(9) == "label 9");
 }
 
-TEST_CASE("nodes/image.labels: a transform moves the grid about the given center; the values stay")
+TEST_CASE("nodes/image.labels: a transform moves the grid about the given center, the values stay")
 {
     TempDir dir;
     Geometry g;

@@ -395,7 +395,7 @@ TEST_CASE("nodes/image.phantom: the demo scene evaluates")
     CHECK(labels->histogram().size() == 6);  // background and five organs
 }
 
-TEST_CASE("nodes/image.phantom: a transform moves intensity, labels and displacement together; the dose stays")
+TEST_CASE("nodes/image.phantom: a transform moves intensity, labels and displacement together, the dose stays")
 {
     const std::string grid = "kind: ellipsoid, size: [40, 32, 28], spacing: [2, 2, 2], ellipsoid: {radii: [30, 20, 15]}";
     auto f = mgr::test::loadYaml("mgr: 1\nnodes:\n  still: {type: image.phantom, " + grid +

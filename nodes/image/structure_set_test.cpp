@@ -161,7 +161,7 @@ TEST_CASE("nodes/image.structure_set: ROIs fill their contours, holes stay open,
     CHECK(l->table.find(1)->name == "Body");
 }
 
-TEST_CASE("nodes/image.structure_set: named ROIs only; a grid stacked along another axis fills the same voxels")
+TEST_CASE("nodes/image.structure_set: named ROIs only, a grid stacked along another axis fills the same voxels")
 {
     Geometry sagittal;  // index i runs along world z, k along world x
     sagittal.size = {30, 60, 60};

@@ -72,7 +72,7 @@ TEST_CASE("nodes/image.volume: the cranium CT is 256 x 256 x 108 at 0.957 mm, in
     CHECK(ct->range[0].max < 3072);
 }
 
-TEST_CASE("nodes/image.volume: 'series' picks one DICOM series of a folder; without it, several are an error")
+TEST_CASE("nodes/image.volume: 'series' picks one DICOM series of a folder, without it, several are an error")
 {
     TempDir dir;
     Geometry g;

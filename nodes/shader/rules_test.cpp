@@ -34,7 +34,7 @@ glm::vec4 pixel(const Frame& f, int x, int y)
 }
 }  // namespace
 
-TEST_CASE("nodes/shader.rules: the first rule whose region holds gives the colour; the base everywhere else")
+TEST_CASE("nodes/shader.rules: the first rule whose region holds gives the colour, the base everywhere else")
 {
     // Red inside catalog object 1 (t <= 1); green on label 1 (the tube's voxels) where the
     // object rule does not hold; the base (blue) elsewhere.

@@ -47,7 +47,7 @@ TEST_CASE("nodes/shader.surface: a mesh goes to the GPU once, whichever layers d
     CHECK(a->program.get() != b->program.get());  // different fragments, different programs
 }
 
-TEST_CASE("nodes/shader.surface: a medial surface carries (u, v, t); surface_uvt colours it along u")
+TEST_CASE("nodes/shader.surface: a medial surface carries (u, v, t), surface_uvt colours it along u")
 {
     auto f = loadYaml("mgr: 1\nnodes:\n" + kPhantom +
                       "  model: {type: shape.medial, fit: {labels: p.labels, label: 1, kind: slab}}\n"

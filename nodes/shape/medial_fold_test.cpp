@@ -73,7 +73,7 @@ Labels bentTube(double R, double r, double degrees)
 
 }  // namespace
 
-TEST_CASE("nodes/shape.medial: a folded map and a folded boundary are detected; a good one is not")
+TEST_CASE("nodes/shape.medial: a folded map and a folded boundary are detected, a good one is not")
 {
     // A straight tube along x: rows at x = -10 .. 10, rings of radius 3.
     auto tube = [](bool folded) {

@@ -75,7 +75,7 @@ TEST_CASE("nodes/shape.medial: u increases along the object, and the tube's ends
     CHECK(tube.medial(0.1f, 0).x * tube.medial(0.9f, 0).x < 0);
 }
 
-TEST_CASE("nodes/shape.medial: a slab's two sides are the two halves of v; t = 0.5 lies inside")
+TEST_CASE("nodes/shape.medial: a slab's two sides are the two halves of v, t = 0.5 lies inside")
 {
     const MedialModel& slab = *fitted().slab;
     const glm::vec3 m = slab.medial(0.5f, 0.25f);
@@ -137,7 +137,7 @@ TEST_CASE("nodes/shape.medial: errors name the field and the line")
     CHECK(e.message().find("quad figures of 1 x 2 to 10000 x 10000 atoms") != std::string::npos);
 }
 
-TEST_CASE("nodes/shape.medial: validate finds a bad grid; a tube needs no grid; fits are cached on disk")
+TEST_CASE("nodes/shape.medial: validate finds a bad grid, a tube needs no grid, fits are cached on disk")
 {
     const std::string scene = "mgr: 1\nnodes:\n  ell: {type: image.phantom, kind: tube}\n"
                               "  m: {type: shape.medial, fit: {labels: ell.labels, kind: tube}}\n";

@@ -532,7 +532,7 @@ std::string readBytes(const fs::path& file)
 }
 }  // namespace
 
-TEST_CASE("nodes/shape.mesh: 3D Slicer's SPACE=RAS tag in STL, PLY and OBJ headers flips x and y; MGR's STL says LPS")
+TEST_CASE("nodes/shape.mesh: 3D Slicer's SPACE=RAS tag in STL, PLY and OBJ headers flips x and y, MGR's STL says LPS")
 {
     TempDir dir;
     const Mesh original = offsetOctahedron();
@@ -611,7 +611,7 @@ TEST_CASE("nodes/shape.mesh: marching cubes of a voxelized sphere (r = 10 mm, 1 
     CHECK(inwardNormals(m, centre) == 0);
 }
 
-TEST_CASE("nodes/shape.mesh: marching cubes follows the grid's spacing, origin and direction; a label at the edge is closed")
+TEST_CASE("nodes/shape.mesh: marching cubes follows the grid's spacing, origin and direction, a label at the edge is closed")
 {
     Geometry g;
     g.size = {24, 24, 14};
@@ -745,7 +745,7 @@ TEST_CASE("nodes/shape.mesh: closeHoles lids each hole, wound with its rim, with
     CHECK_FALSE(isClosed(fin));
 }
 
-TEST_CASE("nodes/shape.mesh: close_holes closes a file's open surface; an unclosable one is an error at its line")
+TEST_CASE("nodes/shape.mesh: close_holes closes a file's open surface, an unclosable one is an error at its line")
 {
     TempDir dir;
     // A tube: a cylinder of 16 sides without its ends, two holes.

@@ -80,7 +80,7 @@ TEST_CASE("nodes/texture.procedural: every kind tiles (across a face no bigger a
     }
 }
 
-TEST_CASE("nodes/texture.procedural: a seed gives the same texture every time; another seed another one")
+TEST_CASE("nodes/texture.procedural: a seed gives the same texture every time, another seed another one")
 {
     const auto a = make("kind: noise, seed: 7"), b = make("kind: noise, seed: 7"), c = make("kind: noise, seed: 8");
     CHECK(a->texels == b->texels);

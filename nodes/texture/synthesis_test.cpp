@@ -127,7 +127,7 @@ TEST_CASE("nodes/texture.synthesis: with two exemplars the p = 0 end looks like 
     CHECK(meanOfPlanes(*t, 14, 18) < 0.7);
 }
 
-TEST_CASE("nodes/texture.synthesis: a seed gives the same texture every time; another seed another one")
+TEST_CASE("nodes/texture.synthesis: a seed gives the same texture every time, another seed another one")
 {
     TempDir dir;
     writePng(dir / "checker.png", 32, 32, checker);

@@ -11,10 +11,10 @@
 #include <dcmtk/dcmdata/dcfilefo.h>
 #include <dcmtk/dcmdata/dcmetinf.h>
 #include <dcmtk/dcmdata/dcuid.h>
-#include <dcmtk/oflog/oflog.h>
 #include <glm/glm.hpp>
 
 #include "runtime/base/paths.h"
+#include "runtime/io/dcmtk_text.h"
 #include "runtime/engine/scene_error.h"
 
 namespace mgr {
@@ -25,28 +25,11 @@ namespace {
 constexpr int kMaxDepth = 16;
 constexpr std::size_t kMaxFiles = 100000;
 
-void quietDcmtk()
-{
-    static const bool once = [] {
-        OFLog::configure(OFLogger::FATAL_LOG_LEVEL);
-        return true;
-    }();
-    (void)once;
-}
-
-std::string trimmed(const OFString& s)
-{
-    std::string out = s.c_str();
-    out.erase(out.find_last_not_of(' ') + 1);
-    out.erase(0, out.find_first_not_of(' '));
-    return out;
-}
-
 std::string stringOf(DcmItem& item, const DcmTagKey& tag)
 {
     OFString value;
     item.findAndGetOFStringArray(tag, value);
-    return trimmed(value);
+    return dcmtkText(value);
 }
 
 // A DICOM file has "DICM" after a 128-byte preamble; older ones start with a group 0002 or
@@ -250,7 +233,7 @@ bool isDicomdir(const fs::path& file)
     if (!load(dicom, file)) return false;
     OFString sopClass;
     dicom.getMetaInfo()->findAndGetOFString(DCM_MediaStorageSOPClassUID, sopClass);
-    return trimmed(sopClass) == UID_MediaStorageDirectoryStorage;
+    return dcmtkText(sopClass) == UID_MediaStorageDirectoryStorage;
 }
 
 std::vector<DicomSeries> findDicomSeries(const fs::path& where)

@@ -6,9 +6,9 @@
 #include <dcmtk/dcmdata/dcfilefo.h>
 #include <dcmtk/dcmdata/dcdeftag.h>
 #include <dcmtk/dcmrt/drtstrct.h>
-#include <dcmtk/oflog/oflog.h>
 
 #include "runtime/base/limits.h"
+#include "runtime/io/dcmtk_text.h"
 #include "runtime/base/paths.h"
 #include "runtime/base/text.h"
 #include "runtime/engine/scene_error.h"
@@ -17,23 +17,6 @@ namespace mgr {
 namespace fs = std::filesystem;
 
 namespace {
-
-// DCMTK logs warnings (missing type 1 attributes, say) to stderr: MGR reports what matters itself.
-void quietDcmtk()
-{
-    static const bool once = [] {
-        OFLog::configure(OFLogger::FATAL_LOG_LEVEL);
-        return true;
-    }();
-    (void)once;
-}
-
-std::string text(const OFString& s)
-{
-    std::string out = s.c_str();
-    out.erase(out.find_last_not_of(' ') + 1);
-    return out;
-}
 
 std::optional<glm::vec3> displayColor(DRTROIContourSequence::Item& item)
 {
@@ -48,7 +31,7 @@ void readContour(const std::string& where, DRTContourSequence::Item& c, RtRoi& r
 {
     OFString type;
     c.getContourGeometricType(type);
-    if (text(type) != "CLOSED_PLANAR") {
+    if (dcmtkText(type) != "CLOSED_PLANAR") {
         ++roi.otherContours;
         return;
     }
@@ -76,7 +59,7 @@ void readRois(const std::string& file, DRTStructureSetIOD& rt, RtStructureSet& s
         if (item.getROINumber(roi.number).bad())
             throw IoError(file + ": an ROI of the StructureSetROISequence has no ROI Number (3006,0022)");
         item.getROIName(name);
-        roi.name = text(name);
+        roi.name = dcmtkText(name);
         if (roi.name.empty()) roi.name = "ROI " + std::to_string(roi.number);
         if (byNumber.count(roi.number))
             throw IoError(file + ": ROI number " + std::to_string(roi.number) + " is defined twice");
@@ -122,8 +105,8 @@ RtStructureSet readStructureSet(const fs::path& path)
     if (loaded.bad()) throw IoError(file + ": not a DICOM file DCMTK can read (" + loaded.text() + ")");
     OFString modality;
     dicom.getDataset()->findAndGetOFString(DCM_Modality, modality);
-    if (text(modality) != "RTSTRUCT")
-        throw IoError(file + ": a DICOM " + (modality.empty() ? std::string("file without a modality") : text(modality)) +
+    if (dcmtkText(modality) != "RTSTRUCT")
+        throw IoError(file + ": a DICOM " + (modality.empty() ? std::string("file without a modality") : dcmtkText(modality)) +
                       ", not an RT Structure Set (RTSTRUCT)");
     DRTStructureSetIOD rt;
     const OFCondition read = rt.read(*dicom.getDataset());
@@ -131,7 +114,7 @@ RtStructureSet readStructureSet(const fs::path& path)
     RtStructureSet set;
     OFString label;
     rt.getStructureSetLabel(label);
-    set.label = text(label);
+    set.label = dcmtkText(label);
     readRois(file, rt, set);
     if (set.rois.empty()) throw IoError(file + ": the structure set defines no ROI");
     return set;

@@ -72,7 +72,7 @@ TEST_CASE("cli: validate, info, probe and export on a scene")
     CHECK(runMgr("info " + out + " --labels").out.find("256 voxels") != std::string::npos);  // x = 4..7
 }
 
-TEST_CASE("cli: --set overrides and is validated; errors exit 2 and write nothing")
+TEST_CASE("cli: --set overrides and is validated, errors exit 2 and write nothing")
 {
     CliScene s;
     const CommandResult set = runMgr("probe " + s.scene + " --node hi --at -8,0,0 --set hi.threshold=[-1000,1000] --no-cache");

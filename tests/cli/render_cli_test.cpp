@@ -37,7 +37,7 @@ TEST_CASE("cli/render: --frames renders a numbered orbit")
     CHECK(compareFrames(readFrame(dir / "o_0000.png"), readFrame(dir / "o_0002.png")).meanError > 0.005);
 }
 
-TEST_CASE("cli/render: --time T renders at that time; --time A:B:STEP a numbered sweep with the camera fixed")
+TEST_CASE("cli/render: --time T renders at that time, --time A:B:STEP a numbered sweep with the camera fixed")
 {
     TempDir dir;
     const auto render = [&](const std::string& args) { return runMgr("render " + kPlanning + " --size 48x24 --no-cache " + args); };

@@ -16,7 +16,7 @@ glm::vec4 tone(glm::vec3 gradient)
 }
 }  // namespace
 
-TEST_CASE("fragments/gooch: l.n = 1 gives the cool tone, l.n = 0 the mean; opacity is kept")
+TEST_CASE("fragments/gooch: l.n = 1 gives the cool tone, l.n = 0 the mean, opacity is kept")
 {
     const glm::vec4 facing = tone({0, 0, 100});
     CHECK(facing.b == doctest::Approx(1.0));

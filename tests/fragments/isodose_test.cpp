@@ -32,7 +32,7 @@ glm::vec4 at(float x, const Json& params, const std::string& output = "")
 
 }  // namespace
 
-TEST_CASE("fragments/isodose: a line within width mm of each level, by the dose gradient; levels of 0 unused")
+TEST_CASE("fragments/isodose: a line within width mm of each level, by the dose gradient, levels of 0 unused")
 {
     const Json p = {{"levels", {20.0, 50.0, 0.0, 0.0}}, {"width", 1.0}, {"color1", {0.0, 0.0, 1.0}}, {"color2", {1.0, 0.0, 0.0}}};
     CHECK(at(10.0f, p, "line").x == 1.0f);   // 20 Gy

@@ -8,7 +8,7 @@
 using namespace mgr;
 using namespace mgr::test;
 
-TEST_CASE("fragments/model_texture: texture coordinates are the split mapping of (u, v, t); v = 0.2 and 0.8 meet as q = 0.4")
+TEST_CASE("fragments/model_texture: texture coordinates are the split mapping of (u, v, t), v = 0.2 and 0.8 meet as q = 0.4")
 {
     auto f = loadYaml(kSlabScene);
     const auto catalog = f->evaluateAs<Catalog>("cat");

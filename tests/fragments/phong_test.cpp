@@ -29,7 +29,7 @@ TEST_CASE("fragments/phong: a surface facing the headlight is lit fully, an obli
     CHECK(shade({0, 0, -100}, {0, 0, -1}).r == doctest::Approx(facing.r).epsilon(1e-3));
 }
 
-TEST_CASE("fragments/phong: flat regions keep their colour; highlights add white")
+TEST_CASE("fragments/phong: flat regions keep their colour, highlights add white")
 {
     CHECK(shade({0, 0, 0.01f}, {0, 0, -1}).r == doctest::Approx(0.5).epsilon(1e-2));
     const glm::vec4 shiny = shade({0, 0, 100}, {0, 0, -1}, {{"specular", 0.5}});

@@ -28,7 +28,7 @@ std::shared_ptr<Field> rampField()
 
 }  // namespace
 
-TEST_CASE("fragments/warp_pull: the sample moves by amount * time * H, trilinear; 0 outside the grid")
+TEST_CASE("fragments/warp_pull: the sample moves by amount * time * H, trilinear, 0 outside the grid")
 {
     ProbeCase c;
     c.inputs["field"] = PortValuePtr(rampField());
@@ -175,7 +175,7 @@ TEST_CASE("fragments/warp_pull: t = 0 is the undeformed render, and a zero field
     for (double t : {0.25, 0.5, 1.0}) CHECK(largestDifference(renderAt(*zero, "warped", t), plain) == 0.0);
 }
 
-TEST_CASE("fragments/warp_pull: a constant field shifts content by -t d; a smooth one matches the CPU's resampling")
+TEST_CASE("fragments/warp_pull: a constant field shifts content by -t d, a smooth one matches the CPU's resampling")
 {
     TempDir dir;
     const Geometry g = pelvisGeometry();

@@ -46,7 +46,7 @@ bool empty(const glm::vec3& p) { return p.x > 1e8f; }
 
 }  // namespace
 
-TEST_CASE("fragments/warp_split: t = 0 leaves every sample; each half turns about the hinge, away from the plane")
+TEST_CASE("fragments/warp_split: t = 0 leaves every sample, each half turns about the hinge, away from the plane")
 {
     CHECK(split({3, -5, 2}, 0.0f) == glm::vec3(3, -5, 2));
     CHECK(split({-3, -5, 2}, 0.0f) == glm::vec3(-3, -5, 2));

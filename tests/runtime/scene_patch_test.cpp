@@ -43,7 +43,7 @@ bool has(const std::string& text, const std::string& part) { return text.find(pa
 
 }  // namespace
 
-TEST_CASE("runtime/engine/scene_patch: an edited value changes in place; comments, order and layout stay")
+TEST_CASE("runtime/engine/scene_patch: an edited value changes in place, comments, order and layout stay")
 {
     const std::string text = edited({"output.camera.azimuth=90", "shade.params.ambient=0.25", "ct.window.width=2000"});
     // Exactly three values differ from the file.
@@ -69,7 +69,7 @@ TEST_CASE("runtime/engine/scene_patch: quoted values, block lists and missing ke
     CHECK(has(text, "# The head, from the Cranium CT.\n"));
 }
 
-TEST_CASE("runtime/engine/scene_patch: what cannot be placed in the text is re-emitted; bad edits are errors")
+TEST_CASE("runtime/engine/scene_patch: what cannot be placed in the text is re-emitted, bad edits are errors")
 {
     const std::string anchored = "mgr: 1\nnodes:\n  a: &w {type: transfer.function, points: [[0, 0], [1, 1]]}\n";
     CHECK_FALSE(patchSceneText("mgr: 1\nnodes:\n  a:\n    type: x\n    note: |\n      text\n", "s.yaml", {"a.note=2"}).has_value());

@@ -27,6 +27,24 @@ TEST_CASE("style: no GLSL in C++ string literals under runtime/, nodes/ and tool
     CHECK(files > 10);
 }
 
+// ctest registers each doctest case by its name, and CMake splits a name at ';' into two tests
+// whose filters match no case: the case would never run, and ctest would pass it.
+TEST_CASE("style: no test case name holds a semicolon")
+{
+    const std::regex badName(R"re(TEST_CASE\("[^"\n]*;[^"\n]*"\))re");
+    int files = 0;
+    for (const char* tree : {"runtime", "nodes", "tools", "tests"})
+        for (const auto& entry : fs::recursive_directory_iterator(fs::path(MGR_SOURCE_DIR) / tree)) {
+            if (entry.path().extension() != ".cpp") continue;
+            std::ifstream in(entry.path());
+            const std::string text((std::istreambuf_iterator<char>(in)), {});
+            if (text.find("TEST_CASE(") == std::string::npos) continue;
+            ++files;
+            CHECK_MESSAGE(!std::regex_search(text, badName), entry.path().string());
+        }
+    CHECK(files > 50);
+}
+
 // A node family is one folder: every node type's .cpp (one that registers a type) has its
 // schema and its test beside it.
 TEST_CASE("style: every node has its schema and test beside it")

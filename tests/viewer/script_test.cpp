@@ -68,7 +68,7 @@ TEST_CASE("tools/viewer/panels: long paths keep their end (the file name), with 
     CHECK(viewer::elideStart("/x/\xc3\xa9t\xc3\xa9.nrrd", 9, chars).rfind("...", 0) == 0);
 }
 
-TEST_CASE("tools/viewer/panels: transfer-function presets fit the curve's rows; axis ticks are round values")
+TEST_CASE("tools/viewer/panels: transfer-function presets fit the curve's rows, axis ticks are round values")
 {
     const Json bone = viewer::transferPreset("CT bone", 5, -1024, 3071);
     REQUIRE(bone.size() >= 4);

@@ -26,7 +26,7 @@ TEST_CASE("runtime/gl: a headless 4.5 core context")
     CHECK((profile & GL_CONTEXT_CORE_PROFILE_BIT) != 0);
 }
 
-TEST_CASE("runtime/gl: objects are move-only; a moved-from object deletes nothing")
+TEST_CASE("runtime/gl: objects are move-only, a moved-from object deletes nothing")
 {
     const auto gpu = GpuContext::shared();
     gl::Texture a(gl::TextureDesc{GL_TEXTURE_2D, GL_RGBA8, {4, 4, 1}});
@@ -64,7 +64,7 @@ TEST_CASE("runtime/gl: a compile error keeps the driver's log")
     }
 }
 
-TEST_CASE("runtime/gl: a program is compiled once per source; another source is another program")
+TEST_CASE("runtime/gl: a program is compiled once per source, another source is another program")
 {
     const auto gpu = GpuContext::shared();
     const std::string vertex = readFile(MGR_SOURCE_DIR "/shaders/compositors/fullscreen.vert.glsl");

@@ -48,7 +48,7 @@ size_t count(const std::string& text, const std::string& what)
 }
 }  // namespace
 
-TEST_CASE("runtime/glsl: identifiers are namespaced per node; a fragment's function is defined once")
+TEST_CASE("runtime/glsl: identifiers are namespaced per node, a fragment's function is defined once")
 {
     const Generated g;
     const std::string& src = g.program.source;

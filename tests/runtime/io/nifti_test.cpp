@@ -126,7 +126,7 @@ TEST_CASE("runtime/io/nifti: with neither, the Analyze default: x flipped, the g
     CHECK(readVolumeInfo(f.file).orientation.find("neither") == 0);
 }
 
-TEST_CASE("runtime/io/nifti: a big-endian header is read in its own byte order; a singular sform is refused")
+TEST_CASE("runtime/io/nifti: a big-endian header is read in its own byte order, a singular sform is refused")
 {
     NiftiFile f;
     std::string header = f.bytes.substr(0, 348);

@@ -295,7 +295,7 @@ TEST_CASE("runtime/io: a gap or two slices at one position in a series are error
     CHECK(readVolume(dir / "two").geometry.spacing.z == doctest::Approx(2.0));
 }
 
-TEST_CASE("runtime/io: pydicom's DICOMDIR and its folder list the same 13 series; a localizer and a gap are named")
+TEST_CASE("runtime/io: pydicom's DICOMDIR and its folder list the same 13 series, a localizer and a gap are named")
 {
     if (!haveSampleData()) {
         MESSAGE("skipped: run tools/fetch-data.sh");

@@ -90,7 +90,7 @@ TEST_CASE("runtime/live/live_scene: loads, and a GLSL edit re-evaluates only the
     CHECK(imageStats(frameOf(live)).mean < imageStats(before).mean * 0.6);
 }
 
-TEST_CASE("runtime/live/live_scene: a broken edit keeps the last good scene and reports file and line; the fix recovers")
+TEST_CASE("runtime/live/live_scene: a broken edit keeps the last good scene and reports file and line, the fix recovers")
 {
     LiveFixture f;
     LiveScene live({f.dir / "scene.yaml", {}, std::nullopt, ""});
@@ -174,7 +174,7 @@ TEST_CASE("runtime/live/live_scene: panel edits apply over the file, are blamed 
     CHECK(s->scene.nodes.size() == 5);
 }
 
-TEST_CASE("runtime/live/live_scene: a catalog builds on the worker; the GL thread's polls stay short")
+TEST_CASE("runtime/live/live_scene: a catalog builds on the worker, the GL thread's polls stay short")
 {
     TempDir dir;
     writeText(dir / "scene.yaml",

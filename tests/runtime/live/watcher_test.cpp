@@ -23,7 +23,7 @@ std::vector<fs::path> changesAfter(FileWatcher& w)
 }
 }  // namespace
 
-TEST_CASE("runtime/live/watcher: in-place writes, rename-and-replace, removal; other files ignored")
+TEST_CASE("runtime/live/watcher: in-place writes, rename-and-replace, removal, other files ignored")
 {
     TempDir dir;
     writeText(dir / "scene.yaml", "a");
