@@ -171,7 +171,8 @@ TEST_CASE("nodes/image.labels: a label volume written as .seg.nrrd reads back wi
     auto back = loadFile(dir / "back.yaml")->evaluateAs<Labels>("back");
     CHECK(back->histogram() == atlas->histogram());
     REQUIRE(back->table.entries.size() == atlas->histogram().size() - 1);  // every value but 0
-    for (const auto& [value, count] : atlas->histogram()) {
+    for (const auto& entry : atlas->histogram()) {
+        const int value = entry.first;
         if (value == 0) continue;
         CAPTURE(value);
         REQUIRE(back->table.find(value));
