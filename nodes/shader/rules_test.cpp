@@ -1,5 +1,7 @@
 #include <doctest/doctest.h>
 
+#include <cmath>
+
 #include "runtime/glsl/program_builder.h"
 #include "runtime/model/catalog.h"
 #include "runtime/io/volume_io.h"
@@ -53,7 +55,8 @@ TEST_CASE("nodes/shader.rules: the first rule whose region holds gives the colou
         for (int x = 1; x < r.size.x; x += 2) {
             const glm::dvec3 world = *source->worldAt({x + 0.5, y + 0.5}, r.size);
             const Catalog::Sample s = catalog->at(world);
-            const int label = static_cast<int>(labels->sampleNearest(world));
+            const double stored = labels->sampleNearest(world);  // NaN outside the grid
+            const int label = std::isnan(stored) ? 0 : static_cast<int>(stored);
             const glm::vec4 c = pixel(frame, x, y);
             CAPTURE(x);
             CAPTURE(y);
