@@ -31,6 +31,7 @@ find_package(OpenMesh REQUIRED)
 find_package(TinyGLTF REQUIRED)
 # RT Structure Sets through DCMTK's dcmrt (GDCM, inside ITK, reads the image modalities).
 find_package(DCMTK REQUIRED CONFIG)
+find_package(EXPAT REQUIRED)  # .vtp (VTK XML polydata)
 
 # Hardening (docs/hardening.md): MGR_SANITIZE builds everything with AddressSanitizer and
 # UndefinedBehaviorSanitizer; MGR_FUZZ (clang only) also instruments it for libFuzzer and builds
@@ -70,7 +71,7 @@ target_compile_definitions(mgr_core PUBLIC
   MGR_VERSION="${PROJECT_VERSION}")
 target_link_libraries(mgr_core PUBLIC
   yaml-cpp nlohmann_json::nlohmann_json glm::glm CLI11::CLI11 PkgConfig::OIIO PkgConfig::EPOXY glfw ${ITK_LIBRARIES} gdcmCommon z
-  OpenMeshCore TinyGLTF::TinyGLTF PkgConfig::IMGUI DCMTK::dcmrt DCMTK::dcmdata)
+  OpenMeshCore TinyGLTF::TinyGLTF PkgConfig::IMGUI DCMTK::dcmrt DCMTK::dcmdata EXPAT::EXPAT)
 
 add_executable(mgr tools/cli/main.cpp)
 target_link_libraries(mgr PRIVATE mgr_core)

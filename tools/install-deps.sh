@@ -8,7 +8,7 @@ packages=(
   libglfw3-dev libepoxy-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libglm-dev
   libyaml-cpp-dev libvalijson-dev nlohmann-json3-dev
   libopenimageio-dev openimageio-tools
-  libinsighttoolkit5-dev zlib1g-dev libdcmtk-dev
+  libinsighttoolkit5-dev zlib1g-dev libexpat1-dev libdcmtk-dev
   libopenmesh-dev libtinygltf-dev
   doctest-dev libcli11-dev libimgui-dev
   glslang-tools xvfb xauth

@@ -35,6 +35,13 @@ void fillMissingNormals(Mesh& m)
     for (std::size_t i : missing) m.normals[i] = faces.normals[i];
 }
 
+// RAS to LPS: x and y change sign; a rotation, so the winding stays.
+void rasToLps(Mesh& m)
+{
+    for (auto* values : {&m.positions, &m.normals})
+        for (auto& v : *values) v = {-v.x, -v.y, v.z};
+}
+
 // Polygon (0-based vertex indices) into a fan of triangles; degenerate fan triangles (a
 // repeated index, as some writers pad triangles into quads) are left out.
 void addFan(const std::vector<std::uint32_t>& polygon, std::vector<glm::uvec3>& triangles)
@@ -51,6 +58,8 @@ void addFan(const std::vector<std::uint32_t>& polygon, std::vector<glm::uvec3>& 
 using mesh_io::readByu;
 using mesh_io::readGltf;
 using mesh_io::readOff;
+using mesh_io::readVtkLegacy;
+using mesh_io::readVtp;
 using mesh_io::readWithOpenMesh;
 using mesh_io::writeGltf;
 using mesh_io::writeWithOpenMesh;
@@ -75,7 +84,7 @@ void checkConsistent(const Mesh& m, const fs::path& path)
 
 const std::vector<std::string>& meshReadExtensions()
 {
-    static const std::vector<std::string> kExtensions{".obj", ".ply", ".stl", ".off", ".gltf", ".glb", ".byu"};
+    static const std::vector<std::string> kExtensions{".obj", ".ply", ".stl", ".off", ".gltf", ".glb", ".byu", ".vtk", ".vtp"};
     return kExtensions;
 }
 
@@ -101,6 +110,8 @@ Mesh readMesh(const fs::path& path)
     checkRegularFile(path, memoryBudget());
     Mesh m = ext == ".byu"                     ? readByu(path)
              : ext == ".off"                   ? readOff(path)
+             : ext == ".vtk"                   ? readVtkLegacy(path)
+             : ext == ".vtp"                   ? readVtp(path)
              : ext == ".gltf" || ext == ".glb" ? readGltf(path, ext)
                                                : readWithOpenMesh(path, ext);
     // Whatever the reader let through, consumers get finite positions and valid indices.

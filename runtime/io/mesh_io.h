@@ -1,6 +1,6 @@
 #pragma once
 // Reading and writing triangle meshes: OBJ, PLY, STL and OFF through OpenMesh, glTF 2.0
-// (.gltf, .glb) through tinygltf, and BYU tile geometry as the seed's mgrView read it, with its
+// (.gltf, .glb) through tinygltf, VTK polydata (.vtk legacy, .vtp XML through expat; read only), and BYU tile geometry as the seed's mgrView read it, with its
 // sidecar files (seed L7278-7409). docs/meshes.md has the formats and what was verified.
 #include <filesystem>
 #include <string>

@@ -242,13 +242,6 @@ bool declaresRas(const fs::path& path, const std::string& ext)
     return comments.find("SPACE=RAS") != std::string::npos;
 }
 
-// RAS to LPS: x and y change sign; a rotation, so the winding stays.
-void rasToLps(Mesh& m)
-{
-    for (auto* values : {&m.positions, &m.normals})
-        for (auto& v : *values) v = {-v.x, -v.y, v.z};
-}
-
 DeclaredCounts declaredCounts(const fs::path& path, const std::string& ext)
 {
     std::ifstream in(path, std::ios::binary);
