@@ -639,7 +639,7 @@ TEST_CASE("nodes/shape.mesh: scene errors at the right line")
         const SceneError e = expectSceneError(sceneWithFile(dir / "shape.xyz"));
         CHECK(e.line() == 5);
         CHECK(e.field() == "file");
-        CHECK(e.message() == "unsupported mesh format '.xyz' (supported: .obj, .ply, .stl, .off, .gltf, .glb, .byu)");
+        CHECK(e.message() == "unsupported mesh format '.xyz' (supported: .obj, .ply, .stl, .off, .gltf, .glb, .byu, .vtk, .vtp)");
     }
     SUBCASE("a missing file")
     {

@@ -269,7 +269,7 @@ const DicomSeries& chooseSeries(const std::vector<DicomSeries>& series, const st
     if (choice.empty()) {
         if (series.size() == 1) return chooseSeries(series, series.front().uid, where);
         throw IoError(quoted(where) + ": " + std::to_string(series.size()) +
-                      " DICOM series here; pick one with 'series:' (its UID, description or number):" + listing());
+                      " DICOM series here; pick one with 'series:' in a scene or --series (its UID, description or number):" + listing());
     }
     std::vector<const DicomSeries*> matches;
     for (const auto& s : series)

@@ -135,6 +135,7 @@ int main(int argc, char** argv)
     view->add_option("--screenshot", viewOptions.screenshot, "With --frames: write the last frame to this PNG or EXR");
     view->add_option("--script", viewOptions.script, "Run timed actions from this YAML file, then exit");
     view->add_option("--budget", viewOptions.budgetMs, "Frame time to aim for while dragging, ms (default 50)");
+    view->add_option("--series", viewOptions.series, "For a DICOM folder or DICOMDIR: the series to show (UID, description or number)");
     addSceneOptions(view, options);
 
     auto* glsl = app.add_subcommand("glsl", "Print the GLSL each compositor generates");

@@ -49,6 +49,12 @@ bool isVolumeFile(const fs::path& file)
     return endsWithAny(file.filename().string(), {".nrrd", ".nhdr", ".nii", ".nii.gz", ".mha", ".mhd", ".hdr", ".img", ".dcm"});
 }
 
+bool isVolumeSource(const fs::path& path)
+{
+    std::error_code ec;
+    return isVolumeFile(path) || fs::is_directory(path, ec) || path.filename() == "DICOMDIR";
+}
+
 void checkIsScene(const fs::path& file)
 {
     std::error_code ec;
@@ -58,7 +64,7 @@ void checkIsScene(const fs::path& file)
     const std::string name = file.string();
     throw SceneError({name, 0, 0}, "", "",
                      "this is " + kind + ", not a scene: `mgr info " + name + "` describes it" +
-                         (kind == "a volume" ? ", `mgr view " + name + "` opens it in a default scene" : std::string()) +
+                         (isVolumeSource(file) ? ", `mgr view " + name + "` opens it in a default scene" : std::string()) +
                          "; a scene is a .yaml file naming it (README, 'A scene')");
 }
 
@@ -72,9 +78,9 @@ void checkOutputFolder(const fs::path& output, const std::string& option)
                          (fs::exists(folder, ec) ? " (it is a file)" : "") + "; make it first");
 }
 
-std::string defaultVolumeScene(const fs::path& volume)
+std::string defaultVolumeScene(const fs::path& volume, const std::string& series)
 {
-    const Volume v = readVolume(volume);
+    const Volume v = readVolume(volume, series);
     double center = 0.5 * (v.range[0].min + v.range[0].max), width = std::max(v.range[0].max - v.range[0].min, 1.0);
     if (v.window) center = v.window->center, width = v.window->width;
     else if (v.units == "HU") center = 40, width = 400;
@@ -83,7 +89,7 @@ std::string defaultVolumeScene(const fs::path& volume)
     return "mgr: 1\n"
            "doc: A default scene for one volume (mgr view VOLUME), ray cast in its window beside three slices.\n"
            "nodes:\n"
-           "  volume: {type: image.volume, file: " + file + "}\n"
+           "  volume: {type: image.volume, file: " + file + (series.empty() ? "" : ", series: " + quoted(series)) + "}\n"
            "  value: {type: shader.fragment, file: " + fragment("sample.glsl") + ", inputs: {volume: volume}}\n"
            "  window: {type: shader.fragment, file: " + fragment("window.glsl") + ", inputs: {value: value.value}, params: {center: " +
            formatNumber(center) + ", width: " + formatNumber(width) + "}}\n"

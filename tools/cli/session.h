@@ -34,9 +34,12 @@ struct Session {
 void checkIsScene(const std::filesystem::path& file);
 // Whether `file` is a volume by its name (NRRD, NIfTI, MetaImage, DICOM file).
 bool isVolumeFile(const std::filesystem::path& file);
+// Whether `mgr view` shows `path` in a default scene: a volume file, a folder (of DICOM files)
+// or a DICOMDIR.
+bool isVolumeSource(const std::filesystem::path& path);
 // A scene for looking at one volume: ray cast in its window beside axial, coronal and sagittal
-// slices (a four-up), for `mgr view VOLUME`.
-std::string defaultVolumeScene(const std::filesystem::path& volume);
+// slices (a four-up), for `mgr view VOLUME`; `series` picks one of a DICOM folder's series.
+std::string defaultVolumeScene(const std::filesystem::path& volume, const std::string& series = {});
 
 // A SceneError for the command line's `option` when `output`'s folder does not exist: before any
 // work, instead of the writer's own words after it.

@@ -784,17 +784,24 @@ int viewCommand(const cli::SceneOptions& scene, const ViewOptions& options)
 {
     if (!options.screenshot.empty() && options.frames <= 0)
         throw SceneError({"command line", 0, 0}, "", "--screenshot", "needs --frames N");
-    if (!cli::isVolumeFile(scene.scene)) {
+    if (!options.series.empty() && !cli::isVolumeSource(scene.scene))
+        throw SceneError({"command line", 0, 0}, "", "--series", "is for a DICOM folder or DICOMDIR, not a scene");
+    if (!cli::isVolumeSource(scene.scene)) {
         cli::checkIsScene(scene.scene);
         Viewer viewer(scene, options);
         return viewer.run();
     }
     // A volume: shown in a default scene written to a folder of its own (Ctrl+S saves it elsewhere).
+    const std::string text = cli::defaultVolumeScene(scene.scene, options.series);  // reads it: errors before any file
     const fs::path dir = fs::temp_directory_path() / ("mgr-view-" + std::to_string(::getpid()));
     fs::create_directories(dir);
-    const fs::path file = dir / (fs::path(scene.scene).stem().string() + ".yaml");
-    std::ofstream(file) << cli::defaultVolumeScene(scene.scene);
-    std::cerr << "mgr view: " << scene.scene << " is a volume; showing it in a default scene, " << file.string() << "\n";
+    const std::string stem = fs::path(scene.scene).lexically_normal().filename().empty()
+                                 ? fs::path(scene.scene).lexically_normal().parent_path().filename().string()
+                                 : fs::path(scene.scene).filename().string();
+    const fs::path file = dir / (fs::path(stem).stem().string() + ".yaml");
+    std::ofstream(file) << text;
+    std::cerr << "mgr view: " << scene.scene << (cli::isVolumeFile(scene.scene) ? " is a volume" : " holds a DICOM series")
+              << "; showing it in a default scene, " << file.string() << "\n";
     cli::SceneOptions shown = scene;
     shown.scene = file.string();
     Viewer viewer(shown, options);

@@ -14,6 +14,7 @@ struct ViewOptions {
     std::string screenshot;        // with --frames: write the last frame here
     std::string script;            // timed actions (tools/viewer/script.h)
     double budgetMs = 50;          // frame time aimed at while dragging (20 fps)
+    std::string series;            // --series: for a DICOM folder, the series to show
 };
 
 int viewCommand(const cli::SceneOptions& scene, const ViewOptions& options);
