@@ -200,3 +200,21 @@ TEST_CASE("cli: info on the sample data")
     const CommandResult table = runMgr(std::string("info ") + MGR_DATA_DIR + "/mricron/aal.nii.txt");
     CHECK(table.out.find("labels:     116") != std::string::npos);
 }
+
+TEST_CASE("cli: info on a mesh file: counts, bounds in LPS, closed or open, area and volume, and the reader's errors")
+{
+    const std::string vtk = std::string(MGR_TEST_DIR) + "/runtime/io/vtk/";
+    const CommandResult sphere = runMgr("info " + vtk + "sphere-51-binary.vtk");
+    CHECK(sphere.code == 0);
+    CHECK(sphere.out.find("mesh:       34 vertices, 64 triangles") != std::string::npos);
+    CHECK(sphere.out.find("bounds:     [5.24472, 14.7553] x [-24.7553, -15.2447] x [25, 35] mm (LPS)") != std::string::npos);
+    CHECK(sphere.out.find("closed, encloses 426.") != std::string::npos);  // a coarse r = 5 sphere: under 4/3 pi 125 = 523.6
+    // Slicer's RAS tag: the same sphere, x and y negated.
+    CHECK(runMgr("info " + vtk + "sphere-ras.vtk").out.find("[-14.7553, -5.24472] x [15.2447, 24.7553]") != std::string::npos);
+    const CommandResult open = runMgr(std::string("info ") + MGR_TEST_DIR + "/scenes/bad/fixtures/open_triangle.obj");
+    CHECK(open.out.find("50 mm2, open") != std::string::npos);
+    const CommandResult grid = runMgr(std::string("info ") + MGR_TEST_DIR + "/scenes/bad/fixtures/tetra_grid.vtk");
+    CHECK(grid.code == 2);
+    CHECK(grid.out.empty());
+    CHECK(grid.err.find("tetra_grid.vtk':4: is a VTK UNSTRUCTURED_GRID dataset") != std::string::npos);
+}

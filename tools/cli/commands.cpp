@@ -113,6 +113,22 @@ void printSegments(std::ostream& out, const VolumeInfo& info)
     }
 }
 
+// A mesh file as MGR reads it: counts, bounds in LPS, whether it is closed, area and volume.
+void printMesh(std::ostream& out, const Mesh& m)
+{
+    out << "format:     mesh\n" << "mesh:       " << m.describe() << "\n";
+    const glm::vec3 lo = m.boundsMin(), hi = m.boundsMax();
+    out << "bounds:     [" << formatNumber(lo.x) << ", " << formatNumber(hi.x) << "] x [" << formatNumber(lo.y) << ", "
+        << formatNumber(hi.y) << "] x [" << formatNumber(lo.z) << ", " << formatNumber(hi.z) << "] mm (LPS)\n";
+    double volume = 0;
+    for (const auto& t : m.triangles)
+        volume += glm::dot(glm::dvec3(m.positions[t.x]), glm::cross(glm::dvec3(m.positions[t.y]), glm::dvec3(m.positions[t.z]))) / 6.0;
+    out << "surface:    " << formatNumber(m.area()) << " mm2, "
+        << (isClosed(m) ? "closed, encloses " + formatNumber(volume) + " mm3" + (volume < 0 ? " (wound inward)" : "")
+                        : std::string("open (edges used by one triangle, or by more than two)"))
+        << "\n";
+}
+
 int describeFile(std::ostream& out, const fs::path& path, const InfoOptions& options)
 {
     const std::string ext = path.extension().string();
@@ -135,6 +151,11 @@ int describeFile(std::ostream& out, const fs::path& path, const InfoOptions& opt
         ext == ".tga" || ext == ".bmp") {
         const Image2D image = readImage2D(path);
         out << "format:     2D image\n" << "image:      " << image.describe() << "\n";
+        return 0;
+    }
+    const auto& meshes = meshReadExtensions();
+    if (std::find(meshes.begin(), meshes.end(), meshExtension(path)) != meshes.end()) {
+        printMesh(out, readMesh(path));
         return 0;
     }
     const auto series = listDicomSeries(path);
