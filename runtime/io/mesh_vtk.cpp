@@ -113,7 +113,7 @@ public:
             const std::size_t end = std::min(bytes_.find('\n', at_), bytes_.size());
             lineStart_ = at_;
             const std::string text = bytes_.substr(at_, end - at_);
-            at_ = end + 1;
+            at_ = std::min(end + 1, bytes_.size());
             auto out = words(text);
             if (!out.empty()) return out;
         }
@@ -125,7 +125,7 @@ public:
     {
         const std::size_t end = std::min(bytes_.find('\n', at_), bytes_.size());
         std::string text = bytes_.substr(at_, end - at_);
-        at_ = end + 1;
+        at_ = std::min(end + 1, bytes_.size());
         return text;
     }
     // `count` values of `type`: text numbers, or big-endian binary right after the header line.
@@ -148,7 +148,7 @@ public:
         while (at_ < bytes_.size()) {
             const std::size_t end = std::min(bytes_.find('\n', at_), bytes_.size());
             const bool blank = words(bytes_.substr(at_, end - at_)).empty();
-            at_ = end + 1;
+            at_ = std::min(end + 1, bytes_.size());
             if (blank) return;
         }
     }

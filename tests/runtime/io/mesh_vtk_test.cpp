@@ -165,6 +165,8 @@ TEST_CASE("runtime/io/vtk: malformed and unsupported files are errors naming the
     std::fill_n(zlibBroken.begin() + static_cast<long>(zlibBroken.find_first_not_of(" \n", data)) + 40, 24, 'A');
     const std::vector<Case> cases{
         {"empty.vtk", "", "'# vtk DataFile Version X.Y'"},
+        {"oneline.vtk", "# vtk DataFile Version 4.2", "expected ASCII or BINARY"},  // found by fuzzing: read past the end
+        {"noencoding.vtk", "# vtk DataFile Version 4.2\ntitle", "expected ASCII or BINARY"},
         {"grid.vtk", "# vtk DataFile Version 4.2\nt\nASCII\nDATASET UNSTRUCTURED_GRID\n", ":4: is a VTK UNSTRUCTURED_GRID dataset"},
         {"encoding.vtk", "# vtk DataFile Version 4.2\nt\nTEXT\n", ":3: expected ASCII or BINARY"},
         {"huge.vtk", header + "POINTS 999999999999 float\n0 0 0\n", ":5: declares 2999999999997 values, more than"},
