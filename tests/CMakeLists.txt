@@ -51,6 +51,10 @@ add_test(NAME cli.viewer_flashlight
 add_test(NAME cli.viewer_layout
   COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/viewer_layout_test.sh $<TARGET_FILE:mgr>
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+# The slice layouts around any scene's view: four-up, one slice, a drag, back, nothing saved.
+add_test(NAME cli.viewer_slice_layouts
+  COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/viewer_slice_layouts_test.sh $<TARGET_FILE:mgr>
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 # The same with a surface layer: the window matches the render, a surface fragment edit reloads.
 add_test(NAME cli.viewer_surfaces
   COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/viewer_surfaces_test.sh $<TARGET_FILE:mgr>

@@ -459,6 +459,9 @@ TEST_CASE("nodes/shape.mesh: garbage and truncated files are errors, not crashes
         {"words.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
                       "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1\n 1.0E+00-1.0E+00\n3 0 1 2\n"},
         {"twovertex.obj", "v 0 0 0\nv 1 0 0\nf 1 2\n"},
+        // Found by fuzzing: OpenMesh's header reader looped for ever on a vertical tab.
+        {"vtab.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\velement face ices\n"
+                     "end_header\n0 0 0\n1 0 0\n0 1 0\n1 0 1 2\n"},
     };
     for (const auto& [name, text] : files) {
         const std::string file = name;  // CAPTURE is a lambda: clang 14 cannot capture a structured binding
@@ -472,6 +475,7 @@ TEST_CASE("nodes/shape.mesh: garbage and truncated files are errors, not crashes
     CHECK_THROWS_WITH_AS(readMesh(dir / "truncated.ply"), doctest::Contains("not a readable ply file"), IoError);
     CHECK_THROWS_WITH_AS(readMesh(dir / "misspelt.ply"), doctest::Contains("misspelt.ply':3: unknown header line 'elemt vertex 3'"), IoError);
     CHECK_THROWS_WITH_AS(readMesh(dir / "orphan.ply"), doctest::Contains(":3: a property before any element"), IoError);
+    CHECK_THROWS_WITH_AS(readMesh(dir / "vtab.ply"), doctest::Contains("vtab.ply':6: a control character (byte 0x0B) in the header"), IoError);
     CHECK_THROWS_WITH_AS(readMesh(dir / "noformat.ply"), doctest::Contains("needs a 'format' line"), IoError);
     CHECK_THROWS_WITH_AS(readMesh(dir / "keyword.off"), doctest::Contains(":1: expected the OFF keyword"), IoError);
     CHECK_THROWS_WITH_AS(readMesh(dir / "samelinecounts.off"), doctest::Contains(":1: the counts 'VERTICES FACES EDGES' go on their own line"), IoError);

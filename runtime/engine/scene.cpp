@@ -106,6 +106,21 @@ YAML::Node parseYaml(const std::string& text, const std::string& path)
     return root;
 }
 
+void addNodes(YAML::Node& root, const std::string& text)
+{
+    const std::string origin = "viewer layout";
+    const YAML::Node added = readYaml(text, origin);
+    if (!added.IsMap()) throw SceneError({origin, 1, 1}, "", "", "added nodes are a mapping of ids to nodes");
+    YAML::Node nodes = root["nodes"];
+    if (!nodes.IsMap()) return;  // the schema reports the scene's own problem
+    for (const auto& item : added) {
+        const std::string id = item.first.Scalar();
+        if (nodes[id].IsDefined())
+            throw SceneError(toSourceMark(item.first.Mark(), origin), id, "", "the scene has a node '" + id + "' already");
+        nodes[id] = item.second;
+    }
+}
+
 SceneError schemaError(const Scene& scene, const NodeSpec* node, const SchemaProblem& p,
                        const std::vector<std::string>& prefix)
 {
@@ -180,6 +195,7 @@ Scene parseScene(const std::string& text, const std::string& path, const fs::pat
     scene.path = path;
     scene.dir = fs::absolute(dir);
     scene.root = parseYaml(text, path);
+    if (!options.addedNodes.empty()) addNodes(scene.root, options.addedNodes);
     for (const auto& o : options.overrides) scene.overrides.push_back(parseOverride(o, "command line", scene.root));
     for (const auto& o : options.edits) scene.overrides.push_back(parseOverride(o, "viewer", scene.root));
     if (!scene.overrides.empty()) checkYamlBounds(scene.root, path);  // an override may alias into itself

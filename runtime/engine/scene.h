@@ -32,6 +32,9 @@ struct Override {
 struct LoadOptions {
     std::vector<std::string> overrides;  // "node.param=value", value in YAML syntax
     std::vector<std::string> edits;      // the same, made in the viewer's panels (applied last)
+    // Nodes added to the scene's, a YAML mapping "id: {type: ...}" (the viewer's slice
+    // layouts); an id the scene has already is an error. Paths in them resolve as the scene's.
+    std::string addedNodes;
 };
 
 class Scene {

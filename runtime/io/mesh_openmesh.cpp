@@ -125,6 +125,14 @@ DeclaredCounts plyCounts(std::istream& in, const fs::path& path)
     int n = 0;
     for (; !ended && n < 1000 && std::getline(in, line); ++n) {
         if (!line.empty() && line.back() == '\r') line.pop_back();
+        // OpenMesh splits the header's words differently and loops for ever on a vertical tab
+        // between two of them (found by fuzzing): a header is printable text.
+        const auto control = std::find_if(line.begin(), line.end(), [](unsigned char c) { return (c < 0x20 && c != '\t') || c == 0x7f; });
+        if (control != line.end()) {
+            char code[8];
+            std::snprintf(code, sizeof code, "0x%02X", static_cast<unsigned char>(*control));
+            throw fail(n + 1, std::string("a control character (byte ") + code + ") in the header");
+        }
         std::istringstream words(line);
         std::string keyword;
         words >> keyword;

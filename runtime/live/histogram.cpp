@@ -23,12 +23,11 @@ ValueHistogram histogramOf(const Volume& volume, int bins)
     return h;
 }
 
-std::optional<std::string> volumeFeeding(const Graph& graph, const std::string& nodeId)
+namespace {
+
+// Breadth first up the inputs from `queue`: the nearest volume edge.
+std::optional<std::string> nearestVolume(const Graph& graph, std::deque<std::string> queue, std::set<std::string> seen)
 {
-    std::deque<std::string> queue;
-    std::set<std::string> seen{nodeId};
-    for (const Edge& e : graph.edges())
-        if (e.from == nodeId && seen.insert(e.to).second) queue.push_back(e.to);
     while (!queue.empty()) {
         const std::string id = queue.front();
         queue.pop_front();
@@ -38,6 +37,22 @@ std::optional<std::string> volumeFeeding(const Graph& graph, const std::string& 
         }
     }
     return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<std::string> volumeFeeding(const Graph& graph, const std::string& nodeId)
+{
+    std::deque<std::string> queue;
+    std::set<std::string> seen{nodeId};
+    for (const Edge& e : graph.edges())
+        if (e.from == nodeId && seen.insert(e.to).second) queue.push_back(e.to);
+    return nearestVolume(graph, queue, seen);
+}
+
+std::optional<std::string> volumeUpstream(const Graph& graph, const std::string& nodeId)
+{
+    return nearestVolume(graph, {nodeId}, {nodeId});
 }
 
 }  // namespace mgr

@@ -22,5 +22,7 @@ ValueHistogram histogramOf(const Volume& volume, int bins = 128);
 // The first volume (not labels) upstream of the nodes that read `nodeId`, nearest first, as
 // "id.port"; none when no such volume feeds them.
 std::optional<std::string> volumeFeeding(const Graph& graph, const std::string& nodeId);
+// The nearest volume (not labels) upstream of `nodeId` itself (a compositor's), as "id.port".
+std::optional<std::string> volumeUpstream(const Graph& graph, const std::string& nodeId);
 
 }  // namespace mgr

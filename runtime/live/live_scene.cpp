@@ -37,14 +37,25 @@ LiveScene::~LiveScene()
     if (worker_.joinable()) worker_.join();
 }
 
-void LiveScene::setEdit(const std::string& key, const Json& value) { edits_[key] = value; }
+void LiveScene::setEdit(const std::string& key, const Json& value)
+{
+    const std::string id = key.substr(0, key.find('.'));
+    const bool ofLayout = std::find(layoutNodes_.begin(), layoutNodes_.end(), id) != layoutNodes_.end();
+    (ofLayout ? layoutEdits_ : edits_)[key] = value;
+}
 
-std::vector<std::string> LiveScene::editTexts() const
+namespace {
+
+std::vector<std::string> texts(const std::map<std::string, Json>& edits)
 {
     std::vector<std::string> out;
-    for (const auto& [key, value] : edits_) out.push_back(key + "=" + value.dump());  // JSON is YAML
+    for (const auto& [key, value] : edits) out.push_back(key + "=" + value.dump());  // JSON is YAML
     return out;
 }
+
+}  // namespace
+
+std::vector<std::string> LiveScene::editTexts() const { return texts(edits_); }
 
 void LiveScene::reload()
 {
@@ -59,22 +70,41 @@ void LiveScene::start()
     done_ = false;
     evaluator_->resetStats();
     started_ = std::chrono::steady_clock::now();
-    worker_ = std::thread([this, edits = editTexts()] {
-        pending_ = prepare(edits);
+    worker_ = std::thread([this, edits = editTexts(), layout = layout_, layoutEdits = texts(layoutEdits_)] {
+        pending_ = prepare(edits, layout, layoutEdits);
         done_ = true;
     });
 }
 
 // On the worker: everything up to the GL nodes.
-LiveScene::Attempt LiveScene::prepare(const std::vector<std::string>& edits)
+LiveScene::Attempt LiveScene::prepare(const std::vector<std::string>& edits, const std::string& layout,
+                                      const std::vector<std::string>& layoutEdits)
 {
     Attempt a;
     a.files = files_;
     try {
-        a.scene = std::make_unique<Scene>(loadScene(options_.scene, LoadOptions{.overrides = options_.overrides, .edits = edits}, schemas_));
+        LoadOptions load{.overrides = options_.overrides, .edits = edits, .addedNodes = {}};
+        a.scene = std::make_unique<Scene>(loadScene(options_.scene, load, schemas_));
         a.files = sceneFiles(*a.scene, schemas_);
         a.graph = std::make_unique<Graph>(Graph::build(*a.scene));
         a.view = outputView(*a.scene, options_.view);
+        if (!layout.empty() && options_.layout) {
+            // The layout's nodes join the scene, which is loaded again with them.
+            const auto evaluate = [&](const std::string& id) {
+                evaluator_->check(*a.scene, *a.graph, EvalPart::WithoutGl);
+                evaluator_->evaluate(*a.scene, *a.graph, {splitReference(id).first}, EvalPart::WithoutGl);
+                return evaluator_->value(id);
+            };
+            const Layout made = options_.layout(layout, *a.scene, *a.graph, a.view, evaluate);
+            load.addedNodes = made.nodes;
+            load.edits.insert(load.edits.end(), layoutEdits.begin(), layoutEdits.end());
+            auto with = std::make_unique<Scene>(loadScene(options_.scene, load, schemas_));
+            for (const NodeSpec& n : with->nodes)
+                if (!a.scene->find(n.id)) a.layoutNodes.push_back(n.id);
+            a.scene = std::move(with);
+            a.graph = std::make_unique<Graph>(Graph::build(*a.scene));
+            a.view = made.view;
+        }
         evaluator_->check(*a.scene, *a.graph, EvalPart::WithoutGl);
         evaluator_->evaluate(*a.scene, *a.graph, {splitReference(a.view).first}, EvalPart::WithoutGl);
     } catch (const SceneError& e) {
@@ -97,6 +127,7 @@ bool LiveScene::poll()
     const std::string previousError = error_;
     adopt(std::move(pending_));
     pending_ = {};
+    ++reloadsDone_;
     if (queued_) start();
     return generation_ != before || error_ != previousError;
 }
@@ -111,7 +142,11 @@ void LiveScene::adopt(Attempt a)
             auto source = std::dynamic_pointer_cast<const FrameSource>(evaluator_->value(a.view));
             if (!source) throw RuntimeError("node '" + a.view + "' does not render frames");
             for (const auto& w : evaluator_->warnings(*a.scene, *a.graph)) std::cerr << "mgr view: " << w << "\n";
-            controls_ = controlsOf(*a.scene, schemas_);
+            controls_ = controlsOf(*a.scene, schemas_);  // of the scene's own nodes, not a layout's
+            std::erase_if(controls_, [&](const NodeControls& c) {
+                return std::find(a.layoutNodes.begin(), a.layoutNodes.end(), c.id) != a.layoutNodes.end();
+            });
+            layoutNodes_ = a.layoutNodes;
             source_ = std::move(source);
             scene_ = std::move(a.scene);
             graph_ = std::move(a.graph);

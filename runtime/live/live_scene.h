@@ -4,6 +4,7 @@
 // succeeds, the last good scene keeps rendering and the error is kept for the overlay.
 #include <atomic>
 #include <chrono>
+#include <functional>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -19,11 +20,23 @@
 
 namespace mgr {
 
+// A layout around the scene's view (the viewer's slice layouts, tools/viewer): nodes to add to
+// the scene (LoadOptions::addedNodes) and the one of them to show.
+struct Layout {
+    std::string nodes;
+    std::string view;
+};
+// Makes the layout `name` for a loaded scene whose view is `view`; `evaluate` gives a node's
+// output (GL-free nodes only: it runs on the worker). Throws SceneError when it cannot.
+using LayoutMaker = std::function<Layout(const std::string& name, const Scene& scene, const Graph& graph, const std::string& view,
+                                         const std::function<PortValuePtr(const std::string&)>& evaluate)>;
+
 struct LiveOptions {
     std::filesystem::path scene;
     std::vector<std::string> overrides;             // --set
     std::optional<std::filesystem::path> cacheDir;  // the disk cache; none: memory only
     std::string view;                               // --view; empty: the scene's output view
+    LayoutMaker layout;                             // for setLayout; none: the scene's view only
 };
 
 class LiveScene {
@@ -53,6 +66,7 @@ public:
     // a success.
     const std::string& error() const { return error_; }
     int generation() const { return generation_; }  // counts the sources adopted
+    int reloadsDone() const { return reloadsDone_; }  // counts the reloads finished, good or not
     double lastReloadMs() const { return lastReloadMs_; }  // reload() to adoption
     const EvalStats& stats() const { return evaluator_->stats(); }  // of the last reload
     const Evaluator& evaluator() const { return *evaluator_; }      // GL thread, between reloads
@@ -67,6 +81,15 @@ public:
     // Panel edits, "node.key" -> value, applied over the file (as --set is); then reload().
     void setEdit(const std::string& key, const Json& value);
     void clearEdits() { edits_.clear(); }
+    // The layout to show around the scene's view (LiveOptions::layout), "" for the scene's own
+    // view; then reload(). Edits of the layout's nodes (slice drags) are the layout's: kept
+    // apart from the scene's (not in edits() or editTexts()), and dropped with it.
+    void setLayout(const std::string& name)
+    {
+        if (name != layout_) layoutEdits_.clear();
+        layout_ = name;
+    }
+    const std::string& layout() const { return layout_; }
     const std::map<std::string, Json>& edits() const { return edits_; }
     std::vector<std::string> editTexts() const;  // "node.key=value"
 
@@ -77,9 +100,10 @@ private:
         std::string view;
         std::string error;
         std::vector<std::filesystem::path> files;
+        std::vector<std::string> layoutNodes;  // the ids the layout added
     };
     void start();
-    Attempt prepare(const std::vector<std::string>& edits);
+    Attempt prepare(const std::vector<std::string>& edits, const std::string& layout, const std::vector<std::string>& layoutEdits);
     void adopt(Attempt attempt);
 
     LiveOptions options_;
@@ -92,8 +116,12 @@ private:
     std::vector<std::filesystem::path> files_;
     std::vector<NodeControls> controls_;
     std::map<std::string, Json> edits_;
+    std::string layout_;
+    std::map<std::string, Json> layoutEdits_;
+    std::vector<std::string> layoutNodes_;  // of the adopted scene
     mutable std::map<std::string, std::optional<ValueHistogram>> histograms_;  // of this generation
     int generation_ = 0;
+    int reloadsDone_ = 0;
     double lastReloadMs_ = 0;
 
     std::thread worker_;

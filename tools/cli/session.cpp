@@ -78,27 +78,35 @@ void checkOutputFolder(const fs::path& output, const std::string& option)
                          (fs::exists(folder, ec) ? " (it is a file)" : "") + "; make it first");
 }
 
-std::string defaultVolumeScene(const fs::path& volume, const std::string& series)
+std::string sliceNodes(const std::string& prefix, const std::string& volume, const Volume& v)
 {
-    const Volume v = readVolume(volume, series);
     double center = 0.5 * (v.range[0].min + v.range[0].max), width = std::max(v.range[0].max - v.range[0].min, 1.0);
     if (v.window) center = v.window->center, width = v.window->width;
     else if (v.units == "HU") center = 40, width = 400;
     auto fragment = [](const char* name) { return quoted((shaderDir() / "fragments" / name).string()); };
+    const std::string& p = prefix;
+    std::string out = "  " + p + "value: {type: shader.fragment, file: " + fragment("sample.glsl") + ", inputs: {volume: " + volume + "}}\n"
+                      "  " + p + "window: {type: shader.fragment, file: " + fragment("window.glsl") + ", inputs: {value: " + p +
+                      "value.value}, params: {center: " + formatNumber(center) + ", width: " + formatNumber(width) + "}}\n"
+                      "  " + p + "grey: {type: shader.fragment, file: " + fragment("grayscale.glsl") + ", inputs: {level: " + p +
+                      "window.windowed}, params: {opacity: 1.0, ramp: false}}\n";
+    for (const char* o : {"axial", "coronal", "sagittal"})
+        out += "  " + p + o + ": {type: compositor.slice_view, volume: " + volume + ", orientation: " + o + ", color: " + p + "grey.color}\n";
+    return out;
+}
+
+std::string defaultVolumeScene(const fs::path& volume, const std::string& series)
+{
+    const Volume v = readVolume(volume, series);
     const std::string file = quoted(fs::absolute(volume).string());
     return "mgr: 1\n"
            "doc: A default scene for one volume (mgr view VOLUME), ray cast in its window beside three slices.\n"
            "nodes:\n"
-           "  volume: {type: image.volume, file: " + file + (series.empty() ? "" : ", series: " + quoted(series)) + "}\n"
-           "  value: {type: shader.fragment, file: " + fragment("sample.glsl") + ", inputs: {volume: volume}}\n"
-           "  window: {type: shader.fragment, file: " + fragment("window.glsl") + ", inputs: {value: value.value}, params: {center: " +
-           formatNumber(center) + ", width: " + formatNumber(width) + "}}\n"
-           "  faint: {type: shader.fragment, file: " + fragment("grayscale.glsl") + ", inputs: {level: window.windowed}, params: {opacity: 0.05}}\n"
-           "  grey: {type: shader.fragment, file: " + fragment("grayscale.glsl") + ", inputs: {level: window.windowed}, params: {opacity: 1.0, ramp: false}}\n"
+           "  volume: {type: image.volume, file: " + file + (series.empty() ? "" : ", series: " + quoted(series)) + "}\n" +
+           sliceNodes("", "volume", v) +
+           "  faint: {type: shader.fragment, file: " + quoted((shaderDir() / "fragments" / "grayscale.glsl").string()) +
+           ", inputs: {level: window.windowed}, params: {opacity: 0.05}}\n"
            "  three_d: {type: compositor.raycast, volume: volume, color: faint.color}\n"
-           "  axial: {type: compositor.slice_view, volume: volume, orientation: axial, color: grey.color}\n"
-           "  coronal: {type: compositor.slice_view, volume: volume, orientation: coronal, color: grey.color}\n"
-           "  sagittal: {type: compositor.slice_view, volume: volume, orientation: sagittal, color: grey.color}\n"
            "  four: {type: compositor.tiles, views: [three_d, axial, coronal, sagittal]}\n"
            "output: {view: four}\n";
 }

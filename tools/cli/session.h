@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "runtime/engine/evaluator.h"
+#include "runtime/model/volume.h"
 
 namespace mgr::cli {
 
@@ -40,6 +41,10 @@ bool isVolumeSource(const std::filesystem::path& path);
 // A scene for looking at one volume: ray cast in its window beside axial, coronal and sagittal
 // slices (a four-up), for `mgr view VOLUME`; `series` picks one of a DICOM folder's series.
 std::string defaultVolumeScene(const std::filesystem::path& volume, const std::string& series = {});
+// The nodes of three greyscale slice views of `volume` (a node or "node.port" whose value is `v`),
+// in its window (the file's, else 40 / 400 for HU, else its range), as YAML mapping lines with
+// ids `prefix` + value, window, grey, axial, coronal and sagittal.
+std::string sliceNodes(const std::string& prefix, const std::string& volume, const Volume& v);
 
 // A SceneError for the command line's `option` when `output`'s folder does not exist: before any
 // work, instead of the writer's own words after it.

@@ -3,7 +3,9 @@
 
 #include <set>
 
+#include "runtime/base/text.h"
 #include "runtime/engine/scene_error.h"
+#include "tools/viewer/layouts.h"
 
 namespace mgr::viewer {
 
@@ -11,7 +13,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::set<std::string> kKinds{"frames", "idle", "set", "write", "replace", "camera", "drag", "slice_drag", "flashlight", "view", "screenshot", "capture", "save", "expect", "stats", "quit"};
+const std::set<std::string> kKinds{"frames", "idle", "set", "write", "replace", "camera", "drag", "slice_drag", "flashlight", "view", "layout", "screenshot", "capture", "save", "expect", "stats", "quit"};
 
 void require(bool ok, const SourceMark& mark, const std::string& message)
 {
@@ -47,6 +49,11 @@ void checkArgs(const Action& a, const SourceMark& mark)
                 mark, "slice_drag: expected {x: FRACTION, y: FRACTION, pixels: UPWARD}");
     if (a.kind == "view")
         require(v.is_string(), mark, "view: expected one of A, P, L, R, S, I");
+    if (a.kind == "layout") {
+        const auto& names = layoutNames();
+        require(v.is_string() && std::find(names.begin(), names.end(), v.get<std::string>()) != names.end(), mark,
+                "layout: expected one of " + join(names, ", "));
+    }
     if (a.kind == "flashlight")
         require(v.is_object() && !v.empty() && optional(v, "dx", isNumber) && optional(v, "dy", isNumber) && optional(v, "wheel", isNumber),
                 mark, "flashlight: expected {dx: PIXELS, dy: PIXELS, wheel: STEPS}");

@@ -11,6 +11,7 @@
 //   - replace: {file: F, text: T} write a new file and rename it over F, as many editors save
 //   - camera: {azimuth: A, elevation: E, distance: D, fov: F}
 //   - view: A|P|L|R|S|I          the camera panel's buttons: anterior ... inferior
+//   - layout: NAME               the camera panel's layouts: scene, four_up, axial, coronal, sagittal
 //   - drag: {frames: N, azimuth: DEG}   orbit with the mouse held: draft frames; prints fps
 //   - slice_drag: {x: X, y: Y, pixels: P}   drag P pixels up at (X, Y), fractions of the window:
 //                               in a slice view, its plane moves as a mouse drag moves it

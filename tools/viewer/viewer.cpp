@@ -30,6 +30,7 @@
 #include "runtime/base/paths.h"
 #include "runtime/render/output.h"
 #include "runtime/base/text.h"
+#include "tools/viewer/layouts.h"
 #include "tools/viewer/panels.h"
 #include "tools/viewer/script.h"
 
@@ -59,6 +60,7 @@ const char* kHelp =
     "  ?, F1      this help\n"
     "  Tab        show or hide the panels\n"
     "  R          reset the camera to the scene's\n"
+    "  L          next layout: the scene's view, four-up, axial, coronal, sagittal\n"
     "  arrows     orbit by 5 degrees\n"
     "  + / -      zoom\n"
     "  Space      play or pause the time\n"
@@ -79,7 +81,7 @@ public:
 private:
     static LiveOptions liveOptions(const cli::SceneOptions& s, const ViewOptions& o)
     {
-        LiveOptions l{fs::path(s.scene), s.overrides, std::nullopt, o.view};
+        LiveOptions l{fs::path(s.scene), s.overrides, std::nullopt, o.view, makeLayout};
         if (!s.noCache) l.cacheDir = s.cacheDir.empty() ? defaultCacheDir() : fs::path(s.cacheDir);
         return l;
     }
@@ -94,6 +96,7 @@ private:
     bool moveFlashlight(glm::dvec2 pixels, double wheel);  // false: the scene has none
     bool standardView(const std::string& side);  // A, P, L, R, S, I; false for another
     void drawCameraPanel();
+    void setLayout(const std::string& name);  // one of layoutNames()
     void drawCursorPosition();
     void handleKeys();
     void renderPicture();
@@ -137,6 +140,7 @@ private:
     double sliceDragged_ = 0;                 // pixels upward since it started
     bool dragging_ = false, scriptDrag_ = false, playing_ = false, showPanels_ = true, showHelp_ = false, askSave_ = false;
     Clock::time_point lastEdit_ = Clock::now() - std::chrono::hours(1), lastTick_ = Clock::now();
+    int reloadsSeen_ = 0;
     std::optional<Clock::time_point> changeSeen_;  // a watched file changed: time it until shown
     std::optional<Clock::time_point> refinePending_;  // ... and until shown at full quality
     int screenshots_ = 0;
@@ -189,12 +193,13 @@ void Viewer::pollFiles()
 
 void Viewer::pollScene()
 {
-    if (!live_.poll()) return;
+    const bool changed = live_.poll();
+    if (live_.reloadsDone() != reloadsSeen_ && live_.generation() == shownGeneration_)
+        changeSeen_.reset();  // an error, the same or another: nothing new to show
+    reloadsSeen_ = live_.reloadsDone();
+    if (!changed) return;
     watcher_.watch(live_.files());
-    if (live_.generation() == shownGeneration_) {
-        changeSeen_.reset();  // an error: nothing new to show
-        return;
-    }
+    if (live_.generation() == shownGeneration_) return;
     const bool first = shownGeneration_ == 0;
     shownGeneration_ = live_.generation();
     if (!first) lastEdit_ = Clock::now();  // a draft at once; the full picture (and what it defers) when idle
@@ -346,6 +351,11 @@ void Viewer::handleKeys()
     if (pressed(GLFW_KEY_F1) || (pressed(GLFW_KEY_SLASH) && io.KeyShift)) showHelp_ = !showHelp_;
     if (pressed(GLFW_KEY_TAB)) showPanels_ = !showPanels_;
     if (pressed(GLFW_KEY_R)) camera_ = sceneCamera_, dirty_ = true;
+    if (pressed(GLFW_KEY_L)) {
+        const auto& names = layoutNames();
+        const auto at = std::find(names.begin(), names.end(), live_.layout().empty() ? "scene" : live_.layout());
+        setLayout(at == names.end() || at + 1 == names.end() ? names.front() : *(at + 1));
+    }
     if (pressed(GLFW_KEY_SPACE)) playing_ = !playing_;
     if (pressed(GLFW_KEY_F5)) changeSeen_ = Clock::now(), live_.reload();
     if (pressed(GLFW_KEY_S) || pressed(GLFW_KEY_F12)) screenshot("mgr-view-" + std::to_string(screenshots_++) + ".png");
@@ -458,6 +468,17 @@ bool Viewer::standardView(const std::string& side)
     return true;
 }
 
+// A layout's nodes are the viewer's: their edits (slice drags) go with the layout.
+void Viewer::setLayout(const std::string& name)
+{
+    const std::string wanted = name == "scene" ? "" : name;
+    if (wanted == live_.layout()) return;
+    sliceDrag_.reset();
+    live_.setLayout(wanted);
+    changeSeen_ = Clock::now();
+    live_.reload();
+}
+
 void Viewer::drawCameraPanel()
 {
     if (!ImGui::CollapsingHeader("camera", ImGuiTreeNodeFlags_DefaultOpen)) return;
@@ -467,6 +488,12 @@ void Viewer::drawCameraPanel()
     }
     if (ImGui::SmallButton("reset")) camera_ = sceneCamera_, dirty_ = true;
     ImGui::Text("azimuth %.0f, elevation %.0f", camera_.azimuth, camera_.elevation);
+    const std::string current = live_.layout().empty() ? "scene" : live_.layout();
+    if (ImGui::BeginCombo("layout", current.c_str())) {
+        for (const std::string& name : layoutNames())
+            if (ImGui::Selectable(name.c_str(), name == current)) setLayout(name);
+        ImGui::EndCombo();
+    }
     float fov = static_cast<float>(camera_.fov);
     if (ImGui::SliderFloat("field of view", &fov, 5.0f, 90.0f, "%.0f deg")) camera_.fov = fov, dirty_ = true, lastEdit_ = Clock::now();
 }
@@ -682,6 +709,7 @@ bool Viewer::stepAction(const Action& a)
         std::cerr << options_.script << ":" << a.line << ": the scene has no shape.flashlight\n";
         exitCode_ = 1;
     }
+    if (a.kind == "layout") setLayout(a.args.get<std::string>());
     if (a.kind == "view" && !standardView(a.args.get<std::string>())) {
         std::cerr << options_.script << ":" << a.line << ": the views are A, P, L, R, S and I\n";
         exitCode_ = 1;
