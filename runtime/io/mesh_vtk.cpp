@@ -43,6 +43,28 @@ std::string lower(std::string_view s)
     return out;
 }
 
+// One value of `size` bytes at `p` (1 to 8): an IEEE float of 4 or 8 bytes, or an integer,
+// signed or not; either byte order.
+double decodeValue(const char* p, std::size_t size, bool real, bool isSigned, bool bigEndian)
+{
+    std::uint64_t bits = 0;
+    for (std::size_t k = 0; k < size; ++k)
+        bits |= std::uint64_t(static_cast<unsigned char>(p[bigEndian ? size - 1 - k : k])) << (8 * k);
+    if (real && size == 4) {
+        float f;
+        const auto u = static_cast<std::uint32_t>(bits);
+        std::memcpy(&f, &u, 4);
+        return f;
+    }
+    if (real) {
+        double d;
+        std::memcpy(&d, &bits, 8);
+        return d;
+    }
+    if (isSigned && size < 8 && (bits >> (8 * size - 1)) != 0) bits |= ~std::uint64_t(0) << (8 * size);  // sign-extend
+    return isSigned ? static_cast<double>(static_cast<std::int64_t>(bits)) : static_cast<double>(bits);
+}
+
 // The cells of one kind: the vertex indices of each, flat, and where each ends.
 struct Cells {
     std::vector<double> connectivity;
@@ -191,24 +213,8 @@ private:
         const bool real = t == "float" || t == "double";
         const bool isSigned = t == "char" || t == "short" || t == "int" || t == "long" || t == "vtktypeint64" || t == "vtkidtype";
         for (double& v : out) {
-            unsigned char b[8];
-            for (std::size_t k = 0; k < size; ++k) b[size - 1 - k] = static_cast<unsigned char>(bytes_[at_ + k]);  // big-endian
+            v = decodeValue(bytes_.data() + at_, size, real, isSigned, true);  // legacy binary is big-endian
             at_ += size;
-            std::uint64_t bits = 0;
-            std::memcpy(&bits, b, size);
-            if (real) {
-                if (size == 4) {
-                    float f;
-                    std::memcpy(&f, b, 4);
-                    v = f;
-                } else {
-                    std::memcpy(&v, b, 8);
-                }
-            } else if (isSigned && size < 8 && (bits >> (8 * size - 1)) != 0) {
-                v = static_cast<double>(static_cast<std::int64_t>(bits | (~std::uint64_t(0) << (8 * size))));
-            } else {
-                v = isSigned ? static_cast<double>(static_cast<std::int64_t>(bits)) : static_cast<double>(bits);
-            }
         }
     }
 
@@ -639,10 +645,9 @@ private:
     {
         const std::size_t size = header64_ ? 8 : 4;
         if (at + size > raw.size()) throw error("a binary array's header is cut short (truncated)");
-        unsigned char b[8] = {};
-        for (std::size_t k = 0; k < size; ++k) b[k] = static_cast<unsigned char>(raw[at + (bigEndian_ ? size - 1 - k : k)]);
         std::uint64_t v = 0;
-        for (std::size_t k = size; k-- > 0;) v = (v << 8) | b[k];
+        for (std::size_t k = 0; k < size; ++k)
+            v |= std::uint64_t(static_cast<unsigned char>(raw[at + (bigEndian_ ? size - 1 - k : k)])) << (8 * k);
         return v;
     }
 
@@ -681,24 +686,7 @@ private:
         out.resize(bytes.size() / size);
         const bool real = type[0] == 'F';
         const bool isSigned = type[0] == 'I';
-        for (std::size_t i = 0; i < out.size(); ++i) {
-            unsigned char b[8] = {};
-            for (std::size_t k = 0; k < size; ++k) b[k] = static_cast<unsigned char>(bytes[i * size + (bigEndian_ ? size - 1 - k : k)]);
-            std::uint64_t bits = 0;
-            for (std::size_t k = size; k-- > 0;) bits = (bits << 8) | b[k];
-            if (real && size == 4) {
-                float f;
-                const auto u = static_cast<std::uint32_t>(bits);
-                std::memcpy(&f, &u, 4);
-                out[i] = f;
-            } else if (real) {
-                std::memcpy(&out[i], &bits, 8);
-            } else if (isSigned && size < 8 && (bits >> (8 * size - 1)) != 0) {
-                out[i] = static_cast<double>(static_cast<std::int64_t>(bits | (~std::uint64_t(0) << (8 * size))));
-            } else {
-                out[i] = isSigned ? static_cast<double>(static_cast<std::int64_t>(bits)) : static_cast<double>(bits);
-            }
-        }
+        for (std::size_t i = 0; i < out.size(); ++i) out[i] = decodeValue(bytes.data() + i * size, size, real, isSigned, bigEndian_);
     }
 
     fs::path path_;
