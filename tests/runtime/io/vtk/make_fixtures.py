@@ -14,12 +14,17 @@ import vtk
 here = os.path.dirname(os.path.abspath(__file__))
 
 
-def sphere():
+def sphere_source():
     s = vtk.vtkSphereSource()
     s.SetCenter(10, -20, 30)
     s.SetRadius(5)
     s.SetThetaResolution(8)
     s.SetPhiResolution(6)
+    return s
+
+
+def sphere():
+    s = sphere_source()
     s.Update()
     return s.GetOutput()
 
@@ -45,7 +50,10 @@ def legacy(name, data, version, binary, header=None):
 def xml(name, data, mode, compressed, header64=False, big=False, base64=True, pieces=1):
     w = vtk.vtkXMLPolyDataWriter()
     w.SetFileName(os.path.join(here, name))
-    w.SetInputData(data)
+    if pieces > 1:  # pieces need a source that can make them
+        w.SetInputConnection(data.GetOutputPort())
+    else:
+        w.SetInputData(data)
     {"ascii": w.SetDataModeToAscii, "binary": w.SetDataModeToBinary, "appended": w.SetDataModeToAppended}[mode]()
     w.SetCompressorTypeToZLib() if compressed else w.SetCompressorTypeToNone()
     if header64:
@@ -72,6 +80,7 @@ xml("sphere-appended-raw-bigendian.vtp", sphere(), "appended", False, big=True, 
 xml("sphere-appended-base64-uint64.vtp", sphere(), "appended", False, header64=True)
 xml("sphere-appended-base64-zlib-uint64.vtp", sphere(), "appended", True, header64=True)
 xml("strips-binary-zlib.vtp", strips(), "binary", True)
+xml("sphere-two-pieces.vtp", sphere_source(), "binary", False, pieces=2)
 
 with open(os.path.join(here, "expected.txt"), "w") as out:
     out.write("# file points triangles xmin xmax ymin ymax zmin zmax (read back by VTK %s)\n" % vtk.vtkVersion.GetVTKVersion())
