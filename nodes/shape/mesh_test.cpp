@@ -567,10 +567,7 @@ TEST_CASE("nodes/shape.mesh: 3D Slicer's SPACE=RAS tag in STL, PLY and OBJ heade
         CHECK(m.boundsMin().x == doctest::Approx(-12).epsilon(1e-5));
         CHECK(m.boundsMax().y == doctest::Approx(-18).epsilon(1e-5));
         CHECK(m.boundsMin().z == doctest::Approx(28).epsilon(1e-5));
-        double volume = 0;
-        for (const auto& t : m.triangles)
-            volume += glm::dot(m.positions[t.x], glm::cross(m.positions[t.y], m.positions[t.z])) / 6.0;
-        CHECK(volume > 0);  // still wound outward
+        CHECK(m.volume() > 0);  // still wound outward
     }
     CHECK(readMesh(dir / "plain.ply").boundsMin().x == doctest::Approx(8).epsilon(1e-5));
 }

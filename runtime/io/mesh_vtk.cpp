@@ -151,7 +151,10 @@ public:
         return text;
     }
     // `count` values of `type`: text numbers, or big-endian binary right after the header line.
-    std::vector<double> values(const std::string& type, long long count, bool binary)
+    std::vector<double> values(const std::string& type, long long count, bool binary) { return read(type, count, binary, true); }
+    // The same, passed over: nothing is decoded or kept.
+    void skip(const std::string& type, long long count, bool binary) { (void)read(type, count, binary, false); }
+    std::vector<double> read(const std::string& type, long long count, bool binary, bool keep)
     {
         const std::size_t size = legacySize(type);
         if (size == 0) throw error("data of type '" + type.substr(0, 40) + "' is not read (numbers only)");
@@ -159,11 +162,18 @@ public:
         if (count < 0 || static_cast<unsigned long long>(count) > left / (binary ? size : 1))
             throw error("declares " + std::to_string(count) + " values, more than the " + std::to_string(left) +
                         " bytes left in the file (truncated or corrupt)");
+        if (!keep && binary) {
+            at_ += static_cast<std::size_t>(count) * size;
+            return {};
+        }
+        if (!keep) {
+            for (long long k = 0; k < count; ++k) nextWord();
+            return {};
+        }
         std::vector<double> out(static_cast<std::size_t>(count));
         binary ? readBinary(type, size, out) : readText(out);
         return out;
     }
-    void skip(const std::string& type, long long count, bool binary) { (void)values(type, count, binary); }
     // Lines up to the next blank one (a METADATA block).
     void skipBlock()
     {
@@ -193,18 +203,24 @@ private:
         }
         return out;
     }
+    // The next whitespace-separated word of the data; throws at the end of the file.
+    std::string_view nextWord()
+    {
+        while (at_ < bytes_.size() && std::isspace(static_cast<unsigned char>(bytes_[at_]))) ++at_;
+        if (at_ >= bytes_.size()) throw error("ends before all its values (truncated)");
+        const auto end = std::find_if(bytes_.begin() + static_cast<long>(at_), bytes_.end(),
+                                      [](char c) { return std::isspace(static_cast<unsigned char>(c)); });
+        const std::string_view word(bytes_.data() + at_, static_cast<std::size_t>(end - bytes_.begin()) - at_);
+        at_ += word.size();
+        return word;
+    }
     void readText(std::vector<double>& out)
     {
         for (double& v : out) {
-            while (at_ < bytes_.size() && std::isspace(static_cast<unsigned char>(bytes_[at_]))) ++at_;
-            const char* first = bytes_.data() + at_;
-            const char* last = bytes_.data() + bytes_.size();
-            const char* end = std::find_if(first, last, [](char c) { return std::isspace(static_cast<unsigned char>(c)); });
-            const auto parsed = std::from_chars(first, end, v);
-            if (first == last) throw error("ends before all its values (truncated)");
-            if (parsed.ec != std::errc() || parsed.ptr != end)
-                throw error("expected a number, got '" + std::string(first, std::min<std::size_t>(end - first, 40)) + "'");
-            at_ = static_cast<std::size_t>(end - bytes_.data());
+            const std::string_view word = nextWord();
+            const auto parsed = std::from_chars(word.data(), word.data() + word.size(), v);
+            if (parsed.ec != std::errc() || parsed.ptr != word.data() + word.size())
+                throw error("expected a number, got '" + std::string(word.substr(0, 40)) + "'");
         }
     }
     void readBinary(const std::string& type, std::size_t size, std::vector<double>& out)
@@ -381,6 +397,7 @@ struct XmlArray {
 
 struct XmlPiece {
     long long points = -1;
+    long long skipped = 0;  // NumberOfVerts + NumberOfLines: cells that are not surfaces
     std::vector<XmlArray> arrays;
     std::string normals;  // PointData's Normals attribute: the normals array's name
 };
@@ -412,8 +429,15 @@ void XMLCALL startElement(void* user, const XML_Char* name, const XML_Char** att
     if (element == "AppendedData") doc.appendedEncoding = attrs.count("encoding") ? attrs.at("encoding") : "raw";
     if (element == "Piece") {
         XmlPiece piece;
-        const auto it = attrs.find("NumberOfPoints");
-        if (it != attrs.end()) std::from_chars(it->second.data(), it->second.data() + it->second.size(), piece.points);
+        const auto number = [&](const char* key, long long& value) {
+            const auto it = attrs.find(key);
+            if (it != attrs.end()) std::from_chars(it->second.data(), it->second.data() + it->second.size(), value);
+        };
+        number("NumberOfPoints", piece.points);
+        long long verts = 0, lines = 0;
+        number("NumberOfVerts", verts);
+        number("NumberOfLines", lines);
+        piece.skipped = std::max(verts, 0LL) + std::max(lines, 0LL);
         doc.pieces.push_back(piece);
     }
     if (element == "PointData" && !doc.pieces.empty() && attrs.count("Normals")) doc.pieces.back().normals = attrs.at("Normals");
@@ -573,7 +597,7 @@ private:
                 for (std::size_t i = 0; i < v.size(); i += 3) m.normals.push_back({v[i], v[i + 1], v[i + 2]});
             }
         }
-        return static_cast<long long>(cells(piece, "Verts").ends.size() + cells(piece, "Lines").ends.size());
+        return piece.skipped;
     }
 
     static const XmlArray* find(const XmlPiece& piece, const std::string& section, const std::string& name)

@@ -61,6 +61,15 @@ double Mesh::area() const
     return a;
 }
 
+double Mesh::volume() const
+{
+    const glm::dvec3 o = 0.5 * (glm::dvec3(boundsMin()) + glm::dvec3(boundsMax()));  // near the mesh: fewer digits lost
+    double v6 = 0;
+    for (const auto& t : triangles)
+        v6 += glm::dot(glm::dvec3(positions[t.x]) - o, glm::cross(glm::dvec3(positions[t.y]) - o, glm::dvec3(positions[t.z]) - o));
+    return v6 / 6.0;
+}
+
 void Mesh::moveRigidly(const RigidMotion& motion)
 {
     const glm::dvec3 centre = 0.5 * (glm::dvec3(boundsMin()) + glm::dvec3(boundsMax()));

@@ -34,6 +34,8 @@ public:
     glm::vec3 boundsMin() const;
     glm::vec3 boundsMax() const;
     double area() const;
+    // The volume the triangles enclose, signed: positive when a closed surface is wound outward.
+    double volume() const;
     // Positions, medial points and normals carried by the motion (own centre: the box's).
     void moveRigidly(const RigidMotion& motion);
 };

@@ -49,7 +49,7 @@ TEST_CASE("runtime/evaluator: a changed parameter re-evaluates that node only")
     const auto before = evaluator.hashOf("lo");
     evaluator.resetStats();
 
-    Scene edited = loadScene(chain.scene, LoadOptions{.overrides = {"hi.threshold=[400, 1000]"}, .edits = {}}, schemas);
+    Scene edited = loadScene(chain.scene, LoadOptions{.overrides = {"hi.threshold=[400, 1000]"}, .edits = {}, .addedNodes = {}}, schemas);
     evaluator.evaluate(edited, Graph::build(edited));
     CHECK(evaluator.stats().evaluated == 1);  // hi; ct and lo are reused
     CHECK(evaluator.hashOf("lo") == before);

@@ -56,7 +56,7 @@ std::unique_ptr<SceneFixture> loadFile(const fs::path& file, const std::vector<s
 {
     auto f = std::make_unique<SceneFixture>();
     f->dir = file.parent_path();
-    f->scene = loadScene(file, LoadOptions{.overrides = overrides, .edits = {}}, f->schemas);
+    f->scene = loadScene(file, LoadOptions{.overrides = overrides, .edits = {}, .addedNodes = {}}, f->schemas);
     f->graph = Graph::build(f->scene);
     f->evaluator.check(f->scene, f->graph);
     return f;

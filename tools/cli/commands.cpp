@@ -120,9 +120,7 @@ void printMesh(std::ostream& out, const Mesh& m)
     const glm::vec3 lo = m.boundsMin(), hi = m.boundsMax();
     out << "bounds:     [" << formatNumber(lo.x) << ", " << formatNumber(hi.x) << "] x [" << formatNumber(lo.y) << ", "
         << formatNumber(hi.y) << "] x [" << formatNumber(lo.z) << ", " << formatNumber(hi.z) << "] mm (LPS)\n";
-    double volume = 0;
-    for (const auto& t : m.triangles)
-        volume += glm::dot(glm::dvec3(m.positions[t.x]), glm::cross(glm::dvec3(m.positions[t.y]), glm::dvec3(m.positions[t.z]))) / 6.0;
+    const double volume = m.volume();
     out << "surface:    " << formatNumber(m.area()) << " mm2, "
         << (isClosed(m) ? "closed, encloses " + formatNumber(volume) + " mm3" + (volume < 0 ? " (wound inward)" : "")
                         : std::string("open (edges used by one triangle, or by more than two)"))

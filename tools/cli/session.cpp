@@ -115,7 +115,7 @@ std::unique_ptr<Session> Session::open(const SceneOptions& options)
 {
     checkIsScene(options.scene);
     auto s = std::make_unique<Session>();
-    s->scene = loadScene(options.scene, LoadOptions{.overrides = options.overrides, .edits = {}}, s->schemas);
+    s->scene = loadScene(options.scene, LoadOptions{.overrides = options.overrides, .edits = {}, .addedNodes = {}}, s->schemas);
     s->graph = Graph::build(s->scene);
     std::optional<std::filesystem::path> cache;
     if (!options.noCache) cache = options.cacheDir.empty() ? defaultCacheDir() : std::filesystem::path(options.cacheDir);

@@ -823,10 +823,8 @@ int viewCommand(const cli::SceneOptions& scene, const ViewOptions& options)
     const std::string text = cli::defaultVolumeScene(scene.scene, options.series);  // reads it: errors before any file
     const fs::path dir = fs::temp_directory_path() / ("mgr-view-" + std::to_string(::getpid()));
     fs::create_directories(dir);
-    const std::string stem = fs::path(scene.scene).lexically_normal().filename().empty()
-                                 ? fs::path(scene.scene).lexically_normal().parent_path().filename().string()
-                                 : fs::path(scene.scene).filename().string();
-    const fs::path file = dir / (fs::path(stem).stem().string() + ".yaml");
+    const fs::path source = fs::path(scene.scene).lexically_normal();  // "dicom/" names its folder
+    const fs::path file = dir / ((source.has_filename() ? source : source.parent_path()).stem().string() + ".yaml");
     std::ofstream(file) << text;
     std::cerr << "mgr view: " << scene.scene << (cli::isVolumeFile(scene.scene) ? " is a volume" : " holds a DICOM series")
               << "; showing it in a default scene, " << file.string() << "\n";

@@ -22,6 +22,7 @@ struct Expected {
     std::string file;
     std::size_t points = 0, triangles = 0;
     glm::vec3 min{0}, max{0};
+    double volume = 0;  // vtkMassProperties'
 };
 
 std::vector<Expected> expected()
@@ -32,18 +33,10 @@ std::vector<Expected> expected()
         if (line.empty() || line[0] == '#') continue;
         std::istringstream words(line);
         Expected e;
-        words >> e.file >> e.points >> e.triangles >> e.min.x >> e.max.x >> e.min.y >> e.max.y >> e.min.z >> e.max.z;
+        words >> e.file >> e.points >> e.triangles >> e.min.x >> e.max.x >> e.min.y >> e.max.y >> e.min.z >> e.max.z >> e.volume;
         out.push_back(e);
     }
     return out;
-}
-
-double signedVolume(const Mesh& m)
-{
-    double volume = 0;
-    for (const auto& t : m.triangles)
-        volume += glm::dot(m.positions[t.x], glm::cross(m.positions[t.y], m.positions[t.z])) / 6.0;
-    return volume;
 }
 
 std::string fixture(const std::string& name)
@@ -71,7 +64,8 @@ TEST_CASE("runtime/io/vtk: every file VTK 9.1 wrote reads as VTK reads it: point
             CHECK(m.boundsMin()[k] == doctest::Approx(min[k]).epsilon(1e-4));
             CHECK(m.boundsMax()[k] == doctest::Approx(max[k]).epsilon(1e-4));
         }
-        CHECK(signedVolume(m) > 0.9 * 4.0 / 3.0 * 3.14159 * 125 * 0.7);  // a coarse sphere of r = 5, wound outward
+        REQUIRE(e.volume > 400);
+        CHECK(m.volume() == doctest::Approx(e.volume).epsilon(1e-5));  // VTK's volume, positive: wound outward
         REQUIRE(m.normals.size() == m.positions.size());
         const glm::vec3 centre = (m.boundsMin() + m.boundsMax()) * 0.5f;
         std::size_t outward = 0;
@@ -88,7 +82,7 @@ TEST_CASE("runtime/io/vtk: strips keep the strip's winding, the file's normals a
     const Mesh strips = readMesh(kFixtures / "strips-51-binary.vtk");
     const Mesh polygons = readMesh(kFixtures / "sphere-51-binary.vtk");
     CHECK(strips.triangles.size() == polygons.triangles.size());
-    CHECK(signedVolume(strips) == doctest::Approx(signedVolume(polygons)).epsilon(1e-5));
+    CHECK(strips.volume() == doctest::Approx(polygons.volume()).epsilon(1e-5));
     // VTK's sphere normals are the exact radial directions; face averages would differ a little.
     TempDir dir;
     std::string text = fixture("sphere-42-ascii.vtk");
@@ -143,7 +137,7 @@ TEST_CASE("runtime/io/vtk: hand-written legacy files: FIELD data, SCALARS, METAD
     const Mesh m = readMesh(dir / "mixed.vtk");
     CHECK(m.positions.size() == 5);
     CHECK(m.triangles.size() == 4);
-    CHECK(signedVolume(m) == doctest::Approx(1.0 / 6.0));  // the tetrahedron, wound outward
+    CHECK(m.volume() == doctest::Approx(1.0 / 6.0));  // the tetrahedron, wound outward
     CHECK(m.normals.size() == 5);
 }
 

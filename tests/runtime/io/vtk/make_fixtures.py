@@ -83,7 +83,8 @@ xml("strips-binary-zlib.vtp", strips(), "binary", True)
 xml("sphere-two-pieces.vtp", sphere_source(), "binary", False, pieces=2)
 
 with open(os.path.join(here, "expected.txt"), "w") as out:
-    out.write("# file points triangles xmin xmax ymin ymax zmin zmax (read back by VTK %s)\n" % vtk.vtkVersion.GetVTKVersion())
+    out.write("# file points triangles xmin xmax ymin ymax zmin zmax volume (read back by VTK %s; volume by vtkMassProperties)\n"
+              % vtk.vtkVersion.GetVTKVersion())
     for name in sorted(os.listdir(here)):
         if not name.endswith((".vtk", ".vtp")):
             continue
@@ -96,5 +97,8 @@ with open(os.path.join(here, "expected.txt"), "w") as out:
         t.PassLinesOff()
         t.Update()
         b = r.GetOutput().GetBounds()
-        out.write("%s %d %d %s\n" % (name, r.GetOutput().GetNumberOfPoints(), t.GetOutput().GetNumberOfCells(),
-                                      " ".join("%.6g" % v for v in b)))
+        mass = vtk.vtkMassProperties()
+        mass.SetInputData(t.GetOutput())
+        mass.Update()
+        out.write("%s %d %d %s %.6g\n" % (name, r.GetOutput().GetNumberOfPoints(), t.GetOutput().GetNumberOfCells(),
+                                         " ".join("%.6g" % v for v in b), mass.GetVolume()))
