@@ -68,6 +68,11 @@ Json editorSchema()
     out["title"] = "MGR scene (for editors)";
     Json defs = readJson(schemaDir() / "common.schema.json").value("$defs", Json::object());
     rewriteRefs(defs, "");
+    const Json own = out.value("$defs", Json::object());  // the scene's own (cameras)
+    for (const auto& [name, def] : own.items()) {
+        if (defs.contains(name)) throw RuntimeError("the scene schema's $defs/" + name + " is common.schema.json's too");
+        defs[name] = def;
+    }
     Json types = Json::array(), choices = Json::array();
     for (const std::string& name : NodeRegistry::instance().names()) {
         Json schema = nodeSchema(*NodeRegistry::instance().find(name));

@@ -48,6 +48,16 @@ SceneError Scene::error(const NodeSpec& node, const std::string& field, const st
     return SceneError(markOf(node, field), node.id, field, message);
 }
 
+SourceMark Scene::outputMark(const std::vector<std::string>& field) const
+{
+    // The output block's keys a --set (or a viewer edit) wrote: blame that, not the file.
+    for (const auto& o : overrides)
+        if (o.nodeId == "output" && (isPrefix(o.path, field) || isPrefix(field, o.path))) return overrideMark(o.origin, o.text);
+    std::vector<std::string> full{"output"};
+    full.insert(full.end(), field.begin(), field.end());
+    return markAt(root, full, path);
+}
+
 const Json& Scene::output() const
 {
     static const Json empty = Json::object();
@@ -133,13 +143,8 @@ SceneError schemaError(const Scene& scene, const NodeSpec* node, const SchemaPro
         nodeId = full[1];
         field = join({full.begin() + 2, full.end()}, ".");
     }
-    // The output block's keys a --set (or a viewer edit) wrote: blame that, not the file.
-    if (!full.empty() && full[0] == "output") {
-        const std::vector<std::string> rest(full.begin() + 1, full.end());
-        for (const auto& o : scene.overrides)
-            if (o.nodeId == "output" && (isPrefix(o.path, rest) || isPrefix(rest, o.path)))
-                return SceneError(overrideMark(o.origin, o.text), nodeId, field, p.message);
-    }
+    if (!full.empty() && full[0] == "output")
+        return SceneError(scene.outputMark({full.begin() + 1, full.end()}), nodeId, field, p.message);
     return SceneError(markAt(scene.root, full, scene.path), nodeId, field, p.message);
 }
 

@@ -52,6 +52,8 @@ public:
     SourceMark markOf(const NodeSpec& node, const std::string& field) const;
     SceneError error(const NodeSpec& node, const std::string& field, const std::string& message) const;
     const Json& output() const;
+    // Where `field` (keys below "output") was written: the --set that set it, else the file.
+    SourceMark outputMark(const std::vector<std::string>& field) const;
 };
 
 Scene loadScene(const std::filesystem::path& file, const LoadOptions& options, SchemaRegistry& schemas);

@@ -88,6 +88,7 @@ LiveScene::Attempt LiveScene::prepare(const std::vector<std::string>& edits, con
         a.files = sceneFiles(*a.scene, schemas_);
         a.graph = std::make_unique<Graph>(Graph::build(*a.scene));
         a.view = outputView(*a.scene, options_.view);
+        outputRequest(*a.scene);  // its cameras and paths are checked
         if (!layout.empty() && options_.layout) {
             // The layout's nodes join the scene, which is loaded again with them.
             const auto evaluate = [&](const std::string& id) {

@@ -111,3 +111,42 @@ TEST_CASE("cli/glsl and cli/bench")
     CHECK(j["frames"] == 2);
     CHECK(j["fps"].get<double>() > 0);
 }
+
+TEST_CASE("cli/render: --camera NAME and --path NAME, frames along the path and their time")
+{
+    TempDir dir;
+    const std::string cameras = " --set 'output.cameras.side={azimuth: 90, elevation: 10}'"
+                                " --set 'output.paths.sweep={frames: 3, keys: [{camera: {azimuth: 0}, time: 0}, {camera: side, time: 1}]}'";
+    const auto render = [&](const std::string& args) { return runMgr("render " + kPlanning + " --size 48x24 --no-cache" + cameras + " " + args); };
+    REQUIRE(render("-o " + (dir / "p.png").string() + " --path sweep").code == 0);
+    for (const char* name : {"p_0000.png", "p_0001.png", "p_0002.png"}) CHECK(fs::exists(dir / name));
+    CHECK_FALSE(fs::exists(dir / "p_0003.png"));
+    CHECK(render("-o " + (dir / "front0.png").string() + " --set 'output.camera={azimuth: 0}' --time 0").code == 0);
+    CHECK(render("-o " + (dir / "side1.png").string() + " --camera side --time 1").code == 0);
+    CHECK(render("-o " + (dir / "side0.png").string() + " --camera side --time 0").code == 0);
+    // The path's ends are its keys' cameras at their times; the named camera is another view.
+    CHECK(compareFrames(readFrame(dir / "p_0000.png"), readFrame(dir / "front0.png")).meanError < 1e-4);
+    CHECK(compareFrames(readFrame(dir / "p_0002.png"), readFrame(dir / "side1.png")).meanError < 1e-4);
+    CHECK(compareFrames(readFrame(dir / "side0.png"), readFrame(dir / "front0.png")).meanError > 0.005);
+    CHECK(compareFrames(readFrame(dir / "side1.png"), readFrame(dir / "side0.png")).meanError > 0.001);
+    // --frames picks frames of the path.
+    REQUIRE(render("-o " + (dir / "q.png").string() + " --path sweep --frames 1:3").code == 0);
+    CHECK_FALSE(fs::exists(dir / "q_0000.png"));
+    CHECK(compareFrames(readFrame(dir / "q_0001.png"), readFrame(dir / "p_0001.png")).meanError < 1e-4);
+    const std::string out = (dir / "bad" / "x.png").string();
+    fs::create_directory(dir / "bad");
+    const std::pair<const char*, const char*> bad[] = {
+        {"--path tour", "no camera path 'tour' in output.paths; it has sweep"},
+        {"--camera back", "no camera 'back' in output.cameras; it has side"},
+        {"--path sweep --time 0.5", "--path or --time"},
+        {"--path sweep --frames 0:9", "frames 0 to 2"},
+        {"--path sweep --camera side", "not both"},
+    };
+    for (const auto& [args, message] : bad) {
+        CAPTURE(args);
+        const CommandResult r = render("-o " + out + " " + args);
+        CHECK(r.code == 2);
+        CHECK(r.err.find(message) != std::string::npos);
+    }
+    CHECK(fs::is_empty(dir / "bad"));
+}

@@ -12,6 +12,7 @@
 #include "runtime/base/paths.h"
 #include "runtime/io/volume_io.h"
 #include "runtime/base/text.h"
+#include "runtime/render/output.h"
 #include "runtime/engine/value_type.h"
 
 namespace mgr::cli {
@@ -244,6 +245,7 @@ int validateCommand(const std::vector<std::string>& scenes, const SceneOptions& 
         const int code = guarded([&] {
             auto s = Session::open(one);
             s->evaluator->check(s->scene, s->graph);
+            outputRequest(s->scene);  // the output block's cameras and paths
             std::cout << file << ": ok (" << countText(s->scene.nodes.size(), "node") << ")\n";
             return 0;
         });

@@ -113,6 +113,8 @@ int main(int argc, char** argv)
     render->add_option("--fps", renderOptions.fps, "Frames per second of a video output (default 25)");
     render->add_option("--view", renderOptions.view, "The compositor to render (default: output.view, else the last)");
     render->add_flag("--window", renderOptions.window, "Also show each frame in a window (needs a display)");
+    render->add_option("--camera", renderOptions.camera, "A named camera of the scene's output.cameras");
+    render->add_option("--path", renderOptions.path, "A camera path of the scene's output.paths: its frames to OUT_NNNN.png or a video (--frames A:B picks some)");
     addSceneOptions(render, options);
 
     BenchOptions benchOptions;
@@ -124,6 +126,7 @@ int main(int argc, char** argv)
     bench->add_option("--save", benchOptions.save, "Also write the first frame to this PNG or EXR");
     bench->add_option("--time", benchOptions.time, "The animation time of every frame, in [0, 1] (default: going 0 to 1 along the orbit)");
     bench->add_flag("--json", benchOptions.json, "One JSON line instead of text");
+    bench->add_option("--path", benchOptions.path, "Frames along this camera path of output.paths instead of the orbit");
     addSceneOptions(bench, options);
 
     mgr::viewer::ViewOptions viewOptions;

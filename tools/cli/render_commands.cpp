@@ -93,15 +93,28 @@ std::vector<double> parseTimes(const std::string& text)
 struct NumberedRequest {
     int number = 0;  // OUT_NNNN
     FrameRequest request;
+    double along = -1;  // where on the camera path, [0, 1]; below 0: no path
 };
 
-// What a render writes: an orbit (--frames, time going 0 to 1 with it), a time sweep with the
-// camera fixed (--time A:B:STEP), or one frame (at --time T, else the scene's time).
-std::vector<NumberedRequest> frameSequence(const FrameRequest& base, const RenderOptions& options)
+// What a render writes: an orbit (--frames, time going 0 to 1 with it), a camera path
+// (--path, all its frames or --frames of them), a time sweep with the camera fixed
+// (--time A:B:STEP), or one frame (at --time T, else the scene's time).
+std::vector<NumberedRequest> frameSequence(const FrameRequest& base, const RenderOptions& options,
+                                           const std::optional<CameraPath>& path)
 {
     if (!options.frames.empty() && !options.time.empty())
         throw commandLineError("--time", "give --frames (an orbit) or --time (a sweep with the camera fixed), not both");
+    if (path && !options.time.empty())
+        throw commandLineError("--time", "a camera path sets the time along it (its keys' 'time'): give --path or --time");
     std::vector<NumberedRequest> out;
+    if (path) {
+        FrameRange range{0, path->frames, 1};
+        if (!options.frames.empty()) range = parseFrames(options.frames);
+        if (range.last > path->frames)
+            throw commandLineError("--frames", "the path '" + options.path + "' has frames 0 to " + std::to_string(path->frames - 1));
+        for (int f = range.first; f < range.last; f += range.step) out.push_back({f, base, pathFraction(*path, f)});
+        return out;
+    }
     if (!options.frames.empty()) {
         const FrameRange range = parseFrames(options.frames);
         for (int f = range.first; f < range.last; f += range.step) {
@@ -122,6 +135,42 @@ std::vector<NumberedRequest> frameSequence(const FrameRequest& base, const Rende
     return out;
 }
 
+// A frame of the path as the source's bounds place its orbit keys.
+FrameRequest onPath(const NumberedRequest& f, const std::optional<CameraPath>& path, const Bounds& bounds)
+{
+    if (!path || f.along < 0) return f.request;
+    const PathSample sample = sampleCameraPath(*path, f.along, bounds);
+    FrameRequest r = f.request;
+    r.camera = sample.camera;
+    if (sample.time) r.time = *sample.time;
+    return r;
+}
+
+// --camera NAME and --path NAME, checked against the scene's output.cameras and output.paths.
+void applyCamera(const Scene& scene, const std::string& name, FrameRequest& base)
+{
+    if (name.empty()) return;
+    const auto camera = namedCamera(scene, name);
+    if (!camera) {
+        const auto names = cameraNames(scene);
+        throw commandLineError("--camera", "the scene has no camera '" + name + "' in output.cameras" +
+                                               (names.empty() ? std::string(" (it names none)") : "; it has " + join(names, ", ")));
+    }
+    base.camera = *camera;
+}
+
+std::optional<CameraPath> requestedPath(const Scene& scene, const std::string& name)
+{
+    if (name.empty()) return std::nullopt;
+    auto path = namedPath(scene, name);
+    if (!path) {
+        const auto names = pathNames(scene);
+        throw commandLineError("--path", "the scene has no camera path '" + name + "' in output.paths" +
+                                             (names.empty() ? std::string(" (it names none)") : "; it has " + join(names, ", ")));
+    }
+    return path;
+}
+
 }  // namespace
 
 int renderCommand(const SceneOptions& sceneOptions, const RenderOptions& options)
@@ -136,28 +185,32 @@ int renderCommand(const SceneOptions& sceneOptions, const RenderOptions& options
     const std::string view = outputView(s->scene, options.view);
     FrameRequest base = outputRequest(s->scene);
     if (!options.size.empty()) base.size = parseSize(options.size);
-    const std::vector<NumberedRequest> frames = frameSequence(base, options);
+    if (!options.camera.empty() && !options.path.empty())
+        throw commandLineError("--camera", "give --camera (one view) or --path (a camera path), not both");
+    applyCamera(s->scene, options.camera, base);
+    const auto path = requestedPath(s->scene, options.path);
+    const std::vector<NumberedRequest> frames = frameSequence(base, options, path);
     // Before any GL work: the window's context is then the one every node uses.
     std::shared_ptr<GpuContext> window;
     if (options.window) window = GpuContext::openWindow(base.size.x, base.size.y, "mgr: " + s->scene.path);
     s->evaluate({splitReference(view).first});
     const auto source = std::dynamic_pointer_cast<const FrameSource>(s->evaluator->value(view));
-    const auto render = [&](const FrameRequest& r) {
-        const Frame frame = source->render(r);
+    const auto render = [&](const NumberedRequest& f) {
+        const Frame frame = source->render(onPath(f, path, source->bounds()));
         if (window) window->present(frame);
         return frame;
     };
     if (video) {
-        writeVideo(output, base.size, options.fps, static_cast<int>(frames.size()), [&](int k) { return render(frames[k].request); });
+        writeVideo(output, base.size, options.fps, static_cast<int>(frames.size()), [&](int k) { return render(frames[k]); });
         std::cout << "wrote " << output.string() << " (" << frames.size() << " frames, " << base.size.x << " x " << base.size.y << ")\n";
         return 0;
     }
-    if (options.frames.empty() && frames.size() == 1) {
-        writeFrame(render(frames[0].request), output);
+    if (options.frames.empty() && !path && frames.size() == 1) {
+        writeFrame(render(frames[0]), output);
         std::cout << "wrote " << output.string() << " (" << base.size.x << " x " << base.size.y << ")\n";
         return 0;
     }
-    for (const auto& f : frames) writeFrame(render(f.request), numbered(output, f.number));
+    for (const auto& f : frames) writeFrame(render(f), numbered(output, f.number));
     std::cout << "wrote " << numbered(output, frames.front().number).string() << " .. "
               << numbered(output, frames.back().number).string() << "\n";
     return 0;
@@ -175,6 +228,7 @@ int benchCommand(const SceneOptions& sceneOptions, const BenchOptions& options)
     if (options.frames < 1) throw commandLineError("--frames", "needs at least 1 frame");
     if (options.time > 1) throw commandLineError("--time", "expected a time in [0, 1]");
     if (options.time >= 0) base.time = options.time;
+    const auto path = requestedPath(s->scene, options.path);
     const auto t1 = Clock::now();
     s->evaluator->evaluate(s->scene, s->graph, {splitReference(view).first});
     const auto source = std::dynamic_pointer_cast<const FrameSource>(s->evaluator->value(view));
@@ -187,6 +241,11 @@ int benchCommand(const SceneOptions& sceneOptions, const BenchOptions& options)
         FrameRequest r = base;
         r.camera.azimuth = base.camera.azimuth + 360.0 * f / options.frames;
         if (options.time < 0) r.time = static_cast<double>(f) / options.frames;  // dynamic: a new time every frame
+        if (path) {  // along the path instead: its cameras, and its time where its keys set one
+            const PathSample sample = sampleCameraPath(*path, options.frames > 1 ? f / (options.frames - 1.0) : 0.0, source->bounds());
+            r.camera = sample.camera;
+            if (sample.time && options.time < 0) r.time = *sample.time;
+        }
         source->render(r);  // reads the pixels back: the GPU work is done when it returns
     }
     const double total = ms(t4, Clock::now());

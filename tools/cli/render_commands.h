@@ -15,6 +15,8 @@ struct RenderOptions {
     double fps = 25;     // --fps: of a video (-o NAME.mp4, .webm, .mkv, .gif)
     std::string view;    // --view ID: the compositor; default output.view or the last one
     bool window = false; // --window: also show each frame in a GLFW window
+    std::string camera;  // --camera NAME: a camera of output.cameras
+    std::string path;    // --path NAME: the frames of a camera path of output.paths
 };
 
 int renderCommand(const SceneOptions& scene, const RenderOptions& options);
@@ -26,6 +28,7 @@ struct BenchOptions {
     bool json = false;
     std::string save;  // write frame 0 here, for quality comparisons
     double time = -1;  // --time T for every frame; below 0: going 0 -> 1 with the orbit (a dynamic scene)
+    std::string path;  // --path NAME: the frames along a camera path instead of the orbit
 };
 // Evaluates the scene (timed), then renders an orbit of `frames` frames and reports fps.
 int benchCommand(const SceneOptions& scene, const BenchOptions& options);

@@ -13,7 +13,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::set<std::string> kKinds{"frames", "idle", "set", "write", "replace", "camera", "drag", "slice_drag", "flashlight", "view", "layout", "screenshot", "capture", "save", "expect", "stats", "quit"};
+const std::set<std::string> kKinds{"frames", "idle", "set", "write", "replace", "camera", "drag", "slice_drag", "flashlight", "view", "layout", "path", "screenshot", "capture", "save", "expect", "stats", "quit"};
 
 void require(bool ok, const SourceMark& mark, const std::string& message)
 {
@@ -30,8 +30,10 @@ void checkArgs(const Action& a, const SourceMark& mark)
     const Json& v = a.args;
     if (a.kind == "frames") require(isCount(v), mark, "frames: expected a count up to 1000000");
     if (a.kind == "screenshot" || a.kind == "save" || a.kind == "capture") require(v.is_string(), mark, a.kind + ": expected a file name");
-    if (a.kind == "set" || a.kind == "camera" || a.kind == "expect") require(v.is_object(), mark, a.kind + ": expected a mapping");
-    if (a.kind == "camera")
+    if (a.kind == "set" || a.kind == "expect") require(v.is_object(), mark, a.kind + ": expected a mapping");
+    if (a.kind == "camera") require(v.is_object() || v.is_string(), mark, "camera: expected a mapping, or a name of output.cameras");
+    if (a.kind == "path") require(v.is_string(), mark, "path: expected a name of output.paths");
+    if (a.kind == "camera" && v.is_object())
         require(optional(v, "azimuth", isNumber) && optional(v, "elevation", isNumber) && optional(v, "distance", isNumber) &&
                     optional(v, "fov", isNumber), mark,
                 "camera: azimuth, elevation and distance are numbers");

@@ -95,6 +95,10 @@ private:
     bool dragSlice(glm::dvec2 pixel, double upward);  // false: no slice there
     bool moveFlashlight(glm::dvec2 pixels, double wheel);  // false: the scene has none
     bool standardView(const std::string& side);  // A, P, L, R, S, I; false for another
+    void orbitCamera();                          // a posed camera becomes the orbit the mouse moves
+    bool chooseCamera(const std::string& name);  // one of output.cameras; false for another
+    bool playPath(const std::string& name);      // one of output.paths; false for another
+    void stepPath();
     void drawCameraPanel();
     void setLayout(const std::string& name);  // one of layoutNames()
     void drawCursorPosition();
@@ -127,6 +131,10 @@ private:
     std::string glslVersion_;  // ImGui keeps the pointer
 
     Camera camera_, sceneCamera_;
+    std::string cameraName_;                  // the named camera chosen, while camera_ is still it
+    std::optional<CameraPath> path_;          // the path playing, one of its frames per drawn frame
+    int pathFrame_ = 0;
+    bool pathPlaying_ = false;
     FrameRequest base_;
     int shownGeneration_ = 0;
     std::unique_ptr<gl::Framebuffer> shown_;  // the last picture, at its own size
@@ -205,7 +213,7 @@ void Viewer::pollScene()
     if (!first) lastEdit_ = Clock::now();  // a draft at once; the full picture (and what it defers) when idle
     const FrameRequest request = outputRequest(*live_.scene());
     base_.background = request.background;
-    if (first || !(request.camera.azimuth == sceneCamera_.azimuth && request.camera.elevation == sceneCamera_.elevation)) {
+    if (first || !(request.camera == sceneCamera_)) {
         sceneCamera_ = request.camera;
         camera_ = request.camera;
     }
@@ -316,6 +324,7 @@ void Viewer::handleMouse()
         }
     }
     if ((left || right) && (d.x != 0 || d.y != 0)) {
+        orbitCamera();
         if (right || io.KeyShift) {
             // Pan in the view plane, scaled so the point under the cursor follows it.
             const View v = makeView(camera_, live_.source()->bounds(), pictureSize());
@@ -332,6 +341,7 @@ void Viewer::handleMouse()
     }
     dragging_ = left || right;
     if (io.MouseWheel != 0) {
+        orbitCamera();
         const View v = makeView(camera_, live_.source()->bounds(), pictureSize());
         camera_.distance = glm::length(v.target - v.eye) * std::pow(0.9, io.MouseWheel);
         lastEdit_ = Clock::now();
@@ -364,6 +374,7 @@ void Viewer::handleKeys()
     const double tilt = pressed(GLFW_KEY_UP) ? 5 : pressed(GLFW_KEY_DOWN) ? -5 : 0;
     const double zoom = pressed(GLFW_KEY_EQUAL) || pressed(GLFW_KEY_KP_ADD) ? 0.9 : pressed(GLFW_KEY_MINUS) || pressed(GLFW_KEY_KP_SUBTRACT) ? 1 / 0.9 : 1;
     if (orbit != 0 || tilt != 0 || zoom != 1) {
+        orbitCamera();
         camera_.azimuth += orbit;
         camera_.elevation = std::clamp(camera_.elevation + tilt, -89.0, 89.0);
         if (zoom != 1) {
@@ -462,10 +473,50 @@ bool Viewer::standardView(const std::string& side)
         {"A", {0, 0}}, {"P", {180, 0}}, {"L", {90, 0}}, {"R", {-90, 0}}, {"S", {0, 89}}, {"I", {0, -89}}};
     const auto it = kViews.find(side);
     if (it == kViews.end()) return false;
+    orbitCamera();
     camera_.azimuth = it->second.first;
     camera_.elevation = it->second.second;
     dirty_ = true;
     return true;
+}
+
+void Viewer::orbitCamera()
+{
+    pathPlaying_ = false;
+    cameraName_.clear();
+    if (camera_.pose && live_.source()) camera_ = orbitOf(camera_, live_.source()->bounds());
+}
+
+bool Viewer::chooseCamera(const std::string& name)
+{
+    const auto camera = live_.scene() ? namedCamera(*live_.scene(), name) : std::nullopt;
+    if (!camera) return false;
+    pathPlaying_ = false;
+    camera_ = *camera;
+    cameraName_ = name;
+    dirty_ = true;
+    return true;
+}
+
+bool Viewer::playPath(const std::string& name)
+{
+    path_ = live_.scene() ? namedPath(*live_.scene(), name) : std::nullopt;
+    if (!path_ || !live_.source()) return false;
+    pathFrame_ = 0;
+    pathPlaying_ = true;
+    cameraName_.clear();
+    return true;
+}
+
+// The next frame of the playing path: its camera, and its time where its keys set one.
+void Viewer::stepPath()
+{
+    if (!pathPlaying_ || !path_ || !live_.source()) return;
+    const PathSample sample = sampleCameraPath(*path_, pathFraction(*path_, pathFrame_), live_.source()->bounds());
+    camera_ = sample.camera;
+    if (sample.time) base_.time = *sample.time;
+    dirty_ = true;
+    if (++pathFrame_ >= path_->frames) pathPlaying_ = false;
 }
 
 // A layout's nodes are the viewer's: their edits (slice drags) go with the layout.
@@ -486,8 +537,22 @@ void Viewer::drawCameraPanel()
         if (ImGui::SmallButton(side)) standardView(side);
         ImGui::SameLine();
     }
-    if (ImGui::SmallButton("reset")) camera_ = sceneCamera_, dirty_ = true;
-    ImGui::Text("azimuth %.0f, elevation %.0f", camera_.azimuth, camera_.elevation);
+    if (ImGui::SmallButton("reset")) camera_ = sceneCamera_, cameraName_.clear(), pathPlaying_ = false, dirty_ = true;
+    if (camera_.pose)
+        ImGui::Text("posed at (%.0f, %.0f, %.0f) mm", camera_.pose->position.x, camera_.pose->position.y, camera_.pose->position.z);
+    else
+        ImGui::Text("azimuth %.0f, elevation %.0f", camera_.azimuth, camera_.elevation);
+    if (const auto names = cameraNames(*live_.scene()); !names.empty() && ImGui::BeginCombo("view", cameraName_.c_str())) {
+        for (const std::string& name : names)
+            if (ImGui::Selectable(name.c_str(), name == cameraName_)) chooseCamera(name);
+        ImGui::EndCombo();
+    }
+    for (const std::string& name : pathNames(*live_.scene())) {
+        if (ImGui::SmallButton(("play " + name).c_str())) playPath(name);
+        ImGui::SameLine();
+    }
+    if (pathPlaying_) ImGui::Text("frame %d of %d", pathFrame_, path_->frames);
+    else ImGui::NewLine();
     const std::string current = live_.layout().empty() ? "scene" : live_.layout();
     if (ImGui::BeginCombo("layout", current.c_str())) {
         for (const std::string& name : layoutNames())
@@ -568,6 +633,11 @@ std::vector<std::string> Viewer::sceneEdits() const
     auto add = [&](const char* key, double now, double before) {
         if (std::abs(now - before) > 1e-9) edits.push_back(std::string("output.camera.") + key + "=" + number(now));
     };
+    if (!cameraName_.empty() && camera_ != sceneCamera_) {  // a named camera chosen: the scene starts at it
+        edits.push_back("output.camera=" + cameraName_);
+        return edits;
+    }
+    if (camera_.pose) return edits;  // a frame of a path: not the scene's camera
     add("azimuth", camera_.azimuth, sceneCamera_.azimuth);
     add("elevation", camera_.elevation, sceneCamera_.elevation);
     add("fov", camera_.fov, sceneCamera_.fov);
@@ -658,11 +728,20 @@ bool Viewer::stepAction(const Action& a)
 {
     const fs::path dir = fs::path(options_.script).parent_path();
     auto at = [&](const std::string& name) { return fs::path(name).is_absolute() ? fs::path(name) : dir / name; };
+    if (a.kind == "path") {  // plays the path, one of its frames per drawn frame
+        if (!actionStarted_ && !playPath(a.args.get<std::string>())) {
+            std::cerr << options_.script << ":" << a.line << ": the scene has no camera path '" << a.args.get<std::string>() << "'\n";
+            exitCode_ = 1;
+        }
+        actionStarted_ = true;
+        return !pathPlaying_;
+    }
     if (a.kind == "frames" || a.kind == "drag") {
         if (!actionStarted_) framesLeft_ = a.kind == "frames" ? a.args.get<int>() : a.args["frames"].get<int>();
         if (a.kind == "drag") {
             if (!actionStarted_) dragStart_ = Clock::now();
             scriptDrag_ = true;
+            orbitCamera();
             camera_.azimuth += a.args.value("azimuth", 90.0) / a.args["frames"].get<int>();
             dirty_ = true;
             if (framesLeft_ == 1) {
@@ -714,7 +793,12 @@ bool Viewer::stepAction(const Action& a)
         std::cerr << options_.script << ":" << a.line << ": the views are A, P, L, R, S and I\n";
         exitCode_ = 1;
     }
-    if (a.kind == "camera") {
+    if (a.kind == "camera" && a.args.is_string() && !chooseCamera(a.args.get<std::string>())) {
+        std::cerr << options_.script << ":" << a.line << ": the scene has no camera '" << a.args.get<std::string>() << "'\n";
+        exitCode_ = 1;
+    }
+    if (a.kind == "camera" && a.args.is_object()) {
+        orbitCamera();
         camera_.azimuth = a.args.value("azimuth", camera_.azimuth);
         camera_.elevation = a.args.value("elevation", camera_.elevation);
         if (a.args.contains("distance")) camera_.distance = a.args["distance"].get<double>();
@@ -778,6 +862,7 @@ int Viewer::run()
             handleKeys();
         }
         drawUi();
+        stepPath();
         if (playing_) {
             base_.time = std::fmod(base_.time + std::chrono::duration<double>(Clock::now() - lastTick_).count() / 5.0, 1.0);
             dirty_ = true;
