@@ -89,6 +89,7 @@ void ImportancePass::render(const View& view, double time) const
     viewProjections_.clear();
     sources_.clear();
     flashSources_.clear();
+    eye_ = glm::vec3(view.eye);
     for (size_t k = 0; k < shapes_.size(); ++k) {
         const ImportantShape& s = shapes_[k];
         const glm::dvec3 source = sourceOutside(s.bound, view.eye, s.importance.zoom);
@@ -119,6 +120,7 @@ void ImportancePass::apply(const gl::Program& p, int rank) const
     const bool drawn = viewProjections_.size() == shapes_.size();  // render() ran
     p.set("u_imp_count", drawn ? static_cast<int>(shapes_.size()) : 0);
     p.set("u_imp_self_rank", rank);
+    p.set("u_imp_eye", eye_);
     for (int k = 0; k < kMaxImportant; ++k) {
         const unsigned unit = kFirstUnit + static_cast<unsigned>(k);
         const std::string at = "[" + std::to_string(k) + "]";

@@ -71,6 +71,7 @@ private:
     mutable std::unique_ptr<gl::Framebuffer> lightMap_;
     mutable std::vector<glm::mat4> viewProjections_;
     mutable std::vector<glm::vec3> sources_, flashSources_;
+    mutable glm::vec3 eye_{0.0f};
     mutable glm::mat4 lightViewProjection_{1.0f};
     mutable std::unique_ptr<gl::Texture> blank_;
 };

@@ -156,7 +156,7 @@ TEST_CASE("importance: compositor.slices culls the same samples as the ray caste
     CHECK(luminance(c, pixelOf(*culled, kBeside, r)) == doctest::Approx(luminance(p, pixelOf(*plain, kBeside, r))).epsilon(0.02));
 }
 
-TEST_CASE("importance: the hole grows as the source zooms toward the centre")
+TEST_CASE("importance: the hole grows as the source zooms toward the centre, and narrows as it moves away")
 {
     TempDir dir;
     const fs::path fog = writeFog(dir / "fog.nrrd", {});
@@ -165,7 +165,7 @@ TEST_CASE("importance: the hole grows as the source zooms toward the centre")
     auto plain = loadYaml(fogScene(fog, "", ""));
     const Frame p = renderView(*plain, "view", r);
     int last = 0;
-    for (const char* zoom : {"0", "0.4", "0.8"}) {
+    for (const char* zoom : {"-3", "0", "0.4", "0.8"}) {
         auto f = loadYaml(fogScene(fog, sphereShape(labels, std::string("{zoom: ") + zoom + "}"), ", important: [ball]"));
         const Hole h = holeOf(p, renderView(*f, "view", r));
         CAPTURE(zoom);
@@ -413,4 +413,25 @@ TEST_CASE("importance: mgr glsl shows the importance switches the render compile
     auto f = loadFile(fs::path(MGR_SOURCE_DIR) / "scenes" / "pelvis_importance.yaml");
     CHECK(f->evaluate("view")->describe().find("2 important shapes, a cast shadow") != std::string::npos);
     CHECK(f->evaluate("slices")->describe().find("2 important shapes") != std::string::npos);
+}
+
+TEST_CASE("importance: a camera inside the volume culls what lies toward the shape, and nothing when it looks away")
+{
+    TempDir dir;
+    const fs::path fog = writeFog(dir / "fog.nrrd", {});
+    const fs::path labels = writeSpheres(dir / "labels.nrrd", 6);
+    auto plain = loadYaml(fogScene(fog, "", ""));
+    auto important = loadYaml(fogScene(fog, sphereShape(labels, "{rank: 1}"), ", important: [ball]"));
+    // An endoscope 20 mm in front of the ball (at -y), looking at it, then away from it.
+    FrameRequest toward = request(), away = request();
+    toward.camera.fov = away.camera.fov = 60;
+    toward.camera.pose = makePose({0, -20, 0}, {0, 1, 0}, {0, 0, 1});
+    away.camera.pose = makePose({0, -20, 0}, {0, -1, 0}, {0, 0, 1});
+    const Hole seen = holeOf(renderView(*plain, "view", toward), renderView(*important, "view", toward));
+    CHECK(seen.pixels > 200);  // the fog in front of the ball, round the view's centre
+    CHECK(std::abs(seen.centre.x - kSize / 2.0) < 4);
+    CHECK(std::abs(seen.centre.y - kSize / 2.0) < 4);
+    // Looking away, the shadow (which reaches past the eye) holds nothing the camera sees.
+    const Hole behind = holeOf(renderView(*plain, "view", away), renderView(*important, "view", away));
+    CHECK(behind.pixels == 0);
 }

@@ -10,6 +10,7 @@
 #define MGR_MAX_FLASHLIGHTS 4
 #define MGR_IMPORTANCE_MAP_SIZE 1024.0  // nodes/compositor/importance.h's kImportanceMapSize
 uniform int u_imp_count;                       // important shapes with maps
+uniform vec3 u_imp_eye;                        // the camera: a shadow ends at its plane
 uniform int u_imp_self_rank;                   // what is drawn: a shape's rank, or the context's
 uniform sampler2D u_imp_map[MGR_MAX_IMPORTANT];
 uniform mat4 u_imp_view_projection[MGR_MAX_IMPORTANT];
@@ -46,11 +47,19 @@ vec2 mgr_map_distances(sampler2D map, mat4 viewProjection, vec3 x)
 
 // How much of what lies at x is kept: 0 inside an importance shadow of a lower rank, 1 outside,
 // in between on a flashlight's soft rim.
+// A shadow holds what lies between its shape and the camera: it ends at the plane through the
+// eye square to the source. An outside camera sees nothing past that plane; a camera inside the
+// anatomy (an endoscope) that looks away from a shape then keeps what it looks at.
+bool mgr_past_eye(vec3 x, vec3 source)
+{
+    return dot(x - u_imp_eye, source - u_imp_eye) < 0.0;
+}
+
 float mgr_importance_kept(vec3 x)
 {
     for (int k = 0; k < MGR_MAX_IMPORTANT; ++k) {
         if (k >= u_imp_count) break;
-        if (u_imp_rank[k] >= u_imp_self_rank) continue;
+        if (u_imp_rank[k] >= u_imp_self_rank || mgr_past_eye(x, u_imp_source[k])) continue;
         vec2 d = mgr_map_distances(u_imp_map[k], u_imp_view_projection[k], x);
         if (d.y < 0.0) continue;
         if (distance(x, u_imp_source[k]) > (u_imp_keep[k] != 0 ? d.y : d.x)) return 0.0;
@@ -58,7 +67,7 @@ float mgr_importance_kept(vec3 x)
     float kept = 1.0;
     for (int k = 0; k < MGR_MAX_FLASHLIGHTS; ++k) {
         if (k >= u_flash_count) break;
-        if (u_flash_rank[k] >= u_imp_self_rank) continue;
+        if (u_flash_rank[k] >= u_imp_self_rank || mgr_past_eye(x, u_flash_source[k])) continue;
         vec3 centre = u_flash_sphere[k].xyz;
         float radius = u_flash_sphere[k].w;
         vec3 toCentre = centre - u_flash_source[k];
@@ -94,6 +103,7 @@ struct MgrImportanceRay {
     vec4 clip0[MGR_MAX_IMPORTANT], clipStep[MGR_MAX_IMPORTANT];  // clip = clip0 + t clipStep
     vec2 square[MGR_MAX_IMPORTANT];                              // |x - Z|^2 = s.x + t (s.y + t)
     vec4 flash[MGR_MAX_FLASHLIGHTS];  // |x - Z|^2 terms as above, then (C - Z).(x - Z) = z + t w
+    vec2 plane[MGR_MAX_IMPORTANT], flashPlane[MGR_MAX_FLASHLIGHTS];  // (x - eye).(Z - eye) = p.x + t p.y
 };
 
 MgrImportanceRay mgr_importance_ray(vec3 origin, vec3 dir)
@@ -104,11 +114,13 @@ MgrImportanceRay mgr_importance_ray(vec3 origin, vec3 dir)
         r.clipStep[k] = u_imp_view_projection[k] * vec4(dir, 0.0);
         vec3 w = origin - u_imp_source[k];
         r.square[k] = vec2(dot(w, w), 2.0 * dot(w, dir));
+        r.plane[k] = vec2(dot(origin - u_imp_eye, u_imp_source[k] - u_imp_eye), dot(dir, u_imp_source[k] - u_imp_eye));
     }
     for (int k = 0; k < MGR_FLASHLIGHTS; ++k) {
         vec3 w = origin - u_flash_source[k];
         vec3 toCentre = u_flash_sphere[k].xyz - u_flash_source[k];
         r.flash[k] = vec4(dot(w, w), 2.0 * dot(w, dir), dot(toCentre, w), dot(toCentre, dir));
+        r.flashPlane[k] = vec2(dot(origin - u_imp_eye, u_flash_source[k] - u_imp_eye), dot(dir, u_flash_source[k] - u_imp_eye));
     }
     return r;
 }
@@ -117,6 +129,7 @@ float mgr_importance_kept_along(MgrImportanceRay r, float t)
 {
     float kept = 1.0;
     for (int k = 0; k < MGR_IMPORTANCE; ++k) {
+        if (r.plane[k].x + t * r.plane[k].y < 0.0) continue;  // past the eye (mgr_past_eye)
         vec4 p = r.clip0[k] + t * r.clipStep[k];  // u_imp_view_projection maps to texels: no bias here
         vec2 texel = p.xy / max(p.w, 1e-6);  // behind the source (w <= 0) is outside anyway
         bool inMap = p.w > 0.0 && all(greaterThanEqual(texel, vec2(0.0))) && all(lessThan(texel, vec2(MGR_IMPORTANCE_MAP_SIZE)));
@@ -126,6 +139,7 @@ float mgr_importance_kept_along(MgrImportanceRay r, float t)
         if (inMap && m.r < 1e29 && square > surface * surface) kept = 0.0;
     }
     for (int k = 0; k < MGR_FLASHLIGHTS; ++k) {
+        if (r.flashPlane[k].x + t * r.flashPlane[k].y < 0.0) continue;
         float square = max(r.flash[k].x + t * (r.flash[k].y + t), 1e-12);
         float radius = u_flash_sphere[k].w;
         vec3 toCentre = u_flash_sphere[k].xyz - u_flash_source[k];
