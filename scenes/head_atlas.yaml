@@ -1,0 +1,120 @@
+# yaml-language-server: $schema=../schemas/editor.schema.json
+mgr: 1
+doc: >
+  The head atlas view (the seed's §5.1.1, "Netterly"; an analogue of Fig. 4; docs/gallery.md):
+  the Cranium CT cut open at the midline and seen from the patient's left, each structure in
+  its own appearance, all segmented from the CT by the project's own nodes -- the skull (ivory,
+  from a threshold), the brain cavity (a soft pink with a gyral noise texture fixed in the
+  world, from a seed inside it), the airway and the paranasal sinuses (pale blue, the air
+  inside the face's box), the skin label of the InVesalius project -- with the cut face lit as
+  a solid cap, and importance on the right maxillary sinus, drawn gold and never hidden. View
+  'plain' is the same cut with the CT's transfer function alone (the seed's untextured view of
+  the base modality). Run tools/fetch-data.sh first.
+nodes:
+  ct:
+    type: image.volume
+    file: ../data/cranium/ct.nrrd
+    window: {center: 40, width: 400}
+  skull:
+    type: image.segment
+    source: ct
+    threshold: [226, 3071]
+    open: 1.0
+    component: largest
+    color: [0.95, 0.92, 0.84]
+  brain:
+    type: image.segment
+    source: ct
+    threshold: [0, 80]
+    within: {box: {min: [50, 60, 30], max: [200, 225, 160]}}
+    open: 2.0
+    component: {seed: [122, 130, 110]}
+    color: [0.90, 0.62, 0.62]
+  air:
+    type: image.segment
+    source: ct
+    threshold: [-1024, -400]
+    within: {box: {min: [85, 45, 5], max: [175, 125, 100]}}
+    component: all
+    color: [0.55, 0.75, 1.0]
+  maxillary:
+    type: image.segment
+    source: ct
+    threshold: [-1024, -400]
+    within: {box: {min: [85, 55, 22], max: [116, 95, 52]}}
+    close: 1.5
+    component: {seed: [107.2, 77.5, 34.5]}
+  maxillary_shape: {type: shape.mesh, labels: maxillary, importance: {rank: 1, interior: keep}}
+
+  tf:
+    type: transfer.function
+    points:   # [HU, red, green, blue, opacity per mm]
+      - [-1000, 0.0, 0.0, 0.0, 0.0]
+      - [-300, 0.75, 0.50, 0.40, 0.0]
+      - [-100, 0.85, 0.60, 0.50, 0.05]
+      - [150, 0.90, 0.55, 0.45, 0.05]
+      - [250, 0.95, 0.90, 0.80, 0.40]
+      - [1500, 1.00, 1.00, 0.95, 0.95]
+  ct_value: {type: shader.fragment, file: ../shaders/fragments/sample.glsl, inputs: {volume: ct}}
+  ct_gradient_volume: {type: image.gradient, source: ct}
+  ct_gradient: {type: shader.fragment, file: ../shaders/fragments/sample_vector.glsl, inputs: {volume: ct_gradient_volume}}
+  classify: {type: shader.fragment, file: ../shaders/fragments/tf1d.glsl, inputs: {value: ct_value.value, lut: tf}}
+
+  # Region by region, each structure's own look (the seed's region rules, chained).
+  gyri: {type: texture.procedural, kind: noise, cells: 8, octaves: 3, size: 64, colors: [[0.80, 0.52, 0.52, 1], [0.97, 0.80, 0.76, 1]]}
+  brain_look:
+    type: shader.rules
+    base: classify.color
+    labels: brain
+    rules: [{label: 1, texture: gyri, transform: {scale: 0.02}, opacity: 0.35}]
+  bone_look:
+    type: shader.rules
+    base: brain_look.color
+    labels: skull
+    rules: [{label: 1, color: [0.96, 0.93, 0.84, 1], opacity: 0.9}]
+  air_look:
+    type: shader.rules
+    base: bone_look.color
+    labels: air
+    rules: [{label: 1, color: [0.55, 0.75, 1.0, 1], opacity: 0.25}]
+  shade:
+    type: shader.fragment
+    file: ../shaders/fragments/phong.glsl
+    inputs: {color: air_look.color, gradient: ct_gradient.value}
+    params: {ambient: 0.3, diffuse: 0.6, specular: 0.2, shininess: 20}
+  plain_shade:
+    type: shader.fragment
+    file: ../shaders/fragments/phong.glsl
+    inputs: {color: classify.color, gradient: ct_gradient.value}
+    params: {ambient: 0.3, diffuse: 0.6, specular: 0.2, shininess: 20}
+
+  # The important sinus, lit gold; an untextured cut plane to read the CT itself.
+  gold: {type: shader.fragment, file: ../shaders/fragments/surface_color.glsl, params: {rgba: [0.95, 0.75, 0.20, 1.0]}}
+  gold_lit: {type: shader.fragment, file: ../shaders/fragments/surface_phong.glsl, inputs: {color: gold.color}}
+  maxillary_solid: {type: shader.surface, mesh: maxillary_shape, color: gold_lit.shaded}
+  midline: {type: shape.plane, point: [128, 0, 0], normal: [1, 0, 0]}   # removes the patient's left, x > 128
+
+  view:
+    type: compositor.raycast
+    volume: ct
+    color: shade.shaded
+    step: 0.5
+    clip: [midline]
+    crop: {min: [54, -10, -10], max: [204, 226, 170]}
+    cap: 1.5
+    surfaces: [maxillary_solid]
+  plain:
+    type: compositor.raycast
+    volume: ct
+    color: plain_shade.shaded
+    step: 0.5
+    clip: [midline]
+    crop: {min: [54, -10, -10], max: [204, 226, 170]}
+    cap: 1.5
+output:
+  size: [512, 512]
+  view: view
+  camera: left
+  cameras:
+    left: {azimuth: 75, elevation: 10, distance: 430, target: [125, 110, 80]}
+    front_left: {azimuth: 40, elevation: 15, distance: 430, target: [125, 110, 80]}
