@@ -76,18 +76,21 @@ nodes:
   sphenoid_solid: {type: shader.surface, mesh: sphenoid_shape, color: gold_lit.shaded}
   maxillary_solid: {type: shader.surface, mesh: maxillary_shape, color: blue_lit.shaded}
 
-  virtual: {type: compositor.raycast, volume: ct, color: shade.shaded, step: 0.5}
+  # The crop box removes the head holder (the curved shell behind the head), for the outside view.
+  virtual: {type: compositor.raycast, volume: ct, color: shade.shaded, step: 0.5, crop: {min: [54, -10, -10], max: [204, 226, 170]}}
   labelled:
     type: compositor.raycast
     volume: ct
     color: shade.shaded
     step: 0.5
+    crop: {min: [54, -10, -10], max: [204, 226, 170]}
     surfaces: [sphenoid_outline, maxillary_outline]
   hidden:
     type: compositor.raycast
     volume: ct
     color: shade.shaded
     step: 0.5
+    crop: {min: [54, -10, -10], max: [204, 226, 170]}
     surfaces: [sphenoid_solid, maxillary_solid, sphenoid_outline, maxillary_outline]
   levels: {type: compositor.tiles, views: [virtual, labelled, hidden], columns: 3}
 output:
@@ -100,7 +103,7 @@ output:
     # In the nasopharynx, looking up at its roof: the sphenoid sinus lies behind it.
     nasopharynx: {position: [132.8, 97, 21.3], look_at: [124, 101, 48], up: [0, -1, 0], fov: 75}
     # From outside: the head from the right, the targets through the skin.
-    outside: {azimuth: -70, elevation: 15, fov: 30}
+    outside: {azimuth: -70, elevation: 15, fov: 30, distance: 300, target: [126, 90, 40]}
   paths:
     tour:
       doc: >
