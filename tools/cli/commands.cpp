@@ -245,7 +245,6 @@ int validateCommand(const std::vector<std::string>& scenes, const SceneOptions& 
         const int code = guarded([&] {
             auto s = Session::open(one);
             s->evaluator->check(s->scene, s->graph);
-            outputRequest(s->scene);  // the output block's cameras and paths
             std::cout << file << ": ok (" << countText(s->scene.nodes.size(), "node") << ")\n";
             return 0;
         });

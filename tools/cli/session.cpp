@@ -7,6 +7,7 @@
 #include "runtime/glsl/program_builder.h"
 #include "runtime/io/mesh_io.h"
 #include "runtime/io/volume_io.h"
+#include "runtime/render/output.h"
 
 namespace mgr::cli {
 
@@ -117,6 +118,7 @@ std::unique_ptr<Session> Session::open(const SceneOptions& options)
     auto s = std::make_unique<Session>();
     s->scene = loadScene(options.scene, LoadOptions{.overrides = options.overrides, .edits = {}, .addedNodes = {}}, s->schemas);
     s->graph = Graph::build(s->scene);
+    outputRequest(s->scene);  // the output block's cameras and paths, before any work
     std::optional<std::filesystem::path> cache;
     if (!options.noCache) cache = options.cacheDir.empty() ? defaultCacheDir() : std::filesystem::path(options.cacheDir);
     s->evaluator = std::make_unique<Evaluator>(s->schemas, cache);

@@ -1,0 +1,16 @@
+# expect: 16: no camera 'nostrl' in output.cameras (did you mean 'nostril'?)
+mgr: 1
+nodes:
+  body: {type: image.phantom, kind: pelvis}
+  tf: {type: transfer.function, points: [[-1000, 0, 0, 0, 0], [1000, 1, 1, 1, 0.5]]}
+  body_value: {type: shader.fragment, file: ../../../shaders/fragments/sample.glsl, inputs: {volume: body.intensity}}
+  classify: {type: shader.fragment, file: ../../../shaders/fragments/tf1d.glsl, inputs: {value: body_value.value, lut: tf}}
+  view: {type: compositor.raycast, volume: body.intensity, color: classify.color}
+output:
+  cameras:
+    nostril: {position: [0, -40, 0], look_at: [0, 0, 0], fov: 70}
+  paths:
+    tour:
+      keys:
+        - {camera: nostril}
+        - {camera: nostrl}
