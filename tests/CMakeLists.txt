@@ -48,6 +48,10 @@ add_test(NAME cli.viewer_flashlight
   COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/viewer_flashlight_test.sh $<TARGET_FILE:mgr>
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 # The panels beside the picture, and the moved camera saved into the scene in place.
+# Named cameras and camera paths in the viewer: what it shows is what mgr render draws.
+add_test(NAME cli.viewer_cameras
+  COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/viewer_cameras_test.sh $<TARGET_FILE:mgr>
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 add_test(NAME cli.viewer_layout
   COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/viewer_layout_test.sh $<TARGET_FILE:mgr>
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})

@@ -542,12 +542,14 @@ void Viewer::drawCameraPanel()
         ImGui::Text("posed at (%.0f, %.0f, %.0f) mm", camera_.pose->position.x, camera_.pose->position.y, camera_.pose->position.z);
     else
         ImGui::Text("azimuth %.0f, elevation %.0f", camera_.azimuth, camera_.elevation);
-    if (const auto names = cameraNames(*live_.scene()); !names.empty() && ImGui::BeginCombo("view", cameraName_.c_str())) {
-        for (const std::string& name : names)
+    const std::vector<std::string> cameras = live_.scene() ? cameraNames(*live_.scene()) : std::vector<std::string>{};
+    const std::vector<std::string> paths = live_.scene() ? pathNames(*live_.scene()) : std::vector<std::string>{};
+    if (!cameras.empty() && ImGui::BeginCombo("view", cameraName_.c_str())) {
+        for (const std::string& name : cameras)
             if (ImGui::Selectable(name.c_str(), name == cameraName_)) chooseCamera(name);
         ImGui::EndCombo();
     }
-    for (const std::string& name : pathNames(*live_.scene())) {
+    for (const std::string& name : paths) {
         if (ImGui::SmallButton(("play " + name).c_str())) playPath(name);
         ImGui::SameLine();
     }
