@@ -23,7 +23,8 @@ render brain_window scenes/brain_catalog.yaml 1 --view window
 render v1_cross_modal scenes/pelvis_mr.yaml 2
 render v2_planning scenes/pelvis_planning.yaml 2 --time 1
 render v2_importance scenes/pelvis_importance.yaml 1 --time 1
-render v3_setup scenes/ct_head_photo.yaml 1
+render v3_setup scenes/setup_validation.yaml 2
+render v3_face scenes/ct_head_photo.yaml 1
 render v4_guided_tour scenes/guided_tour.yaml 3
 render v4_from_outside scenes/guided_tour.yaml 3 --camera outside
 render v5_open_endoscopy scenes/open_endoscopy.yaml 1

@@ -125,6 +125,9 @@ std::vector<SchemaRegistry::Cursor> SchemaRegistry::children(const Cursor& at, c
         if (auto branches = s.find(combinator); branches != s.end() && branches->is_array())
             for (const Json& branch : *branches)
                 for (const Cursor& child : children({&branch, c.file}, segment)) out.push_back(child);
+    for (const char* branch : {"then", "else"})
+        if (auto b = s.find(branch); b != s.end() && b->is_object())
+            for (const Cursor& child : children({&*b, c.file}, segment)) out.push_back(child);
     return out;
 }
 
@@ -166,6 +169,30 @@ std::vector<std::string> propertyNames(const Json& schema)
     return names;
 }
 
+// The JSON type name of a value, as a schema's "type" names it.
+std::string typeName(const Json& v)
+{
+    if (v.is_object()) return "object";
+    if (v.is_array()) return "array";
+    if (v.is_string()) return "string";
+    if (v.is_boolean()) return "boolean";
+    if (v.is_number_integer()) return "integer";
+    if (v.is_number()) return "number";
+    return "null";
+}
+
+// For {"if": {"type": T}, "then": A, "else": B} (a camera, or a camera's name): the branch
+// `value` takes; nullptr for any other schema.
+const Json* typeBranch(const Json& schema, const Json& value)
+{
+    const auto test = schema.find("if");
+    if (test == schema.end() || !test->is_object() || test->size() != 1 || !test->contains("type")) return nullptr;
+    const Json& type = (*test)["type"];
+    const bool match = type == typeName(value) || (type == "number" && value.is_number());
+    const auto branch = schema.find(match ? "then" : "else");
+    return branch == schema.end() ? nullptr : &*branch;
+}
+
 bool closedObject(const Json& schema)
 {
     const auto extra = schema.find("additionalProperties");
@@ -176,7 +203,9 @@ bool closedObject(const Json& schema)
 void SchemaRegistry::checkKeys(const Json& value, const Cursor& at, std::vector<std::string>& path,
                                std::vector<SchemaProblem>& out) const
 {
-    const Cursor c = resolve(at);
+    Cursor c = resolve(at);
+    if (!c.node || !c.node->is_object()) return;
+    if (const Json* branch = typeBranch(*c.node, value)) c = resolve({branch, c.file});
     if (!c.node || !c.node->is_object()) return;
     if (value.is_object()) {
         const auto names = propertyNames(*c.node);
@@ -302,7 +331,10 @@ std::string SchemaRegistry::explain(const std::string& key, const std::vector<st
                                     const std::string& description, const Json& root) const
 {
     const Json* value = jsonAt(root, path);
-    const Json* schema = subschemaAt(key, path);
+    Cursor at = resolve(walk(key, path));
+    if (value && at.node && at.node->is_object())
+        if (const Json* branch = typeBranch(*at.node, *value)) at = resolve({branch, at.file});
+    const Json* schema = at.node;
     if (!value || !schema || !schema->is_object()) return description;
     const Json& s = *schema;
     if (s.contains("oneOf") || s.contains("anyOf")) {

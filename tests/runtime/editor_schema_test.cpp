@@ -68,6 +68,7 @@ TEST_CASE("runtime/editor_schema: it checks node parameters as mgr validate does
     }
     // Every shipped scene passes it.
     for (const auto& entry : fs::directory_iterator(fs::path(MGR_SOURCE_DIR) / "scenes")) {
+        if (entry.path().extension() != ".yaml") continue;  // scenes/meshes, scenes/photos
         CAPTURE(entry.path().string());
         std::ifstream in(entry.path());
         std::stringstream text;
@@ -87,6 +88,7 @@ TEST_CASE("runtime/editor_schema: schemas/editor.schema.json is current, and eve
     REQUIRE(printed.code == 0);
     CHECK_MESSAGE(Json::parse(in) == Json::parse(printed.out), "stale: run mgr schema -o schemas/editor.schema.json");
     for (const auto& entry : fs::directory_iterator(fs::path(MGR_SOURCE_DIR) / "scenes")) {
+        if (entry.path().extension() != ".yaml") continue;
         std::ifstream scene(entry.path());
         std::string first;
         std::getline(scene, first);
