@@ -8,7 +8,9 @@ doc: >
   slice through the bladder and prostate with isodose lines at 20, 50, 70 and 76 Gy. The
   phantom's transform is the rigid-error control (--set pelvis.transform.translate=[0,0,8]
   moves the patient 8 mm up against the plan). Sweep it with
-  `mgr render scenes/pelvis_planning.yaml --time 0:1:0.05 -o sweep.mp4`.
+  `mgr render scenes/pelvis_planning.yaml --time 0:1:0.05 -o sweep.mp4`. View `under_error`
+  (vignette V2, docs/gallery.md) makes the prostate important and outlines it, to see whether
+  the fixed dose still covers it under a set-up error.
 nodes:
   pelvis:
     type: image.phantom
@@ -48,6 +50,26 @@ nodes:
     file: ../shaders/fragments/phong.glsl
     inputs: {color: overlay.tinted, gradient: gradient.gradient}
   view: {type: compositor.raycast, volume: pelvis.intensity, color: shade.shaded, position: pull.warped, step: 0.5}
+  # View `under_error` (the seed's Fig. 136): the prostate made important, so that the bladder
+  # and bone in front never hide it, and outlined on top; what it shows under a set-up error
+  # is whether the fixed dose (red) still covers it: with --set pelvis.transform.translate=[12,0,0]
+  # (a 12 mm shift, beyond the 7 mm margin) its left side turns blue, cold.
+  prostate_shape: {type: shape.mesh, labels: pelvis.labels, label: 4, importance: {rank: 1, interior: keep}}
+  none: {type: shader.fragment, file: ../shaders/fragments/surface_color.glsl, params: {rgba: [0, 0, 0, 0]}}
+  outline:
+    type: shader.fragment
+    file: ../shaders/fragments/surface_contour.glsl
+    inputs: {color: none.color}
+    params: {line: [0.30, 0.55, 1.0, 1.0], fill: 0, threshold: 0.2}
+  prostate_outline: {type: shader.surface, mesh: prostate_shape, color: outline.outlined, on_top: true}
+  under_error:
+    type: compositor.raycast
+    volume: pelvis.intensity
+    color: shade.shaded
+    position: pull.warped
+    step: 0.5
+    important: [prostate_shape]
+    surfaces: [prostate_outline]
 
   # The sagittal slice: soft-tissue window, isodose lines over it (fixed in world).
   window: {type: shader.fragment, file: ../shaders/fragments/window.glsl, inputs: {value: ct.value}, params: {center: 40, width: 400}}
@@ -63,3 +85,5 @@ output:
   size: [768, 384]
   view: both
   camera: {azimuth: -60, elevation: 15}
+  cameras:
+    close: {azimuth: -20, elevation: 10, distance: 420, target: [0, -40, -40]}   # for under_error

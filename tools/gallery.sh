@@ -22,6 +22,7 @@ render brain_transfer scenes/brain_atlas.yaml 2 --view transfer
 render brain_window scenes/brain_catalog.yaml 1 --view window
 render v1_cross_modal scenes/pelvis_mr.yaml 2
 render v2_planning scenes/pelvis_planning.yaml 2 --time 1
+render v2_under_error scenes/pelvis_planning.yaml 1 --view under_error --camera close --time 1 --set "pelvis.transform.translate=[12,0,0]"
 render v2_importance scenes/pelvis_importance.yaml 1 --time 1
 render v3_setup scenes/setup_validation.yaml 2
 render v3_face scenes/ct_head_photo.yaml 1
