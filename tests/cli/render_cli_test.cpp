@@ -142,11 +142,11 @@ TEST_CASE("cli/render: --camera NAME and --path NAME, frames along the path and 
         {"--path sweep --frames 0:9", "frames 0 to 2"},
         {"--path sweep --camera side", "not both"},
     };
-    for (const auto& [args, message] : bad) {
-        CAPTURE(args);
-        const CommandResult r = render("-o " + out + " " + args);
+    for (const auto& b : bad) {  // clang 14: no structured binding in CAPTURE
+        CAPTURE(b.first);
+        const CommandResult r = render("-o " + out + " " + b.first);
         CHECK(r.code == 2);
-        CHECK(r.err.find(message) != std::string::npos);
+        CHECK(r.err.find(b.second) != std::string::npos);
     }
     CHECK(fs::is_empty(dir / "bad"));
 }
