@@ -137,7 +137,7 @@ TEST_CASE("cli/render: --camera NAME and --path NAME, frames along the path and 
     fs::create_directory(dir / "bad");
     const std::pair<const char*, const char*> bad[] = {
         {"--path tour", "no camera path 'tour' in output.paths; it has sweep"},
-        {"--camera back", "no camera 'back' in output.cameras; it has side"},
+        {"--camera back", "no camera 'back' in output.cameras; it has "},  // the scene's own, and side
         {"--path sweep --time 0.5", "--path or --time"},
         {"--path sweep --frames 0:9", "frames 0 to 2"},
         {"--path sweep --camera side", "not both"},
