@@ -146,16 +146,20 @@ FrameRequest onPath(const NumberedRequest& f, const std::optional<CameraPath>& p
     return r;
 }
 
+// --camera NAME or --path NAME that the scene does not have: the names it has.
+SceneError unknownName(const std::string& option, const std::string& what, const std::string& name,
+                       const std::string& block, const std::vector<std::string>& names)
+{
+    return commandLineError(option, "the scene has no " + what + " '" + name + "' in " + block +
+                                        (names.empty() ? std::string(" (it names none)") : "; it has " + join(names, ", ")));
+}
+
 // --camera NAME and --path NAME, checked against the scene's output.cameras and output.paths.
 void applyCamera(const Scene& scene, const std::string& name, FrameRequest& base)
 {
     if (name.empty()) return;
     const auto camera = namedCamera(scene, name);
-    if (!camera) {
-        const auto names = cameraNames(scene);
-        throw commandLineError("--camera", "the scene has no camera '" + name + "' in output.cameras" +
-                                               (names.empty() ? std::string(" (it names none)") : "; it has " + join(names, ", ")));
-    }
+    if (!camera) throw unknownName("--camera", "camera", name, "output.cameras", cameraNames(scene));
     base.camera = *camera;
 }
 
@@ -163,11 +167,7 @@ std::optional<CameraPath> requestedPath(const Scene& scene, const std::string& n
 {
     if (name.empty()) return std::nullopt;
     auto path = namedPath(scene, name);
-    if (!path) {
-        const auto names = pathNames(scene);
-        throw commandLineError("--path", "the scene has no camera path '" + name + "' in output.paths" +
-                                             (names.empty() ? std::string(" (it names none)") : "; it has " + join(names, ", ")));
-    }
+    if (!path) throw unknownName("--path", "camera path", name, "output.paths", pathNames(scene));
     return path;
 }
 

@@ -131,6 +131,7 @@ private:
     std::string glslVersion_;  // ImGui keeps the pointer
 
     Camera camera_, sceneCamera_;
+    std::vector<std::string> cameraNames_, pathNames_;  // the shown scene's, read when it loads
     std::string cameraName_;                  // the named camera chosen, while camera_ is still it
     std::optional<CameraPath> path_;          // the path playing, one of its frames per drawn frame
     int pathFrame_ = 0;
@@ -213,6 +214,8 @@ void Viewer::pollScene()
     if (!first) lastEdit_ = Clock::now();  // a draft at once; the full picture (and what it defers) when idle
     const FrameRequest request = outputRequest(*live_.scene());
     base_.background = request.background;
+    cameraNames_ = cameraNames(*live_.scene());
+    pathNames_ = pathNames(*live_.scene());
     if (first || !(request.camera == sceneCamera_)) {
         sceneCamera_ = request.camera;
         camera_ = request.camera;
@@ -542,14 +545,12 @@ void Viewer::drawCameraPanel()
         ImGui::Text("posed at (%.0f, %.0f, %.0f) mm", camera_.pose->position.x, camera_.pose->position.y, camera_.pose->position.z);
     else
         ImGui::Text("azimuth %.0f, elevation %.0f", camera_.azimuth, camera_.elevation);
-    const std::vector<std::string> cameras = live_.scene() ? cameraNames(*live_.scene()) : std::vector<std::string>{};
-    const std::vector<std::string> paths = live_.scene() ? pathNames(*live_.scene()) : std::vector<std::string>{};
-    if (!cameras.empty() && ImGui::BeginCombo("view", cameraName_.c_str())) {
-        for (const std::string& name : cameras)
+    if (!cameraNames_.empty() && ImGui::BeginCombo("view", cameraName_.c_str())) {
+        for (const std::string& name : cameraNames_)
             if (ImGui::Selectable(name.c_str(), name == cameraName_)) chooseCamera(name);
         ImGui::EndCombo();
     }
-    for (const std::string& name : paths) {
+    for (const std::string& name : pathNames_) {
         if (ImGui::SmallButton(("play " + name).c_str())) playPath(name);
         ImGui::SameLine();
     }
