@@ -10,7 +10,8 @@ doc: >
   moves the patient 8 mm up against the plan). Sweep it with
   `mgr render scenes/pelvis_planning.yaml --time 0:1:0.05 -o sweep.mp4`. View `under_error`
   (vignette V2, docs/gallery.md) makes the prostate important and outlines it, to see whether
-  the fixed dose still covers it under a set-up error.
+  the fixed dose still covers it under a set-up error; view `regions` clips the body, bone
+  and bladder in front of the prostate, and only them, to show the dose on the cut tissue.
 nodes:
   pelvis:
     type: image.phantom
@@ -70,6 +71,44 @@ nodes:
     step: 0.5
     important: [prostate_shape]
     surfaces: [prostate_outline]
+
+  # View `regions` (Fig. 136, bottom right: clipping that shows the dose on unsegmented
+  # tissue): the body is drawn as soft tissue now, and a coronal plane through the prostate
+  # cuts away the body and the bladder in front of it only (region_clip: a clip for some
+  # regions); the prostate, rectum and bone stay whole, and the cut face of the body, lit flat
+  # by its caps, shows where the fixed dose falls on tissue no one segmented.
+  tissue:
+    type: transfer.label_colors
+    labels: pelvis.labels
+    opacity: 1.0
+    colors:
+      "1": [0.80, 0.62, 0.52, 0.35]   # the body: soft tissue, unsegmented
+      "2": [0.93, 0.90, 0.82, 1.0]
+      "3": [0.95, 0.80, 0.25, 0.08]
+      "4": [0.35, 0.50, 0.95, 0.5]
+      "5": [0.65, 0.40, 0.30, 0.2]
+  classify_all: {type: shader.fragment, file: ../shaders/fragments/label_color.glsl, inputs: {labels: pelvis.labels, colors: tissue}}
+  overlay_all:
+    type: shader.fragment
+    file: ../shaders/fragments/dose_overlay.glsl
+    inputs: {color: classify_all.color, dose: dose.value}
+    params: {threshold: 20, maximum: 78, opacity: 0.08}
+  lines_all:
+    type: shader.fragment
+    file: ../shaders/fragments/isodose.glsl
+    inputs: {color: overlay_all.tinted, dose: pelvis.dose, position: fixed.position}
+    params: {levels: [20, 50, 0, 0], width: 1.5}
+  front_cut: {type: shape.plane, orientation: coronal, position: -40, flip: true}   # removes what lies anterior of y = -40
+  open:
+    type: shader.fragment
+    file: ../shaders/fragments/region_clip.glsl
+    inputs: {color: lines_all.lined, labels: pelvis.labels, plane: front_cut}
+    params: {regions: [1, 2, 3, 0], cap: 2}
+  shade_open:
+    type: shader.fragment
+    file: ../shaders/fragments/phong.glsl
+    inputs: {color: open.clipped, gradient: gradient.gradient, cut_normal: open.cap_normal}
+  regions: {type: compositor.raycast, volume: pelvis.intensity, color: shade_open.shaded, position: pull.warped, step: 0.5}
 
   # The sagittal slice: soft-tissue window, isodose lines over it (fixed in world).
   window: {type: shader.fragment, file: ../shaders/fragments/window.glsl, inputs: {value: ct.value}, params: {center: 40, width: 400}}

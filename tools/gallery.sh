@@ -23,6 +23,7 @@ render brain_window scenes/brain_catalog.yaml 1 --view window
 render v1_cross_modal scenes/pelvis_mr.yaml 2
 render v2_planning scenes/pelvis_planning.yaml 2 --time 1
 render v2_under_error scenes/pelvis_planning.yaml 1 --view under_error --camera close --time 1 --set "pelvis.transform.translate=[12,0,0]"
+render v2_regions scenes/pelvis_planning.yaml 1 --view regions --camera close --time 1 --set "pelvis.transform.translate=[12,0,0]"
 render v2_importance scenes/pelvis_importance.yaml 1 --time 1
 render v3_setup scenes/setup_validation.yaml 2
 render v3_face scenes/ct_head_photo.yaml 1

@@ -44,9 +44,10 @@ public:
 };
 
 // How a fragment input of this type is declared in GLSL and bound: as a sampler plus an info
-// struct (`x` and `x_info` in the fragment's signature).
+// struct (`x` and `x_info` in the fragment's signature), or, with no sampler, as the struct
+// alone (`x`: a plane's normal and point are uniforms, no texture).
 struct GpuBinding {
-    std::string sampler;          // "sampler3D"
+    std::string sampler;          // "sampler3D"; empty: the struct only
     std::string infoStruct;       // "MgrVolume"
     std::filesystem::path glsl;   // the file that declares infoStruct (shaders/values/*.glsl)
     std::function<std::shared_ptr<const GpuData>(const PortValue&)> upload;  // needs a current GL context

@@ -226,7 +226,9 @@ std::vector<std::string> FragmentDef::expectedSignature() const
 {
     std::vector<std::string> out;
     for (const auto& in : inputs) {
-        if (in.isData()) {
+        if (in.isData() && samplerFor(in.type).empty()) {
+            out.push_back(infoStructFor(in.type) + " " + in.name);  // uniforms only (a plane)
+        } else if (in.isData()) {
             out.push_back(samplerFor(in.type) + " " + in.name);
             out.push_back(infoStructFor(in.type) + " " + in.name + "_info");
         } else {

@@ -80,7 +80,8 @@ struct FragmentDef {
 };
 
 // GLSL types a fragment port may have. A data port's type is a registered value type with a
-// GPU binding (runtime/engine/value_type.h), which says its sampler and info struct.
+// GPU binding (runtime/engine/value_type.h), which says its sampler and info struct. A type
+// with no sampler (a plane) arrives as its struct alone, under the input's own name.
 bool isGlslValueType(const std::string& type);
 std::string samplerFor(const std::string& dataType);   // volume -> sampler3D
 std::string infoStructFor(const std::string& dataType);  // volume -> MgrVolume

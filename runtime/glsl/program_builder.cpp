@@ -245,7 +245,7 @@ struct Builder {
                 if (b.reference.empty() || samplerIndex.count(b.reference)) continue;
                 const std::string type = f->def->input(input)->type;
                 SamplerSetting s{names.get("t", b.reference), names.get("i", b.reference), type, b.reference, b.data};
-                w.line("uniform " + samplerFor(type) + " " + s.sampler + ";");
+                if (!samplerFor(type).empty()) w.line("uniform " + samplerFor(type) + " " + s.sampler + ";");
                 w.line("uniform " + infoStructFor(type) + " " + s.info + ";");
                 samplerIndex[b.reference] = static_cast<int>(program.samplers.size());
                 program.samplers.push_back(s);
@@ -276,7 +276,7 @@ struct Builder {
             if (b.fragment) args.push_back(valueName(*b.fragment, b.port));
             else if (!b.reference.empty()) {
                 const SamplerSetting& s = program.samplers[static_cast<size_t>(samplerIndex.at(b.reference))];
-                args.push_back(s.sampler);
+                if (!samplerFor(s.type).empty()) args.push_back(s.sampler);
                 args.push_back(s.info);
             } else
                 args.push_back("ray_" + b.builtin);

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "runtime/engine/value_type.h"
+#include "runtime/gl/objects.h"
 #include "runtime/model/plane.h"
 
 namespace mgr {
@@ -56,13 +57,29 @@ PlaneAxes viewAxes(const Plane& plane)
 }
 
 namespace {
+
+// A plane as a fragment input: two uniforms of an MgrPlane (shaders/values/plane.glsl), no texture.
+class GpuPlane : public GpuData {
+public:
+    explicit GpuPlane(const Plane& plane) : normal_(plane.normal), point_(plane.point) {}
+    void bind(const gl::Program& program, const std::string&, const std::string& info, unsigned) const override
+    {
+        program.set(info + ".normal", normal_);
+        program.set(info + ".point", point_);
+    }
+
+private:
+    glm::vec3 normal_, point_;
+};
+
 const ValueTypeRegistration planeType{ValueTypeDef{
     .type = Plane::kType,
     .doc = "a plane in world mm: a point and a unit normal",
     .madeOn = MadeOn::AnyThread,
     .codec = std::nullopt,
     .exporter = std::nullopt,
-    .gpu = std::nullopt,
+    .gpu = GpuBinding{"", "MgrPlane", "values/plane.glsl",
+                      [](const PortValue& v) -> std::shared_ptr<const GpuData> { return std::make_shared<GpuPlane>(static_cast<const Plane&>(v)); }},
 }};
 }  // namespace
 
