@@ -1,5 +1,7 @@
 #include <doctest/doctest.h>
 
+#include <filesystem>
+
 #include "runtime/model/plane.h"
 #include "tests/support/harness.h"
 
@@ -70,4 +72,54 @@ TEST_CASE("nodes/shape.plane: a tube has no sheet to be tangent to")
                                           "  sheet: {type: shape.plane, model: tube.medial, mode: along}\n");
     CHECK(e.nodeId() == "sheet");
     CHECK(e.message().find("is a tube") != std::string::npos);
+}
+
+namespace {
+// The thin ellipsoid slab of the test above (long axis x, sheet z = 0) and a 3 mm marker sphere
+// at `at`: a neighbour for the plane to be placed toward.
+std::string neighbours(const std::string& at, const std::string& plane)
+{
+    const std::string marker = (std::filesystem::path(MGR_TEST_DIR) / ".." / "scenes" / "meshes" / "marker.obj").string();
+    return "mgr: 1\nnodes:\n"
+           "  ell: {type: image.phantom, kind: ellipsoid, size: [80, 80, 60], spacing: [1, 1, 1], center: [0, 0, 0],"
+           " ellipsoid: {center: [0, 0, 0], radii: [30, 20, 8]}}\n"
+           "  slab: {type: shape.medial, fit: {labels: ell.labels, kind: slab, grid: [10, 6]}}\n"
+           "  marker: {type: shape.mesh, file: " + marker + ", transform: {translate: " + at + "}}\n"
+           "  cut: " + plane + "\n";
+}
+}  // namespace
+
+TEST_CASE("nodes/shape.plane: closest_to places the plane where the model comes closest to a neighbour, holding both")
+{
+    // Above the slab at x = 15: across the slab there, through the gap, and through the marker.
+    auto f = loadYaml(neighbours("[15, 0, 25]", "{type: shape.plane, model: slab.medial, closest_to: marker}"));
+    const auto above = f->evaluateAs<Plane>("cut");
+    CHECK(std::abs(above->normal.x) > 0.95);
+    CHECK(above->point.x == doctest::Approx(15.0).epsilon(0.2));
+    CHECK(above->point.z > 7.0);   // between the slab's top (z < 8) ...
+    CHECK(above->point.z < 22.0);  // ... and the marker's bottom (z = 22)
+    CHECK(std::abs(above->distance({15, 0, 25})) < 1.5);  // through the marker's centre
+    // The marker on the other side: the plane follows the neighbour, not a u.
+    auto g = loadYaml(neighbours("[-15, 0, 25]", "{type: shape.plane, model: slab.medial, closest_to: marker}"));
+    CHECK(g->evaluateAs<Plane>("cut")->point.x == doctest::Approx(-15.0).epsilon(0.2));
+    // Beside the slab (y = 30): along its sheet, z = 0, which holds the line to the marker.
+    auto h = loadYaml(neighbours("[0, 30, 0]", "{type: shape.plane, model: slab.medial, closest_to: marker, mode: along}"));
+    const auto beside = h->evaluateAs<Plane>("cut");
+    CHECK(std::abs(beside->normal.z) > 0.95);
+    CHECK(std::abs(beside->point.z) < 1.5);
+    CHECK(beside->point.y > 19.0);
+    CHECK(beside->point.y < 27.0);
+}
+
+TEST_CASE("nodes/shape.plane: closest_to's errors: no plane of the mode holds both points, no model, a u as well")
+{
+    // Above the slab, along its sheet: the sheet's normal points at the marker.
+    const SceneError off = expectSceneError(neighbours("[15, 0, 25]", "{type: shape.plane, model: slab.medial, closest_to: marker, mode: along}"));
+    CHECK(off.nodeId() == "cut");
+    CHECK(off.line() == 6);
+    CHECK(off.message().find("lies off 'slab.medial' along the plane's normal") != std::string::npos);
+    const SceneError noModel = expectSceneError(neighbours("[15, 0, 25]", "{type: shape.plane, closest_to: marker, orientation: axial}"));
+    CHECK(noModel.message().find("give one") != std::string::npos);
+    const SceneError both = expectSceneError(neighbours("[15, 0, 25]", "{type: shape.plane, model: slab.medial, closest_to: marker, u: 0.3}"));
+    CHECK(both.message().find("not both") != std::string::npos);
 }
