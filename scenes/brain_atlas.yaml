@@ -10,7 +10,10 @@ doc: >
   their textures show on the cut faces, lit as caps and bumped by a fine grain. The view
   `transfer` is colour transfer: the atlas, painted by AAL's colours, read into a patient
   deformed from it by a known field through the two catalogs (left the atlas, right the
-  patient). Run tools/fetch-data.sh first.
+  patient). The view `atlas` (camera `atlas`) puts the atlas in one layout: the structures
+  with a window cut into the putamen by its own coordinates, beside linked axial, coronal and
+  sagittal slices with the AAL objects painted and the JHU white-matter atlas outlined. Run
+  tools/fetch-data.sh first.
 nodes:
   t1: {type: image.volume, file: ../data/mricron/ch2better.nii.gz}
   aal:
@@ -120,6 +123,60 @@ nodes:
   transfer: {type: compositor.tiles, views: [atlas_slice, patient_slice], columns: 2}
 
   front: {type: shape.plane, orientation: coronal, position: 2, flip: true}
+
+  # View `atlas`: the atlas in one view (four tiles). The textured structures, unclipped, with a
+  # window cut into the putamen by its own coordinates (u 0.25-0.75, v 0.05-0.45, t 0.4-1: its
+  # lateral top sheet; the floor bumped), standing on the axial plane, beside linked slices:
+  # axial, coronal and sagittal slice views of three shape.plane nodes. Each slice draws where
+  # the other two cross it (yellow lines), and the axial plane is drawn in the 3D tile with
+  # both lines on it, so dragging a slice in the viewer moves its line in every other tile. The
+  # slices show the T1 with the AAL objects painted and the JHU white-matter atlas outlined
+  # (cyan).
+  jhu:
+    type: image.labels
+    file: ../data/mricron/JHU-WhiteMatter-labels-1mm.nii.gz
+    table: ../data/mricron/JHU-WhiteMatter-labels-1mm.nii.txt
+  window_cut:
+    type: shader.fragment
+    file: ../shaders/fragments/catalog_window.glsl
+    inputs: {color: look.color, x2u: catalog.x2u}
+    params: {object: 2, u: [0.25, 0.75], v: [0.05, 0.45], t: [0.4, 1.0], cap: 1.5}
+  window_relief:
+    type: shader.fragment
+    file: ../shaders/fragments/bump.glsl
+    inputs: {gradient: t1_gradient.value, solid: grain, cut_normal: window_cut.cap_normal}
+    params: {transform: {scale: 0.08}, strength: 3, boundaries: false}
+  window_lit:
+    type: shader.fragment
+    file: ../shaders/fragments/phong.glsl
+    inputs: {color: window_cut.windowed, gradient: window_relief.bumped_gradient, cut_normal: window_relief.bumped_cut_normal}
+    params: {min_gradient: 20}
+  white_matter:
+    type: shader.fragment
+    file: ../shaders/fragments/label_outline.glsl
+    inputs: {color: atlas_painted.color, labels: jhu}
+    params: {width: 0.6, line: [0.2, 0.9, 1.0, 1.0]}
+  axial: {type: shape.plane, orientation: axial, position: -4}
+  coronal: {type: shape.plane, orientation: coronal, position: 2}
+  sagittal: {type: shape.plane, orientation: sagittal, position: 24}
+  # Each slice's colour: the other two planes' lines over the atlas.
+  on_axial_c: {type: shader.fragment, file: ../shaders/fragments/plane_line.glsl, inputs: {color: white_matter.outlined, plane: coronal}}
+  on_axial: {type: shader.fragment, file: ../shaders/fragments/plane_line.glsl, inputs: {color: on_axial_c.lined, plane: sagittal}}
+  on_coronal_a: {type: shader.fragment, file: ../shaders/fragments/plane_line.glsl, inputs: {color: white_matter.outlined, plane: axial}}
+  on_coronal: {type: shader.fragment, file: ../shaders/fragments/plane_line.glsl, inputs: {color: on_coronal_a.lined, plane: sagittal}}
+  on_sagittal_a: {type: shader.fragment, file: ../shaders/fragments/plane_line.glsl, inputs: {color: white_matter.outlined, plane: axial}}
+  on_sagittal: {type: shader.fragment, file: ../shaders/fragments/plane_line.glsl, inputs: {color: on_sagittal_a.lined, plane: coronal}}
+  axial_in_3d: {type: shader.plane, plane: axial, volume: t1, color: on_axial.lined}
+  atlas_3d:
+    type: compositor.raycast
+    volume: t1
+    color: window_lit.shaded
+    step: 0.5
+    surfaces: [axial_in_3d]
+  axial_slice: {type: compositor.slice_view, volume: t1, plane: axial, color: on_axial.lined}
+  coronal_slice: {type: compositor.slice_view, volume: t1, plane: coronal, color: on_coronal.lined}
+  sagittal_slice: {type: compositor.slice_view, volume: t1, plane: sagittal, color: on_sagittal.lined}
+  atlas: {type: compositor.tiles, views: [atlas_3d, axial_slice, coronal_slice, sagittal_slice], columns: 2}
   view:
     type: compositor.raycast
     volume: t1
@@ -131,3 +188,5 @@ output:
   size: [512, 512]
   view: view
   camera: {azimuth: 25, elevation: 20, distance: 150, target: [16, 2, 6]}
+  cameras:
+    atlas: {azimuth: 60, elevation: 25, distance: 120, target: [20, -4, 6]}   # for the view atlas

@@ -20,6 +20,7 @@ render head_atlas scenes/head_atlas.yaml 1
 render brain_atlas scenes/brain_atlas.yaml 1
 render brain_transfer scenes/brain_atlas.yaml 2 --view transfer
 render brain_window scenes/brain_catalog.yaml 1 --view window
+render brain_linked scenes/brain_atlas.yaml 1 --view atlas --camera atlas
 render v1_cross_modal scenes/pelvis_mr.yaml 2
 render v2_planning scenes/pelvis_planning.yaml 2 --time 1
 render v2_under_error scenes/pelvis_planning.yaml 1 --view under_error --camera close --time 1 --set "pelvis.transform.translate=[12,0,0]"
