@@ -6,10 +6,11 @@ doc: >
   its own appearance, all segmented from the CT by the project's own nodes -- the skull (ivory,
   from a threshold), the brain cavity (a soft pink with a gyral noise texture fixed in the
   world, from a seed inside it), the airway and the paranasal sinuses (pale blue, the air
-  inside the face's box), the skin label of the InVesalius project -- with the cut face lit as
-  a solid cap, and importance on the right maxillary sinus, drawn gold and never hidden. View
-  'plain' is the same cut with the CT's transfer function alone (the seed's untextured view of
-  the base modality). Run tools/fetch-data.sh first.
+  inside the face's box), the orbits (yellow: each eye and its fat, grown from the eye's
+  centre inside a box round the bony orbit) -- with the cut face lit as a solid cap, and
+  importance on the right maxillary sinus, drawn gold and never hidden. View 'coronal'
+  (camera 'front') is a coronal section through both orbits; view 'plain' is the midline cut
+  with the CT's transfer function alone (the seed's untextured view of the base modality). Run tools/fetch-data.sh first.
 nodes:
   ct:
     type: image.volume
@@ -44,6 +45,25 @@ nodes:
     within: {box: {min: [85, 55, 22], max: [116, 95, 52]}}
     close: 1.5
     component: {seed: [107.2, 77.5, 34.5]}
+  # The orbits: the eye and the orbital fat (fat to soft tissue) inside a box round each bony
+  # orbit, grown from the eye's centre; the opening breaks the thin bridges into the brain
+  # through the orbital roof and the optic canal.
+  orbit_right:
+    type: image.segment
+    source: ct
+    threshold: [-200, 90]
+    within: {box: {min: [76, 44, 45], max: [118, 95, 80]}}
+    open: 2.5
+    component: {seed: [96, 64, 65]}
+    color: [0.98, 0.85, 0.45]
+  orbit_left:
+    type: image.segment
+    source: ct
+    threshold: [-200, 90]
+    within: {box: {min: [132, 44, 45], max: [174, 95, 80]}}
+    open: 2.5
+    component: {seed: [153, 64, 65]}
+    color: [0.98, 0.85, 0.45]
   maxillary_shape: {type: shape.mesh, labels: maxillary, importance: {rank: 1, interior: keep}}
 
   tf:
@@ -77,10 +97,20 @@ nodes:
     base: bone_look.color
     labels: air
     rules: [{label: 1, color: [0.55, 0.75, 1.0, 1], opacity: 0.25}]
+  orbit_right_look:
+    type: shader.rules
+    base: air_look.color
+    labels: orbit_right
+    rules: [{label: 1, color: [0.98, 0.82, 0.40, 1], opacity: 0.6}]
+  orbit_look:
+    type: shader.rules
+    base: orbit_right_look.color
+    labels: orbit_left
+    rules: [{label: 1, color: [0.98, 0.82, 0.40, 1], opacity: 0.6}]
   shade:
     type: shader.fragment
     file: ../shaders/fragments/phong.glsl
-    inputs: {color: air_look.color, gradient: ct_gradient.value}
+    inputs: {color: orbit_look.color, gradient: ct_gradient.value}
     params: {ambient: 0.3, diffuse: 0.6, specular: 0.2, shininess: 20}
   plain_shade:
     type: shader.fragment
@@ -111,6 +141,18 @@ nodes:
     clip: [midline]
     crop: {min: [54, -10, -10], max: [204, 226, 170]}
     cap: 1.5
+  # View `coronal` (camera `front`): a coronal section through both orbits, seen from the
+  # front: the eyes and their fat (yellow), the nasal cavity and sinuses (blue), the brain.
+  through_orbits: {type: shape.plane, orientation: coronal, position: 66, flip: true}   # removes what lies anterior of y = 66
+  coronal:
+    type: compositor.raycast
+    volume: ct
+    color: shade.shaded
+    step: 0.5
+    clip: [through_orbits]
+    crop: {min: [54, -10, -10], max: [204, 226, 170]}
+    cap: 1.5
+    surfaces: [maxillary_solid]
 output:
   size: [512, 512]
   view: view
@@ -118,3 +160,4 @@ output:
   cameras:
     left: {azimuth: 75, elevation: 10, distance: 430, target: [125, 110, 80]}
     front_left: {azimuth: 40, elevation: 15, distance: 430, target: [125, 110, 80]}
+    front: {azimuth: 0, elevation: 10, distance: 380, target: [125, 90, 70]}   # for the view coronal

@@ -17,6 +17,7 @@ render() {  # NAME SCENE ASPECT [ARGS...]; ASPECT is the scene's width over heig
   "$mgr" render "$scene" -o "$out/$name.png" --size "${width}x$((width / aspect))" "$@"
 }
 render head_atlas scenes/head_atlas.yaml 1
+render head_coronal scenes/head_atlas.yaml 1 --view coronal --camera front
 render brain_atlas scenes/brain_atlas.yaml 1
 render brain_transfer scenes/brain_atlas.yaml 2 --view transfer
 render brain_window scenes/brain_catalog.yaml 1 --view window
