@@ -22,6 +22,7 @@ nodes:
     threshold: [226, 3071]
     open: 1.0
     component: largest
+    label: 1
     color: [0.95, 0.92, 0.84]
   brain:
     type: image.segment
@@ -30,6 +31,7 @@ nodes:
     within: {box: {min: [50, 60, 30], max: [200, 225, 160]}}
     open: 2.0
     component: {seed: [122, 130, 110]}
+    label: 2
     color: [0.90, 0.62, 0.62]
   air:
     type: image.segment
@@ -37,6 +39,7 @@ nodes:
     threshold: [-1024, -400]
     within: {box: {min: [85, 45, 5], max: [175, 125, 100]}}
     component: all
+    label: 3
     color: [0.55, 0.75, 1.0]
   maxillary:
     type: image.segment
@@ -55,6 +58,7 @@ nodes:
     within: {box: {min: [76, 44, 45], max: [118, 95, 80]}}
     open: 2.5
     component: {seed: [96, 64, 65]}
+    label: 4
     color: [0.98, 0.85, 0.45]
   orbit_left:
     type: image.segment
@@ -63,6 +67,7 @@ nodes:
     within: {box: {min: [132, 44, 45], max: [174, 95, 80]}}
     open: 2.5
     component: {seed: [153, 64, 65]}
+    label: 5
     color: [0.98, 0.85, 0.45]
   maxillary_shape: {type: shape.mesh, labels: maxillary, importance: {rank: 1, interior: keep}}
 
@@ -80,37 +85,24 @@ nodes:
   ct_gradient: {type: shader.fragment, file: ../shaders/fragments/sample_vector.glsl, inputs: {volume: ct_gradient_volume}}
   classify: {type: shader.fragment, file: ../shaders/fragments/tf1d.glsl, inputs: {value: ct_value.value, lut: tf}}
 
-  # Region by region, each structure's own look (the seed's region rules, chained).
+  # Region by region, each structure's own look (the seed's region rules): the segments merged
+  # into one label map (later ones win where they overlap), so each sample reads one label.
+  regions: {type: image.merge, labels: [brain, skull, air, orbit_right, orbit_left]}
   gyri: {type: texture.procedural, kind: noise, cells: 8, octaves: 3, size: 64, colors: [[0.80, 0.52, 0.52, 1], [0.97, 0.80, 0.76, 1]]}
-  brain_look:
+  look:
     type: shader.rules
     base: classify.color
-    labels: brain
-    rules: [{label: 1, texture: gyri, transform: {scale: 0.02}, opacity: 0.35}]
-  bone_look:
-    type: shader.rules
-    base: brain_look.color
-    labels: skull
-    rules: [{label: 1, color: [0.96, 0.93, 0.84, 1], opacity: 0.9}]
-  air_look:
-    type: shader.rules
-    base: bone_look.color
-    labels: air
-    rules: [{label: 1, color: [0.55, 0.75, 1.0, 1], opacity: 0.25}]
-  orbit_right_look:
-    type: shader.rules
-    base: air_look.color
-    labels: orbit_right
-    rules: [{label: 1, color: [0.98, 0.82, 0.40, 1], opacity: 0.6}]
-  orbit_look:
-    type: shader.rules
-    base: orbit_right_look.color
-    labels: orbit_left
-    rules: [{label: 1, color: [0.98, 0.82, 0.40, 1], opacity: 0.6}]
+    labels: regions
+    rules:
+      - {label: 2, texture: gyri, transform: {scale: 0.02}, opacity: 0.35}   # the brain
+      - {label: 1, color: [0.96, 0.93, 0.84, 1], opacity: 0.9}               # the skull
+      - {label: 3, color: [0.55, 0.75, 1.0, 1], opacity: 0.25}               # airway and sinuses
+      - {label: 4, color: [0.98, 0.82, 0.40, 1], opacity: 0.6}               # the right orbit
+      - {label: 5, color: [0.98, 0.82, 0.40, 1], opacity: 0.6}               # the left orbit
   shade:
     type: shader.fragment
     file: ../shaders/fragments/phong.glsl
-    inputs: {color: orbit_look.color, gradient: ct_gradient.value}
+    inputs: {color: look.color, gradient: ct_gradient.value}
     params: {ambient: 0.3, diffuse: 0.6, specular: 0.2, shininess: 20}
   plain_shade:
     type: shader.fragment
