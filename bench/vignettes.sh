@@ -21,7 +21,7 @@ row() {  # NAME "VIGNETTE ARGS" "PLAIN ARGS"
 printf '%-22s %8s %8s %7s\n' vignette fps "plain" ratio
 row head_atlas "scenes/head_atlas.yaml" "scenes/head_atlas.yaml --view plain"
 row head_coronal "scenes/head_atlas.yaml --view coronal" "scenes/head_atlas.yaml --view coronal --set coronal.color=plain_shade.shaded"
-row brain_atlas "scenes/brain_atlas.yaml" "scenes/brain_atlas.yaml --set view.color=tissue.color"
+row brain_atlas "scenes/brain_atlas.yaml" "scenes/brain_atlas.yaml --view plain"
 row v1_cross_modal "scenes/pelvis_mr.yaml --view view" "scenes/phantom_pelvis.yaml"
 row v1_without_the_swap "scenes/pelvis_mr.yaml --view view" "scenes/pelvis_mr.yaml --view view --set open.inputs.color=classify.color"
 row v2_planning "scenes/pelvis_planning.yaml --view view" "scenes/phantom_pelvis.yaml"

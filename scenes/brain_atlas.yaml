@@ -12,8 +12,8 @@ doc: >
   deformed from it by a known field through the two catalogs (left the atlas, right the
   patient). The view `atlas` (camera `atlas`) puts the atlas in one layout: the structures
   with a window cut into the putamen by its own coordinates, beside linked axial, coronal and
-  sagittal slices with the AAL objects painted and the JHU white-matter atlas outlined. Run
-  tools/fetch-data.sh first.
+  sagittal slices with the AAL objects painted and the JHU white-matter atlas outlined; `plain`
+  is the same cut with the T1's transfer function alone. Run tools/fetch-data.sh first.
 nodes:
   t1: {type: image.volume, file: ../data/mricron/ch2better.nii.gz}
   aal:
@@ -123,6 +123,20 @@ nodes:
   transfer: {type: compositor.tiles, views: [atlas_slice, patient_slice], columns: 2}
 
   front: {type: shape.plane, orientation: coronal, position: 2, flip: true}
+  # View `plain`: the same cut with the T1's transfer function alone, lit (the seed's untextured
+  # view of the base modality; the benchmark's baseline).
+  plain_lit:
+    type: shader.fragment
+    file: ../shaders/fragments/phong.glsl
+    inputs: {color: tissue.color, gradient: t1_gradient.value}
+    params: {min_gradient: 20}
+  plain:
+    type: compositor.raycast
+    volume: t1
+    color: plain_lit.shaded
+    step: 0.5
+    clip: [front]
+    cap: 1.5
 
   # View `atlas`: the atlas in one view (four tiles). The textured structures, unclipped, with a
   # window cut into the putamen by its own coordinates (u 0.25-0.75, v 0.05-0.45, t 0.4-1: its
