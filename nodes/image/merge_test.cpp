@@ -33,7 +33,7 @@ TEST_CASE("nodes/image.merge: every input's voxels keep their values, later maps
         // b: bone, then organs over it (bone lost), then the bladder (300, 16 bits) over them.
         CHECK(static_cast<int>(b->at(i)) == (s == 3 ? 300 : s >= 2 ? 9 : 0));
     }
-    for (int s = 0; s <= 5; ++s) CHECK(seen[s] > 100);  // every region was looked at
+    for (int s = 0; s <= 5; ++s) CHECK(seen[s] > 20);  // every region was looked at (the prostate: 36 voxels)
     REQUIRE(b->table.entries.size() == 3);
     CHECK(b->table.entries[0].name == "bone");
     CHECK(b->table.entries[2].value == 300);
