@@ -41,14 +41,15 @@ struct Closest {
 Closest closestTo(const MedialModel& m, const Mesh& mesh)
 {
     Closest best;
-    double nearest = std::numeric_limits<double>::infinity();
+    double nearest = std::numeric_limits<double>::infinity();  // squared, mm^2
     for (int i = 0; i < kNearGrid; ++i) {
         const float u = static_cast<float>(i) / (kNearGrid - 1);
         for (int k = 0; k < kNearGrid; ++k) {
             const glm::dvec3 b(m.boundary(u, (k + 0.5f) / kNearGrid));
             for (const glm::vec3& x : mesh.positions) {
-                const double d = glm::distance(b, glm::dvec3(x));
-                if (d < nearest) nearest = d, best = {u, b, glm::dvec3(x)};
+                const glm::dvec3 d = glm::dvec3(x) - b;
+                const double square = glm::dot(d, d);
+                if (square < nearest) nearest = square, best = {u, b, glm::dvec3(x)};
             }
         }
     }
