@@ -51,7 +51,7 @@ std::vector<std::string> MedialModel::problems(const FitTolerance& tolerance) co
         out.push_back(text);
     }
     if (quality->folded > tolerance.folded || quality->mapFolds > 0) {
-        std::snprintf(text, sizeof text, "the model folds: %.1f %% of its boundary, %.1f %% of its map", 100.0 * quality->folded,
+        std::snprintf(text, sizeof text, "the model folds: %.2g %% of its boundary, %.2g %% of its map", 100.0 * quality->folded,
                       100.0 * quality->mapFolds);
         out.push_back(text);
     }
