@@ -63,3 +63,11 @@ add_test(NAME cli.viewer_slice_layouts
 add_test(NAME cli.viewer_surfaces
   COMMAND ${CMAKE_SOURCE_DIR}/tests/cli/viewer_surfaces_test.sh $<TARGET_FILE:mgr>
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+
+# The longest tests start first (ctest --parallel orders by COST where it has no timings of its
+# own, as on a fresh CI machine): the corpus ran last and alone otherwise, for 2 minutes here
+# and 4 under the sanitizers.
+set_tests_properties(cli.bad_scene_corpus PROPERTIES COST 10000)
+set_tests_properties(cli.registration_elastix PROPERTIES COST 5000)
+set_tests_properties(cli.viewer_session cli.viewer_slices cli.viewer_volume cli.viewer_flashlight cli.viewer_cameras
+  cli.viewer_layout cli.viewer_slice_layouts cli.viewer_surfaces PROPERTIES COST 1000)

@@ -34,4 +34,5 @@ foreach(source ${MGR_FUZZ_SOURCES})
   add_test(NAME fuzz.${target}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.sh $<TARGET_FILE:fuzz_${target}> ${MGR_FUZZ_RUNS_${target}} ${seeds}
     WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(fuzz.${target} PROPERTIES COST 3000)  # 20-40 s each: start them early
 endforeach()
