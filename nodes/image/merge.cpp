@@ -2,7 +2,6 @@
 // (one texture fetch a sample) where it would chain a rules node per segment.
 #include <map>
 
-#include "runtime/base/text.h"
 #include "runtime/engine/node_context.h"
 #include "runtime/model/volume.h"
 
@@ -11,43 +10,28 @@ namespace {
 
 std::string nameOf(const NodeContext& c, std::size_t k) { return c.param("labels")[k].get<std::string>(); }
 
-std::string gridText(const Geometry& g)
+Outputs evaluate(NodeContext& c)
 {
-    return std::to_string(g.size.x) + " x " + std::to_string(g.size.y) + " x " + std::to_string(g.size.z) + " voxels of " +
-           formatNumber(g.spacing.x) + " x " + formatNumber(g.spacing.y) + " x " + formatNumber(g.spacing.z) + " mm";
-}
-
-// The values each input brings (its table's entries, else its nonzero values), and which
-// input brought each first: two inputs with one value could not be told apart afterwards.
-void checkValues(const NodeContext& c, std::size_t count)
-{
+    const std::size_t count = c.inputCount("labels");
+    if (count == 0) throw c.error("labels", "nothing to merge: give one label map or more");
+    const auto& first = c.inputAs<Labels>("labels", 0);
+    // Every map on the first's grid, and each value from one map only: two maps with one value
+    // could not be told apart afterwards.
     std::map<int, std::size_t> owner;
+    int largest = 0;
     for (std::size_t k = 0; k < count; ++k) {
         const auto& labels = c.inputAs<Labels>("labels", k);
+        if (!labels.geometry.sameGrid(first.geometry))
+            throw c.error("labels", "'" + nameOf(c, k) + "' is not on the grid of '" + nameOf(c, 0) + "' (" + labels.geometry.text() +
+                                        " against " + first.geometry.text() + ")");
         for (const auto& e : labels.table.entries) {
             const auto [it, fresh] = owner.emplace(e.value, k);
             if (!fresh && it->second != k)
                 throw c.error("labels", "label value " + std::to_string(e.value) + " is in both '" + nameOf(c, it->second) + "' and '" +
                                             nameOf(c, k) + "': give the segments different 'label' values");
         }
-    }
-}
-
-Outputs evaluate(NodeContext& c)
-{
-    const std::size_t count = c.inputCount("labels");
-    if (count == 0) throw c.error("labels", "nothing to merge: give one label map or more");
-    const auto& first = c.inputAs<Labels>("labels", 0);
-    int largest = 0;
-    for (std::size_t k = 0; k < count; ++k) {
-        const auto& labels = c.inputAs<Labels>("labels", k);
-        if (!labels.geometry.sameGrid(first.geometry))
-            throw c.error("labels", "'" + nameOf(c, k) + "' is not on the grid of '" + nameOf(c, 0) +
-                                        "' (" + gridText(labels.geometry) + " against " + gridText(first.geometry) + ")");
-        for (const auto& e : labels.table.entries) largest = std::max(largest, e.value);
         if (!labels.range.empty()) largest = std::max(largest, static_cast<int>(labels.range.front().max));
     }
-    checkValues(c, count);
     auto out = std::make_shared<Labels>();
     static_cast<Volume&>(*out) = Volume::allocate(first.geometry, largest > 255 ? ScalarType::U16 : ScalarType::U8);
     for (std::size_t k = 0; k < count; ++k) {  // later maps win where they overlap

@@ -91,14 +91,6 @@ std::vector<std::filesystem::path> libraries(const NodeSpec& node, const Scene& 
     return files;
 }
 
-std::string grid(const Geometry& g)
-{
-    std::ostringstream out;
-    out << g.size.x << " x " << g.size.y << " x " << g.size.z << " at " << g.spacing.x << " x " << g.spacing.y << " x " << g.spacing.z
-        << " mm from (" << g.origin.x << ", " << g.origin.y << ", " << g.origin.z << ")";
-    return out.str();
-}
-
 // The header's same_grid inputs: one voxel grid, or an error at the second one's line.
 void checkSameGrid(NodeContext& c, const FragmentValue& f)
 {
@@ -112,7 +104,7 @@ void checkSameGrid(NodeContext& c, const FragmentValue& f)
             firstName = name;
         } else if (!first->geometry.sameGrid(v->geometry)) {
             throw c.error("inputs." + name, "'" + c.text("inputs." + name) + "' is not on the grid of '" + c.text("inputs." + firstName) +
-                                                "' (" + grid(v->geometry) + " against " + grid(first->geometry) + "); " + f.def->name +
+                                                "' (" + v->geometry.text() + " against " + first->geometry.text() + "); " + f.def->name +
                                                 " needs them on one grid: resample one onto the other");
         }
     }

@@ -177,6 +177,11 @@ glm::dvec3 Geometry::worldToIndex(const glm::dvec3& world) const
     return (glm::inverse(direction) * (world - origin)) / spacing;
 }
 
+std::string Geometry::text() const
+{
+    return vec3Text(glm::dvec3(size)) + " at " + vec3Text(spacing) + " mm from (" + vec3Text(origin, ", ") + ")";
+}
+
 bool Geometry::sameGrid(const Geometry& other, double tolerance) const
 {
     if (size != other.size) return false;

@@ -57,6 +57,7 @@ struct Geometry {
     glm::dvec3 worldToIndex(const glm::dvec3& world) const;
     glm::dvec3 centre() const { return indexToWorld(glm::dvec3(size - 1) / 2.0); }  // the middle voxel's, world mm
     bool sameGrid(const Geometry& other, double tolerance = 1e-6) const;
+    std::string text() const;  // "128 x 96 x 96 at 3 x 3 x 2.5 mm from (-190.5, -142.5, -118.75)", for messages
 };
 
 // "1 x 2 x 3" (or with another separator), 6 significant digits, no "-0".
