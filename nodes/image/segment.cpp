@@ -1,7 +1,4 @@
 // image.segment: threshold -> open -> close -> connected component, through ITK.
-#include <itkBinaryBallStructuringElement.h>
-#include <itkBinaryMorphologicalClosingImageFilter.h>
-#include <itkBinaryMorphologicalOpeningImageFilter.h>
 #include <itkBinaryThresholdImageFilter.h>
 #include <itkConnectedComponentImageFilter.h>
 #include <itkImage.h>
@@ -11,6 +8,7 @@
 #include <sstream>
 
 #include "runtime/io/itk_image.h"
+#include "runtime/model/distance_map.h"
 #include "runtime/engine/node_context.h"
 #include "runtime/model/volume.h"
 
@@ -30,27 +28,59 @@ FloatImage::Pointer toItk(const Volume& v)
     return image;
 }
 
-// The ball's radius in voxels along each axis, so an anisotropic grid still gets a round ball.
-itk::BinaryBallStructuringElement<std::uint8_t, 3> ball(const Volume& v, double radiusMm)
+// Morphology with a ball, through exact Euclidean distance maps, in time linear in the voxels
+// whatever the radius (a ball filter's time grows with the ball's volume). The ball is the one
+// ITK's BinaryBallStructuringElement would be: R_a = max(1, round(r / spacing_a)) voxels on axis
+// a, holding the offsets o with sum (o_a / (R_a + 0.5))^2 <= 1. Measuring distance in steps of
+// 1 / (R_a + 0.5) turns that ellipsoid into the unit ball.
+glm::dvec3 ballStep(const Volume& v, double radiusMm)
 {
-    itk::BinaryBallStructuringElement<std::uint8_t, 3> kernel;
-    itk::Size<3> radius;
-    for (unsigned a = 0; a < 3; ++a)
-        radius[a] = static_cast<itk::SizeValueType>(std::max(1.0, std::round(radiusMm / v.geometry.spacing[static_cast<int>(a)])));
-    kernel.SetRadius(radius);
-    kernel.CreateStructuringElement();
-    return kernel;
+    glm::dvec3 step;
+    for (int a = 0; a < 3; ++a) step[a] = 1.0 / (std::max(1.0, std::round(radiusMm / v.geometry.spacing[a])) + 0.5);
+    return step;
 }
 
-template <class Filter> MaskImage::Pointer morphology(MaskImage::Pointer mask, const Volume& v, double radiusMm)
+// Whether each voxel lies within the ball of a voxel whose mask value is `value`.
+std::vector<bool> withinBall(const MaskImage& mask, const Volume& v, double radiusMm, std::uint8_t value)
 {
-    if (radiusMm <= 0) return mask;
-    auto filter = Filter::New();
-    filter->SetInput(mask);
-    filter->SetKernel(ball(v, radiusMm));
-    filter->SetForegroundValue(kInside);
-    filter->Update();
-    return filter->GetOutput();
+    const std::uint8_t* m = mask.GetBufferPointer();
+    const std::vector<std::uint8_t> values(m, m + v.voxelCount());
+    const std::vector<float> d = squaredDistanceMap(values, v.geometry.size, ballStep(v, radiusMm), value);
+    std::vector<bool> near(d.size());
+    for (std::size_t i = 0; i < near.size(); ++i) near[i] = d[i] <= 1.0f;
+    return near;
+}
+
+// Erosion: a voxel stays when no background voxel lies within its ball (outside the grid counts
+// as foreground, as ITK's erosion has it). Dilation: a voxel is set when a foreground voxel does.
+void erode(MaskImage& mask, const Volume& v, double radiusMm)
+{
+    const std::vector<bool> nearBackground = withinBall(mask, v, radiusMm, 0);
+    std::uint8_t* m = mask.GetBufferPointer();
+    for (std::size_t i = 0; i < nearBackground.size(); ++i)
+        if (nearBackground[i]) m[i] = 0;
+}
+
+void dilate(MaskImage& mask, const Volume& v, double radiusMm)
+{
+    const std::vector<bool> nearInside = withinBall(mask, v, radiusMm, kInside);
+    std::uint8_t* m = mask.GetBufferPointer();
+    for (std::size_t i = 0; i < nearInside.size(); ++i)
+        if (nearInside[i]) m[i] = kInside;
+}
+
+void opening(MaskImage& mask, const Volume& v, double radiusMm)
+{
+    if (radiusMm <= 0) return;
+    erode(mask, v, radiusMm);
+    dilate(mask, v, radiusMm);
+}
+
+void closing(MaskImage& mask, const Volume& v, double radiusMm)
+{
+    if (radiusMm <= 0) return;
+    dilate(mask, v, radiusMm);
+    erode(mask, v, radiusMm);
 }
 
 void check(NodeContext& c)
@@ -164,10 +194,8 @@ Outputs evaluate(NodeContext& c)
     if (source.components != 1) throw c.error("source", "segmentation needs a scalar volume");
     MaskImage::Pointer mask = threshold(c, source);
     restrict(c, source, *mask);
-    mask = morphology<itk::BinaryMorphologicalOpeningImageFilter<MaskImage, MaskImage, decltype(ball(source, 1))>>(
-        mask, source, c.number("open"));
-    mask = morphology<itk::BinaryMorphologicalClosingImageFilter<MaskImage, MaskImage, decltype(ball(source, 1))>>(
-        mask, source, c.number("close"));
+    opening(*mask, source, c.number("open"));
+    closing(*mask, source, c.number("close"));
     const bool all = c.param("component") == "all";
     const ComponentImage::Pointer ids = all ? nullptr : components(mask);
     const auto keep = selection(c, source, ids.GetPointer());

@@ -1,7 +1,12 @@
 #include <doctest/doctest.h>
 
+#include <itkBinaryBallStructuringElement.h>
+#include <itkBinaryMorphologicalClosingImageFilter.h>
+#include <itkBinaryMorphologicalOpeningImageFilter.h>
+
 #include <cmath>
 
+#include "runtime/io/itk_image.h"
 #include "tests/support/harness.h"
 
 using namespace mgr;
@@ -77,6 +82,88 @@ TEST_CASE("nodes/image.segment: closing fills a hole")
     writeText(dir / "s.yaml", "mgr: 1\nnodes:\n  ct: {type: image.volume, file: ct.nrrd}\n"
                               "  seg: {type: image.segment, source: ct, threshold: [0, 1000], close: 1}\n");
     CHECK(loadFile(dir / "s.yaml")->evaluateAs<Labels>("seg")->sampleNearest({8, 8, 8}) == 1);
+}
+
+namespace {
+using Mask = itk::Image<std::uint8_t, 3>;
+using Ball = itk::BinaryBallStructuringElement<std::uint8_t, 3>;
+
+// ITK's ball filter on the same mask, as the reference: radius max(1, round(r / spacing)) voxels.
+template <class Filter> Mask::Pointer itkMorphology(const Labels& mask, double radiusMm)
+{
+    auto image = makeItkImage<Mask>(mask.geometry);
+    for (std::size_t i = 0; i < mask.voxelCount(); ++i) image->GetBufferPointer()[i] = mask.at(i) != 0;
+    Ball ball;
+    Ball::SizeType radius;
+    for (unsigned a = 0; a < 3; ++a)
+        radius[a] = static_cast<itk::SizeValueType>(std::max(1.0, std::round(radiusMm / mask.geometry.spacing[static_cast<int>(a)])));
+    ball.SetRadius(radius);
+    ball.CreateStructuringElement();
+    auto filter = Filter::New();
+    filter->SetInput(image);
+    filter->SetKernel(ball);
+    filter->SetForegroundValue(1);
+    filter->Update();
+    return filter->GetOutput();
+}
+
+std::size_t differences(const Labels& a, const Mask& b)
+{
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < a.voxelCount(); ++i) n += (a.at(i) != 0) != (b.GetBufferPointer()[i] != 0);
+    return n;
+}
+}  // namespace
+
+TEST_CASE("nodes/image.segment: opening and closing give ITK's ball filters' result, voxel for voxel, on an anisotropic grid")
+{
+    TempDir dir;
+    Geometry g;
+    g.size = {48, 40, 26};
+    g.spacing = {0.7, 1.0, 1.6};
+    // A lumpy blob with thin bridges, pits inside and specks round it, 4 mm from the border at
+    // least (ITK pads the grid for closing; MGR counts outside the grid as foreground).
+    writeVolumeFile(dir / "ct.nrrd", g, ScalarType::I16, [](int i, int j, int k) {
+        const double x = i * 0.7, y = j * 1.0, z = k * 1.6;
+        const double lumps = std::sin(x * 0.9) * std::cos(y * 0.7) + std::sin(z * 1.3 + x * 0.4);
+        const double r = std::hypot(x - 16.4, y - 19.5, z - 20);
+        if ((i * 7 + j * 13 + k * 5) % 23 == 0 && r < 12) return r < 9 ? -1000.0 : 400.0;
+        if (r > 9.5 || r > 7 + 2 * lumps) return -1000.0;
+        return 400.0;
+    });
+    const std::shared_ptr<const Labels> raw = [&] {
+        writeText(dir / "s.yaml", "mgr: 1\nnodes:\n  ct: {type: image.volume, file: ct.nrrd}\n"
+                                  "  seg: {type: image.segment, source: ct, threshold: [0, 1000]}\n");
+        return loadFile(dir / "s.yaml")->evaluateAs<Labels>("seg");
+    }();
+    for (const double radius : {0.5, 1.0, 2.0, 3.3}) {
+        CAPTURE(radius);
+        const std::string r = std::to_string(radius);
+        for (const std::string op : {"open", "close"}) {
+            CAPTURE(op);
+            writeText(dir / "s.yaml", "mgr: 1\nnodes:\n  ct: {type: image.volume, file: ct.nrrd}\n"
+                                      "  seg: {type: image.segment, source: ct, threshold: [0, 1000], " + op + ": " + r + "}\n");
+            const auto ours = loadFile(dir / "s.yaml")->evaluateAs<Labels>("seg");
+            const Mask::Pointer reference =
+                op == "open" ? itkMorphology<itk::BinaryMorphologicalOpeningImageFilter<Mask, Mask, Ball>>(*raw, radius)
+                             : itkMorphology<itk::BinaryMorphologicalClosingImageFilter<Mask, Mask, Ball>>(*raw, radius);
+            CHECK(differences(*ours, *reference) == 0);
+            std::size_t changed = 0;
+            for (std::size_t i = 0; i < raw->voxelCount(); ++i) changed += ours->at(i) != raw->at(i);
+            CHECK(changed > 0);
+        }
+    }
+}
+
+TEST_CASE("nodes/image.segment: morphology of an empty and of a full mask leaves it as it is")
+{
+    Balls b;
+    for (const std::string range : {"[2000, 3000]", "[-2000, 3000]"}) {
+        writeText(b.dir / "s.yaml", "mgr: 1\nnodes:\n  ct: {type: image.volume, file: ct.nrrd}\n"
+                                    "  seg: {type: image.segment, source: ct, threshold: " + range + ", open: 2, close: 2}\n");
+        const auto out = loadFile(b.dir / "s.yaml")->evaluateAs<Labels>("seg");
+        CHECK(inside(*out) == (range[1] == '2' ? 0u : out->voxelCount()));
+    }
 }
 
 TEST_CASE("nodes/image.segment: a seed outside the thresholded region is an error at its line")
