@@ -19,24 +19,24 @@ Outputs evaluate(NodeContext& c)
                                                                      glm::dvec3(0, 0, v.geometry.spacing.z));
     const glm::dmat3 toWorld = glm::transpose(glm::inverse(indexToWorld));
     const glm::ivec3 n = v.geometry.size;
+    const std::vector<float> f = v.floats();
+    const std::ptrdiff_t step[3] = {1, n.x, static_cast<std::ptrdiff_t>(n.x) * n.y};
     float* g = out->as<float>();
     for (int k = 0; k < n.z; ++k)
         for (int j = 0; j < n.y; ++j)
             for (int i = 0; i < n.x; ++i) {
-                // One-sided at the border: the difference spans what exists.
-                auto diff = [&](glm::ivec3 lo, glm::ivec3 hi) {
-                    lo = glm::clamp(lo, glm::ivec3(0), n - 1);
-                    hi = glm::clamp(hi, glm::ivec3(0), n - 1);
-                    const int span = std::max(1, (hi - lo).x + (hi - lo).y + (hi - lo).z);
-                    return (v.at(v.index(hi.x, hi.y, hi.z)) - v.at(v.index(lo.x, lo.y, lo.z))) / span;
-                };
-                const glm::dvec3 gi{diff({i - 1, j, k}, {i + 1, j, k}), diff({i, j - 1, k}, {i, j + 1, k}),
-                                    diff({i, j, k - 1}, {i, j, k + 1})};
+                const glm::ivec3 at{i, j, k};
+                const std::ptrdiff_t centre = k * step[2] + j * step[1] + i;
+                glm::dvec3 gi;
+                for (int a = 0; a < 3; ++a) {
+                    // One-sided at the border: the difference spans what exists.
+                    const int lo = at[a] > 0 ? 1 : 0, hi = at[a] < n[a] - 1 ? 1 : 0;
+                    gi[a] = lo + hi == 0 ? 0.0 : (double(f[centre + hi * step[a]]) - f[centre - lo * step[a]]) / (lo + hi);
+                }
                 const glm::vec3 gw = glm::vec3(toWorld * gi);
-                const size_t at = 3 * v.index(i, j, k);
-                g[at] = gw.x;
-                g[at + 1] = gw.y;
-                g[at + 2] = gw.z;
+                g[3 * centre] = gw.x;
+                g[3 * centre + 1] = gw.y;
+                g[3 * centre + 2] = gw.z;
             }
     out->computeRange();
     return {{"gradient", out}};

@@ -4,6 +4,7 @@
 #include <itkImage.h>
 #include <itkRelabelComponentImageFilter.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -23,8 +24,8 @@ constexpr std::uint8_t kInside = 1;
 FloatImage::Pointer toItk(const Volume& v)
 {
     auto image = makeItkImage<FloatImage>(v.geometry);
-    float* out = image->GetBufferPointer();
-    for (std::size_t i = 0; i < v.voxelCount(); ++i) out[i] = static_cast<float>(v.at(i, 0));
+    const std::vector<float> values = v.floats();
+    std::copy(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(v.voxelCount()), image->GetBufferPointer());
     return image;
 }
 

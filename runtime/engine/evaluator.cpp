@@ -1,6 +1,7 @@
 #include "runtime/engine/evaluator.h"
 
 #include <algorithm>
+#include <chrono>
 #include <new>
 #include <set>
 
@@ -161,7 +162,9 @@ void Evaluator::evaluate(const Scene& scene, const Graph& graph, const std::vect
         }
         NodeContext context(scene, node, schemas_, gatherInputs(graph, id, [&](const Edge& e) { return outputs(e.from).at(e.port); }));
         context.setGpu(gpuProvider());
+        const auto start = std::chrono::steady_clock::now();
         Outputs result = run(context);
+        stats_.seconds[id] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         ++stats_.evaluated;
         if (disk_ && node.def->cache == CachePolicy::Disk) disk_->store(hash, result);
         memo_[hash] = std::move(result);

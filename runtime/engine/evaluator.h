@@ -20,6 +20,7 @@ struct EvalStats {
     int evaluated = 0;  // evaluate() calls
     int reused = 0;     // found in memory
     int loaded = 0;     // found in the disk cache
+    std::map<std::string, double> seconds;  // node id -> how long its last evaluate() took
 };
 
 // Which nodes an evaluate() call runs. GL nodes (those that output frames: compositors) must

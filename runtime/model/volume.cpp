@@ -275,19 +275,42 @@ double Volume::sampleLinear(const glm::dvec3& world, int component) const
     return sum;
 }
 
+std::vector<float> Volume::floats() const
+{
+    std::vector<float> out(voxelCount() * static_cast<std::size_t>(components));
+    visitScalar(scalar, [&](auto t) {
+        using T = typename decltype(t)::type;
+        for (std::size_t i = 0; i < out.size(); ++i) {
+            T v;
+            std::memcpy(&v, data.data() + i * sizeof(T), sizeof v);
+            out[i] = static_cast<float>(v);
+        }
+    });
+    return out;
+}
+
 void Volume::computeRange()
 {
     range.assign(static_cast<std::size_t>(components),
                  ValueRange{std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()});
-    const std::size_t n = voxelCount();
-    for (std::size_t v = 0; v < n; ++v)
-        for (int c = 0; c < components; ++c) {
-            const double x = at(v, c);
-            if (std::isnan(x)) continue;
-            auto& r = range[static_cast<std::size_t>(c)];
-            r.min = std::min(r.min, x);
-            r.max = std::max(r.max, x);
+    const std::size_t n = voxelCount(), c = static_cast<std::size_t>(components);
+    visitScalar(scalar, [&](auto t) {
+        using T = typename decltype(t)::type;
+        std::vector<T> lo(c, std::numeric_limits<T>::max()), hi(c, std::numeric_limits<T>::lowest());
+        std::vector<bool> any(c, false);
+        for (std::size_t i = 0; i < n * c; ++i) {
+            T v;
+            std::memcpy(&v, data.data() + i * sizeof(T), sizeof v);
+            if constexpr (std::is_floating_point_v<T>)
+                if (std::isnan(v)) continue;
+            const std::size_t k = i % c;
+            lo[k] = std::min(lo[k], v);
+            hi[k] = std::max(hi[k], v);
+            any[k] = true;
         }
+        for (std::size_t k = 0; k < c; ++k)
+            if (any[k]) range[k] = {static_cast<double>(lo[k]), static_cast<double>(hi[k])};
+    });
 }
 
 std::string Volume::describe() const

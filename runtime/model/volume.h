@@ -155,6 +155,9 @@ public:
     std::size_t voxelCount() const { return geometry.voxelCount(); }
     std::size_t index(int i, int j, int k) const;
     double at(std::size_t voxel, int component = 0) const;
+    // Every value as float, components interleaved (voxel * components + component), in one pass:
+    // for loops over the whole grid, where at()'s per-value type switch would dominate.
+    std::vector<float> floats() const;
     void set(std::size_t voxel, int component, double value);
     // Trilinear in index space; NaN outside the grid (voxel centres span the grid).
     double sampleLinear(const glm::dvec3& world, int component = 0) const;

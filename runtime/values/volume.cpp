@@ -34,15 +34,6 @@ Format scalarFormat(ScalarType s, bool integerTexture)
     }
 }
 
-// 32-bit integers, doubles and vectors go up as float.
-std::vector<float> asFloats(const Volume& v)
-{
-    const size_t c = static_cast<size_t>(v.components);
-    std::vector<float> out(v.voxelCount() * c);
-    for (size_t i = 0; i < out.size(); ++i) out[i] = static_cast<float>(v.at(i / c, static_cast<int>(i % c)));
-    return out;
-}
-
 bool nativeUpload(ScalarType s) { return s == ScalarType::U8 || s == ScalarType::I8 || s == ScalarType::U16 || s == ScalarType::I16 || s == ScalarType::F32; }
 
 std::shared_ptr<GpuVolume> uploadOf(const Volume& v, bool labels)
@@ -59,7 +50,7 @@ std::shared_ptr<GpuVolume> uploadOf(const Volume& v, bool labels)
     std::vector<float> converted;
     const void* data = v.data.data();
     if (!labels && !packed16 && (!single || !nativeUpload(v.scalar))) {
-        converted = asFloats(v);
+        converted = v.floats();
         data = converted.data();
         if (single) f = {GL_R32F, GL_RED, GL_FLOAT, 1.0f};
     }
@@ -131,7 +122,7 @@ std::shared_ptr<const GpuData> uploadField(const PortValue& value)
         gpu->scale = static_cast<float>(255.0 * field.byteStep);
         gpu->offset = static_cast<float>(-128.0 * field.byteStep);
     } else {
-        const std::vector<float> data = asFloats(field);
+        const std::vector<float> data = field.floats();
         const bool half = field.storage == Field::Storage::Float16;
         gpu->texture = gl::Texture(gl::TextureDesc{GL_TEXTURE_3D, half ? GLenum(GL_RGB16F) : GLenum(GL_RGB32F), field.geometry.size,
                                                    GL_LINEAR, GL_CLAMP_TO_EDGE});

@@ -90,9 +90,12 @@ int infoScene(const SceneOptions& options, bool dot)
     s->evaluate();
     std::cout << "scene:      " << s->scene.path << " (" << countText(s->scene.nodes.size(), "node") << ")\n"
               << "order:      " << join(s->graph.order(), " -> ") << "\n";
+    const auto& seconds = s->evaluator->stats().seconds;
     for (const auto& id : s->graph.order()) {
         const NodeSpec& node = *s->scene.find(id);
-        std::cout << "\n" << id << " (" << node.type << ")\n";
+        std::cout << "\n" << id << " (" << node.type;
+        if (seconds.count(id) && seconds.at(id) >= 0.01) std::cout << ", evaluated in " << formatNumber(std::round(seconds.at(id) * 100) / 100) << " s";
+        std::cout << ")\n";
         for (const auto& [port, value] : s->evaluator->outputs(id))
             std::cout << "  " << port << ": " << value->type().name() << ", " << value->describe() << "\n";
     }
