@@ -34,8 +34,8 @@ find_package(DCMTK REQUIRED CONFIG)
 find_package(EXPAT REQUIRED)  # .vtp (VTK XML polydata)
 
 # Hardening (docs/hardening.md): MGR_SANITIZE builds everything with AddressSanitizer and
-# UndefinedBehaviorSanitizer; MGR_FUZZ (clang only) also instruments it for libFuzzer and builds
-# the fuzz targets of tests/fuzz/.
+# UndefinedBehaviorSanitizer; MGR_FUZZ (clang only) also instruments the parsers for libFuzzer
+# and builds the fuzz targets of tests/fuzz/.
 option(MGR_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(MGR_FUZZ "Build the libFuzzer targets (clang)" OFF)
 if(MGR_SANITIZE OR MGR_FUZZ)
@@ -53,7 +53,6 @@ if(MGR_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "MGR_FUZZ needs clang (CXX=clang++)")
   endif()
-  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 # Node registrations are static objects: an OBJECT library keeps every one of them linked.
@@ -64,6 +63,14 @@ file(GLOB MGR_CLI_SOURCES CONFIGURE_DEPENDS tools/cli/*.cpp tools/viewer/*.cpp)
 list(REMOVE_ITEM MGR_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tools/cli/main.cpp)
 
 add_library(mgr_core OBJECT ${MGR_RUNTIME_SOURCES} ${MGR_NODE_SOURCES} ${MGR_CLI_SOURCES})
+if(MGR_FUZZ)
+  # Coverage guides the fuzzers: it instruments the code they parse with (runtime/base, engine,
+  # glsl and io, the .m3d reader, the viewer's script) and leaves out the compute-heavy rest
+  # (nodes, models, rendering, the tests), which the sanitized suite then runs faster.
+  file(GLOB MGR_FUZZED_SOURCES CONFIGURE_DEPENDS runtime/base/*.cpp runtime/engine/*.cpp runtime/glsl/*.cpp
+    runtime/io/*.cpp nodes/shape/m3d.cpp tools/viewer/script.cpp)
+  set_source_files_properties(${MGR_FUZZED_SOURCES} PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
+endif()
 target_include_directories(mgr_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${ITK_INCLUDE_DIRS})
 target_compile_options(mgr_core PUBLIC -Wall -Wextra)
 target_compile_definitions(mgr_core PUBLIC

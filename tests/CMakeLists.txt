@@ -6,6 +6,9 @@ file(GLOB_RECURSE MGR_TEST_SOURCES CONFIGURE_DEPENDS
 add_executable(mgr_tests support/main.cpp support/harness.cpp support/dicom_series.cpp support/gl_harness.cpp
   ${MGR_TEST_SOURCES})
 target_link_libraries(mgr_tests PRIVATE mgr_core doctest::doctest)
+# The tests' own code (set-up and assertions; what they test is mgr_core, optimized) at -O1 with
+# line tables only: half the compile time of -O2 -g, and stack traces keep their lines.
+target_compile_options(mgr_tests PRIVATE $<$<CONFIG:RelWithDebInfo,Release>:-O1 -g1>)
 target_compile_definitions(mgr_tests PRIVATE
   MGR_TEST_DIR="${CMAKE_SOURCE_DIR}/tests"
   MGR_DATA_DIR="${CMAKE_SOURCE_DIR}/data"
