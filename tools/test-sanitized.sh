@@ -14,10 +14,8 @@ CC=clang CXX=clang++ cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWit
 cmake --build build-asan --parallel "$(nproc)"
 [ -d data/mricron ] || bash tools/fetch-data.sh
 # Leaks inside Mesa's llvmpipe, X, fontconfig, ITK and OpenMesh are theirs
-# (tools/sanitizers/lsan.supp). Mesa unloads its driver before LeakSanitizer looks, which
-# leaves the driver's allocations without a name to suppress: keep it loaded.
-dri=/usr/lib/x86_64-linux-gnu/dri/swrast_dri.so
-[ -f "$dri" ] && export LD_PRELOAD="$dri"
+# (tools/sanitizers/lsan.supp). A sanitized MGR keeps the GL driver loaded until
+# LeakSanitizer has looked (runtime/gl/context.cpp), so the driver's allocations keep their names.
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1"
 export LSAN_OPTIONS="suppressions=$root/tools/sanitizers/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"

@@ -58,8 +58,8 @@ Outputs evaluate(NodeContext& c)
                     const glm::dvec3 at = base + double(i) * axis[0] + double(j) * axis[1] + double(k) * axis[2];
                     if (labels->containsIndex(at)) {  // nearest; off the labels' grid is no label
                         const glm::ivec3 m = glm::clamp(glm::ivec3(glm::round(at)), glm::ivec3(0), labels->geometry.size - 1);
-                        const auto label = static_cast<std::size_t>(labels->at(labels->index(m.x, m.y, m.z)));
-                        if (label > 0 && label < tints.size()) tint = tints[label];
+                        const int label = static_cast<int>(labels->at(labels->index(m.x, m.y, m.z)));
+                        if (label > 0 && static_cast<std::size_t>(label) < tints.size()) tint = tints[static_cast<std::size_t>(label)];
                     }
                 }
                 for (int ch = 0; ch < 3; ++ch) rgb[3 * n + static_cast<std::size_t>(ch)] = static_cast<std::uint8_t>(std::lround(255.0 * value * tint[ch]));

@@ -7,7 +7,20 @@
 #include <GLFW/glfw3.h>
 
 #include <cstdlib>
+#include <string>
 #include <vector>
+
+#if defined(__SANITIZE_ADDRESS__)
+#define MGR_LEAK_CHECKED 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define MGR_LEAK_CHECKED 1
+#endif
+#endif
+#ifdef MGR_LEAK_CHECKED
+#include <dlfcn.h>
+#include <link.h>
+#endif
 
 #include "runtime/gl/debug.h"
 #include "runtime/gl/objects.h"
@@ -39,6 +52,26 @@ std::vector<Candidate> candidateDisplays()
     out.push_back({eglGetDisplay(EGL_DEFAULT_DISPLAY), "default"});
     return out;
 }
+
+#ifdef MGR_LEAK_CHECKED
+// LeakSanitizer looks at exit, after Mesa has unloaded its driver: the driver's own allocations
+// would then have no name to suppress (tools/sanitizers/lsan.supp). In sanitized builds the
+// drivers a context loaded stay loaded (RTLD_NODELETE), and only processes that draw load them.
+void keepDriversLoaded()
+{
+    std::vector<std::string> drivers;
+    dl_iterate_phdr(
+        [](dl_phdr_info* info, size_t, void* out) {
+            const std::string name = info->dlpi_name ? info->dlpi_name : "";
+            if (name.find("_dri.so") != std::string::npos) static_cast<std::vector<std::string>*>(out)->push_back(name);
+            return 0;
+        },
+        &drivers);
+    for (const std::string& d : drivers) dlopen(d.c_str(), RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE);
+}
+#else
+void keepDriversLoaded() {}
+#endif
 
 bool wantDebug()
 {
@@ -115,6 +148,7 @@ void Context::finish()
 {
     renderer_ = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
     version_ = reinterpret_cast<const char*>(glGetString(GL_VERSION));
+    keepDriversLoaded();
     if (wantDebug()) installDebugCallback();
     vertices_ = std::make_unique<VertexArray>();
 }
