@@ -17,6 +17,12 @@ add_dependencies(mgr_tests mgr)
 
 include(doctest)
 doctest_discover_tests(mgr_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+# The golden test renders every scene (a minute; three under the sanitizers): it starts first,
+# with the other long tests, instead of last and alone. Its name is known only once ctest has
+# read the discovered tests, hence a file ctest includes after them.
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/long_tests.cmake
+  "set_tests_properties([==[golden: every scene renders as its golden image, and none is blank]==] PROPERTIES COST 4000)\n")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/long_tests.cmake)
 
 # The bad-scene corpus: every file must fail with its expected line and message, exit 2.
 add_test(NAME cli.bad_scene_corpus

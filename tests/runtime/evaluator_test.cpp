@@ -37,6 +37,20 @@ TEST_CASE("runtime/evaluator: re-evaluating an unchanged graph does no work")
     f->evaluator.evaluate(f->scene, f->graph);
     CHECK(f->evaluator.stats().evaluated == 0);
     CHECK(f->evaluator.stats().reused == 3);
+    CHECK(f->evaluator.stats().seconds.empty());  // nothing ran, nothing timed
+}
+
+TEST_CASE("runtime/evaluator: each evaluated node's time is kept, for mgr info")
+{
+    Chain chain;
+    auto f = loadFile(chain.scene);
+    f->evaluator.evaluate(f->scene, f->graph, {"hi"});
+    const auto& seconds = f->evaluator.stats().seconds;
+    CHECK(seconds.size() == 2);  // ct and hi; lo is not needed
+    CHECK(seconds.count("ct") == 1);
+    REQUIRE(seconds.count("hi") == 1);
+    CHECK(seconds.at("hi") >= 0.0);
+    CHECK(seconds.at("hi") < 60.0);
 }
 
 TEST_CASE("runtime/evaluator: a changed parameter re-evaluates that node only")
