@@ -77,6 +77,8 @@ void opening(MaskImage& mask, const Volume& v, double radiusMm)
     dilate(mask, v, radiusMm);
 }
 
+// ITK's closing pads the grid with background first; here beyond the edge stays foreground in
+// the erosion, so next to the edge a closing keeps what ITK's keeps and sometimes a little more.
 void closing(MaskImage& mask, const Volume& v, double radiusMm)
 {
     if (radiusMm <= 0) return;
