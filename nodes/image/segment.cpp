@@ -21,14 +21,6 @@ using MaskImage = itk::Image<std::uint8_t, 3>;
 using ComponentImage = itk::Image<std::uint32_t, 3>;
 constexpr std::uint8_t kInside = 1;
 
-FloatImage::Pointer toItk(const Volume& v)
-{
-    auto image = makeItkImage<FloatImage>(v.geometry);
-    const std::vector<float> values = v.floats();
-    std::copy(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(v.voxelCount()), image->GetBufferPointer());
-    return image;
-}
-
 // Morphology with a ball, through exact Euclidean distance maps, in time linear in the voxels
 // whatever the radius (a ball filter's time grows with the ball's volume). The ball is the one
 // ITK's BinaryBallStructuringElement would be: R_a = max(1, round(r / spacing_a)) voxels on axis
@@ -41,34 +33,20 @@ glm::dvec3 ballStep(const Volume& v, double radiusMm)
     return step;
 }
 
-// Whether each voxel lies within the ball of a voxel whose mask value is `value`.
-std::vector<bool> withinBall(const MaskImage& mask, const Volume& v, double radiusMm, std::uint8_t value)
+// Sets to `to` every voxel within the ball of a voxel whose value is `of`. Erosion (of 0, to 0):
+// a voxel stays when no background voxel lies within its ball; outside the grid counts as
+// foreground, as ITK's erosion has it. Dilation (of 1, to 1): a voxel is set when a foreground
+// voxel lies within its ball.
+void setWithinBall(MaskImage& mask, const Volume& v, double radiusMm, std::uint8_t of, std::uint8_t to)
 {
-    const std::uint8_t* m = mask.GetBufferPointer();
-    const std::vector<std::uint8_t> values(m, m + v.voxelCount());
-    const std::vector<float> d = squaredDistanceMap(values, v.geometry.size, ballStep(v, radiusMm), value);
-    std::vector<bool> near(d.size());
-    for (std::size_t i = 0; i < near.size(); ++i) near[i] = d[i] <= 1.0f;
-    return near;
+    std::uint8_t* m = mask.GetBufferPointer();
+    const std::vector<float> d = squaredDistanceMap({m, v.voxelCount()}, v.geometry.size, ballStep(v, radiusMm), of);
+    for (std::size_t i = 0; i < d.size(); ++i)
+        if (d[i] <= 1.0f) m[i] = to;
 }
 
-// Erosion: a voxel stays when no background voxel lies within its ball (outside the grid counts
-// as foreground, as ITK's erosion has it). Dilation: a voxel is set when a foreground voxel does.
-void erode(MaskImage& mask, const Volume& v, double radiusMm)
-{
-    const std::vector<bool> nearBackground = withinBall(mask, v, radiusMm, 0);
-    std::uint8_t* m = mask.GetBufferPointer();
-    for (std::size_t i = 0; i < nearBackground.size(); ++i)
-        if (nearBackground[i]) m[i] = 0;
-}
-
-void dilate(MaskImage& mask, const Volume& v, double radiusMm)
-{
-    const std::vector<bool> nearInside = withinBall(mask, v, radiusMm, kInside);
-    std::uint8_t* m = mask.GetBufferPointer();
-    for (std::size_t i = 0; i < nearInside.size(); ++i)
-        if (nearInside[i]) m[i] = kInside;
-}
+void erode(MaskImage& mask, const Volume& v, double radiusMm) { setWithinBall(mask, v, radiusMm, 0, 0); }
+void dilate(MaskImage& mask, const Volume& v, double radiusMm) { setWithinBall(mask, v, radiusMm, kInside, kInside); }
 
 void opening(MaskImage& mask, const Volume& v, double radiusMm)
 {
@@ -129,7 +107,7 @@ MaskImage::Pointer threshold(const NodeContext& c, const Volume& v)
     const Json& range = c.param("threshold");
     const double low = range[0].get<double>(), high = range[1].get<double>();
     auto filter = itk::BinaryThresholdImageFilter<FloatImage, MaskImage>::New();
-    filter->SetInput(toItk(v));
+    filter->SetInput(floatItkImage(v));
     filter->SetLowerThreshold(static_cast<float>(low));
     filter->SetUpperThreshold(static_cast<float>(high));
     filter->SetInsideValue(kInside);

@@ -21,20 +21,13 @@ namespace {
 using FloatImage = itk::Image<float, 3>;
 using VectorImage = itk::Image<itk::Vector<float, 3>, 3>;
 
-FloatImage::Pointer toItk(const Volume& v)
-{
-    auto image = makeItkImage<FloatImage>(v.geometry);
-    const std::vector<float> values = v.floats();
-    std::copy(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(v.voxelCount()), image->GetBufferPointer());
-    return image;
-}
-
 VectorImage::Pointer toItk(const Field& f)
 {
     auto image = makeItkImage<VectorImage>(f.geometry);
     auto* out = image->GetBufferPointer();
+    const std::vector<float> d = f.floats();  // 3 components a voxel
     for (std::size_t i = 0; i < f.voxelCount(); ++i)
-        for (unsigned k = 0; k < 3; ++k) out[i][k] = static_cast<float>(f.at(i, static_cast<int>(k)));
+        for (unsigned k = 0; k < 3; ++k) out[i][k] = d[3 * i + k];
     return image;
 }
 
@@ -44,7 +37,7 @@ template <class Interpolator> void warpInto(const Volume& source, const Field& f
 {
     using Warp = itk::WarpImageFilter<FloatImage, FloatImage, VectorImage>;
     auto warp = Warp::New();
-    const auto input = toItk(source);
+    const auto input = floatItkImage(source);
     warp->SetInput(input);
     warp->SetDisplacementField(toItk(field));
     warp->SetInterpolator(Interpolator::New());

@@ -46,4 +46,15 @@ template <class Image> Geometry geometryOf(const Image& image)
     return g;
 }
 
+// A scalar volume's first component as a float ITK image on its grid.
+inline itk::Image<float, 3>::Pointer floatItkImage(const Volume& v)
+{
+    auto image = makeItkImage<itk::Image<float, 3>>(v.geometry);
+    const std::vector<float> values = v.floats();
+    float* out = image->GetBufferPointer();
+    const std::size_t c = static_cast<std::size_t>(v.components);
+    for (std::size_t i = 0; i < v.voxelCount(); ++i) out[i] = values[i * c];
+    return image;
+}
+
 }  // namespace mgr

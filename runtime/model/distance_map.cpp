@@ -49,7 +49,7 @@ void transformLine(float* values, int n, std::ptrdiff_t stride, double w2, Envel
 
 }  // namespace
 
-std::vector<float> squaredDistanceMap(const std::vector<std::uint8_t>& mask, glm::ivec3 size, glm::dvec3 step,
+std::vector<float> squaredDistanceMap(std::span<const std::uint8_t> mask, glm::ivec3 size, glm::dvec3 step,
                                       std::uint8_t target)
 {
     std::vector<float> d(mask.size());

@@ -280,11 +280,7 @@ std::vector<float> Volume::floats() const
     std::vector<float> out(voxelCount() * static_cast<std::size_t>(components));
     visitScalar(scalar, [&](auto t) {
         using T = typename decltype(t)::type;
-        for (std::size_t i = 0; i < out.size(); ++i) {
-            T v;
-            std::memcpy(&v, data.data() + i * sizeof(T), sizeof v);
-            out[i] = static_cast<float>(v);
-        }
+        for (std::size_t i = 0; i < out.size(); ++i) out[i] = static_cast<float>(readAs<T>(data.data() + i * sizeof(T)));
     });
     return out;
 }
@@ -293,23 +289,16 @@ void Volume::computeRange()
 {
     range.assign(static_cast<std::size_t>(components),
                  ValueRange{std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()});
-    const std::size_t n = voxelCount(), c = static_cast<std::size_t>(components);
-    visitScalar(scalar, [&](auto t) {
+    const std::size_t c = static_cast<std::size_t>(components), n = voxelCount() * c;
+    visitScalar(scalar, [&](auto t) {  // the type switch once, not per value as at() has it
         using T = typename decltype(t)::type;
-        std::vector<T> lo(c, std::numeric_limits<T>::max()), hi(c, std::numeric_limits<T>::lowest());
-        std::vector<bool> any(c, false);
-        for (std::size_t i = 0; i < n * c; ++i) {
-            T v;
-            std::memcpy(&v, data.data() + i * sizeof(T), sizeof v);
-            if constexpr (std::is_floating_point_v<T>)
-                if (std::isnan(v)) continue;
-            const std::size_t k = i % c;
-            lo[k] = std::min(lo[k], v);
-            hi[k] = std::max(hi[k], v);
-            any[k] = true;
+        for (std::size_t i = 0; i < n; ++i) {
+            const double x = readAs<T>(data.data() + i * sizeof(T));
+            if (std::isnan(x)) continue;
+            auto& r = range[i % c];
+            r.min = std::min(r.min, x);
+            r.max = std::max(r.max, x);
         }
-        for (std::size_t k = 0; k < c; ++k)
-            if (any[k]) range[k] = {static_cast<double>(lo[k]), static_cast<double>(hi[k])};
     });
 }
 
