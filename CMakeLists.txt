@@ -55,6 +55,9 @@ if(MGR_FUZZ)
   endif()
 endif()
 
+# libmgr_oiio.so (below) is loaded from the build folder by every executable.
+set(CMAKE_BUILD_RPATH ${CMAKE_BINARY_DIR})
+
 # Node registrations are static objects: an OBJECT library keeps every one of them linked.
 file(GLOB MGR_RUNTIME_SOURCES CONFIGURE_DEPENDS runtime/*.cpp runtime/*/*.cpp)
 file(GLOB MGR_NODE_SOURCES CONFIGURE_DEPENDS nodes/*/*.cpp)
@@ -77,8 +80,18 @@ target_compile_definitions(mgr_core PUBLIC
   MGR_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   MGR_VERSION="${PROJECT_VERSION}")
 target_link_libraries(mgr_core PUBLIC
-  yaml-cpp nlohmann_json::nlohmann_json glm::glm CLI11::CLI11 PkgConfig::OIIO PkgConfig::EPOXY glfw ${ITK_LIBRARIES} gdcmCommon z
-  OpenMeshCore TinyGLTF::TinyGLTF PkgConfig::IMGUI DCMTK::dcmrt DCMTK::dcmdata EXPAT::EXPAT)
+  yaml-cpp nlohmann_json::nlohmann_json glm::glm CLI11::CLI11 PkgConfig::EPOXY glfw ${ITK_LIBRARIES} gdcmCommon z
+  OpenMeshCore TinyGLTF::TinyGLTF PkgConfig::IMGUI DCMTK::dcmrt DCMTK::dcmdata EXPAT::EXPAT ${CMAKE_DL_LIBS})
+
+# Picture files: OpenImageIO in a module that MGR loads on first use (runtime/io/oiio/codec.h):
+# its 260 libraries cost 0.2 s of every start. Every executable's build run path names the
+# folder that holds it.
+add_library(mgr_oiio MODULE runtime/io/oiio/oiio_codec.cpp)
+target_include_directories(mgr_oiio PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(mgr_oiio PRIVATE -Wall -Wextra)
+target_link_libraries(mgr_oiio PRIVATE PkgConfig::OIIO)
+set_target_properties(mgr_oiio PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+add_dependencies(mgr_core mgr_oiio)
 
 add_executable(mgr tools/cli/main.cpp)
 target_link_libraries(mgr PRIVATE mgr_core)

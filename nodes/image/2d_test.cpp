@@ -1,7 +1,6 @@
 #include <doctest/doctest.h>
 
-#include <OpenImageIO/imageio.h>
-
+#include "runtime/io/image2d_io.h"
 #include "tests/support/harness.h"
 
 using namespace mgr;
@@ -19,11 +18,7 @@ TEST_CASE("nodes/image.2d: a PNG keeps its size, channels and 8 bits, top row fi
             p[1] = static_cast<unsigned char>(y * 100);
             p[2] = 7;
         }
-    auto out = OIIO::ImageOutput::create("photo.png");
-    REQUIRE(out);
-    REQUIRE(out->open((dir / "photo.png").string(), OIIO::ImageSpec(w, h, 3, OIIO::TypeDesc::UINT8)));
-    REQUIRE(out->write_image(OIIO::TypeDesc::UINT8, pixels.data()));
-    out->close();
+    writePixels(dir / "photo.png", w, h, 3, ScalarType::U8, ScalarType::U8, pixels.data());
     writeText(dir / "s.yaml", "mgr: 1\nnodes:\n  photo: {type: image.2d, file: photo.png}\n");
     auto photo = loadFile(dir / "s.yaml")->evaluateAs<Image2D>("photo");
     CHECK(photo->width == 5);

@@ -1,7 +1,6 @@
 #include <doctest/doctest.h>
 
-#include <OpenImageIO/imageio.h>
-
+#include "runtime/io/image2d_io.h"
 #include "runtime/model/texture.h"
 #include "tests/support/harness.h"
 
@@ -20,11 +19,7 @@ TEST_CASE("nodes/texture.file: a PNG is a texture one texel deep, its top row at
             p[1] = static_cast<unsigned char>(y * 255);
             p[2] = 51;
         }
-    auto out = OIIO::ImageOutput::create("strokes.png");
-    REQUIRE(out);
-    REQUIRE(out->open((dir / "strokes.png").string(), OIIO::ImageSpec(w, h, 3, OIIO::TypeDesc::UINT8)));
-    REQUIRE(out->write_image(OIIO::TypeDesc::UINT8, pixels.data()));
-    out->close();
+    writePixels(dir / "strokes.png", w, h, 3, ScalarType::U8, ScalarType::U8, pixels.data());
     writeText(dir / "s.yaml", "mgr: 1\nnodes:\n  t: {type: texture.file, file: strokes.png, wrap: mirror}\n");
     const auto t = loadFile(dir / "s.yaml")->evaluateAs<Texture3D>("t");
     CHECK(t->size == glm::ivec3(4, 2, 1));

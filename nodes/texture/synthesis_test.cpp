@@ -1,10 +1,9 @@
 #include <doctest/doctest.h>
 
-#include <OpenImageIO/imageio.h>
-
 #include <cmath>
 #include <functional>
 
+#include "runtime/io/image2d_io.h"
 #include "runtime/model/synthesis.h"
 #include "runtime/model/texture.h"
 #include "tests/support/harness.h"
@@ -36,11 +35,7 @@ void writePng(const std::filesystem::path& file, int w, int h, const std::functi
     std::vector<unsigned char> pixels;
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) pixels.push_back(static_cast<unsigned char>(std::lround(255.0f * value(x, y))));
-    auto out = OIIO::ImageOutput::create(file.string());
-    REQUIRE(out);
-    REQUIRE(out->open(file.string(), OIIO::ImageSpec(w, h, 1, OIIO::TypeDesc::UINT8)));
-    REQUIRE(out->write_image(OIIO::TypeDesc::UINT8, pixels.data()));
-    out->close();
+    writePixels(file, w, h, 1, ScalarType::U8, ScalarType::U8, pixels.data());
 }
 
 // Mean over the volume of (r(x) - mean)(r(x + lag along `axis`) - mean), periodic.

@@ -1,12 +1,10 @@
 #include "runtime/render/frame.h"
 
-#include <OpenImageIO/imageio.h>
-
 #include <algorithm>
 #include <cstring>
 
 #include "runtime/gl/objects.h"
-#include "runtime/base/paths.h"
+#include "runtime/io/image2d_io.h"
 #include "runtime/engine/value_type.h"
 #include "runtime/engine/scene_error.h"
 
@@ -50,14 +48,8 @@ void writeFrame(const Frame& frame, const fs::path& file)
     std::string ext = file.extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
     if (ext != ".png" && ext != ".exr") throw IoError("'" + file.string() + "': write .png or .exr");
-    writeThroughTemporary(file, [&](const fs::path& temp) {
-        auto out = OIIO::ImageOutput::create(temp.string());
-        if (!out) throw IoError("'" + file.string() + "': no image writer: " + OIIO::geterror());
-        const bool png = ext == ".png";
-        OIIO::ImageSpec spec(frame.size.x, frame.size.y, 4, png ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT);
-        if (!(out->open(temp.string(), spec) && out->write_image(OIIO::TypeDesc::FLOAT, frame.rgba.data()) && out->close()))
-            throw IoError("'" + file.string() + "': cannot write: " + out->geterror());
-    });
+    writePixels(file, frame.size.x, frame.size.y, 4, ext == ".png" ? ScalarType::U8 : ScalarType::F32, ScalarType::F32,
+                frame.rgba.data());
 }
 
 }  // namespace mgr

@@ -1,10 +1,10 @@
 #include "runtime/render/image_compare.h"
 
-#include <OpenImageIO/imageio.h>
-
+#include <algorithm>
 #include <cmath>
 
 #include "runtime/engine/scene_error.h"
+#include "runtime/io/image2d_io.h"
 
 namespace mgr {
 
@@ -101,19 +101,17 @@ ImageDifference compareFrames(const Frame& a, const Frame& b)
 
 Frame readFrame(const std::filesystem::path& file)
 {
-    auto in = OIIO::ImageInput::open(file.string());
-    if (!in) throw IoError("'" + file.string() + "': cannot read: " + OIIO::geterror());
-    const OIIO::ImageSpec& spec = in->spec();
+    const Image2D image = readImage2D(file, PixelRead::Float);
+    const auto* pixels = reinterpret_cast<const float*>(image.data.data());
+    const size_t n = static_cast<size_t>(image.width) * static_cast<size_t>(image.height);
+    const size_t channels = static_cast<size_t>(image.channels);
     Frame f;
-    f.size = {spec.width, spec.height};
-    std::vector<float> pixels(static_cast<size_t>(spec.width) * spec.height * spec.nchannels);
-    if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, pixels.data()))
-        throw IoError("'" + file.string() + "': cannot read the pixels: " + in->geterror());
-    f.rgba.assign(static_cast<size_t>(spec.width) * spec.height * 4, 1.0f);
-    for (size_t i = 0; i < static_cast<size_t>(spec.width) * spec.height; ++i)
-        for (int c = 0; c < std::min(spec.nchannels, 4); ++c) f.rgba[4 * i + c] = pixels[i * spec.nchannels + c];
-    if (spec.nchannels < 3)  // grey: copy into g and b
-        for (size_t i = 0; i < static_cast<size_t>(spec.width) * spec.height; ++i) f.rgba[4 * i + 1] = f.rgba[4 * i + 2] = f.rgba[4 * i];
+    f.size = {image.width, image.height};
+    f.rgba.assign(n * 4, 1.0f);
+    for (size_t i = 0; i < n; ++i)
+        for (size_t c = 0; c < std::min<size_t>(channels, 4); ++c) f.rgba[4 * i + c] = pixels[i * channels + c];
+    if (channels < 3)  // grey: copy into g and b
+        for (size_t i = 0; i < n; ++i) f.rgba[4 * i + 1] = f.rgba[4 * i + 2] = f.rgba[4 * i];
     return f;
 }
 

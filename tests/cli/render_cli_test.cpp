@@ -150,3 +150,19 @@ TEST_CASE("cli/render: --camera NAME and --path NAME, frames along the path and 
     }
     CHECK(fs::is_empty(dir / "bad"));
 }
+
+TEST_CASE("cli/render: OpenImageIO is loaded only by a command that reads or writes a picture")
+{
+    // Its 260 libraries cost 0.2 s of each start (runtime/io/oiio/codec.h): validate and info
+    // do without them, render loads them with MGR's image module.
+    TempDir dir;
+    const auto libraries = [](const std::string& args) { return runCommand("LD_DEBUG=libs " + std::string(MGR_BINARY) + " " + args).err; };
+    const std::string validate = libraries("validate " + kPelvis);
+    CHECK(validate.find("libyaml-cpp") != std::string::npos);  // LD_DEBUG works here
+    CHECK(validate.find("libOpenImageIO") == std::string::npos);
+    CHECK(libraries("info " + kPelvis + " --no-cache").find("libOpenImageIO") == std::string::npos);
+    const std::string render = libraries("render " + kPelvis + " -o " + (dir / "p.png").string() + " --size 16x16 --no-cache");
+    CHECK(render.find("libmgr_oiio.so") != std::string::npos);
+    CHECK(render.find("libOpenImageIO") != std::string::npos);
+    CHECK(fs::exists(dir / "p.png"));
+}
