@@ -72,7 +72,9 @@ if(MGR_FUZZ)
   # (nodes, models, rendering, the tests), which the sanitized suite then runs faster.
   file(GLOB MGR_FUZZED_SOURCES CONFIGURE_DEPENDS runtime/base/*.cpp runtime/engine/*.cpp runtime/glsl/*.cpp
     runtime/io/*.cpp nodes/shape/m3d.cpp tools/viewer/script.cpp)
-  set_source_files_properties(${MGR_FUZZED_SOURCES} PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
+  # (clang refuses a precompiled header built without the coverage flag: they do without.)
+  set_source_files_properties(${MGR_FUZZED_SOURCES} PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link
+    SKIP_PRECOMPILE_HEADERS ON)
 endif()
 target_include_directories(mgr_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${ITK_INCLUDE_DIRS})
 target_compile_options(mgr_core PUBLIC -Wall -Wextra)
@@ -92,6 +94,13 @@ target_compile_options(mgr_oiio PRIVATE -Wall -Wextra)
 target_link_libraries(mgr_oiio PRIVATE PkgConfig::OIIO)
 set_target_properties(mgr_oiio PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 add_dependencies(mgr_core mgr_oiio)
+
+# Precompiled headers: the standard, JSON, YAML and GLM headers nearly every file includes took
+# most of each file's compile time (docs/hardening.md, "CI time"). MGR's own headers stay out,
+# so each file still has to include what it uses.
+set(MGR_PRECOMPILED <algorithm> <filesystem> <functional> <map> <memory> <optional> <string> <variant> <vector>
+  <nlohmann/json.hpp> <yaml-cpp/yaml.h> <glm/glm.hpp>)
+target_precompile_headers(mgr_core PRIVATE ${MGR_PRECOMPILED})
 
 add_executable(mgr tools/cli/main.cpp)
 target_link_libraries(mgr PRIVATE mgr_core)

@@ -9,6 +9,10 @@ target_link_libraries(mgr_tests PRIVATE mgr_core doctest::doctest)
 # The tests' own code (set-up and assertions; what they test is mgr_core, optimized) at -O1 with
 # line tables only: half the compile time of -O2 -g, and stack traces keep their lines.
 target_compile_options(mgr_tests PRIVATE $<$<CONFIG:RelWithDebInfo,Release>:-O1 -g1>)
+# The same precompiled headers as mgr_core's, with doctest; main.cpp includes doctest itself, to
+# implement it.
+target_precompile_headers(mgr_tests PRIVATE ${MGR_PRECOMPILED} <doctest/doctest.h>)
+set_source_files_properties(support/main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 target_compile_definitions(mgr_tests PRIVATE
   MGR_TEST_DIR="${CMAKE_SOURCE_DIR}/tests"
   MGR_DATA_DIR="${CMAKE_SOURCE_DIR}/data"

@@ -16,7 +16,11 @@ cmake --build build-asan --parallel "$(nproc)"
 # Leaks inside Mesa's llvmpipe, X, fontconfig, ITK and OpenMesh are theirs
 # (tools/sanitizers/lsan.supp). A sanitized MGR keeps the GL driver loaded until
 # LeakSanitizer has looked (runtime/gl/context.cpp), so the driver's allocations keep their names.
-export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1"
+# intercept_tls_get_addr=0: clang 14's LeakSanitizer can mistake a dynamic TLS block of glibc
+# 2.36 for glibc 2.19's layout and crash scanning a bogus range (google/sanitizers#1322); seen
+# once OpenImageIO's libraries came in by dlopen (runtime/io/oiio/). Dynamic TLS goes unscanned,
+# which can only add leak reports, not hide them.
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1:intercept_tls_get_addr=0"
 export LSAN_OPTIONS="suppressions=$root/tools/sanitizers/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 ctest --test-dir build-asan --output-on-failure --parallel "$(nproc)"
