@@ -65,25 +65,46 @@ list(FILTER MGR_NODE_SOURCES EXCLUDE REGEX "_test\\.cpp$")
 file(GLOB MGR_CLI_SOURCES CONFIGURE_DEPENDS tools/cli/*.cpp tools/viewer/*.cpp)
 list(REMOVE_ITEM MGR_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tools/cli/main.cpp)
 
-add_library(mgr_core OBJECT ${MGR_RUNTIME_SOURCES} ${MGR_NODE_SOURCES} ${MGR_CLI_SOURCES})
+# What every part of MGR compiles and links with.
+function(mgr_core_usage target)
+  target_include_directories(${target} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${ITK_INCLUDE_DIRS})
+  target_compile_options(${target} PUBLIC -Wall -Wextra)
+  target_compile_definitions(${target} PUBLIC
+    MGR_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+    MGR_VERSION="${PROJECT_VERSION}")
+  target_link_libraries(${target} PUBLIC
+    yaml-cpp nlohmann_json::nlohmann_json glm::glm CLI11::CLI11 PkgConfig::EPOXY glfw ${ITK_LIBRARIES} gdcmCommon z
+    OpenMeshCore TinyGLTF::TinyGLTF PkgConfig::IMGUI DCMTK::dcmrt DCMTK::dcmdata EXPAT::EXPAT ${CMAKE_DL_LIBS})
+endfunction()
+
+# Precompiled headers: the standard, JSON, YAML and GLM headers nearly every file includes took
+# most of each file's compile time (docs/hardening.md, "CI time"). MGR's own headers stay out,
+# so each file still has to include what it uses.
+set(MGR_PRECOMPILED <algorithm> <filesystem> <functional> <map> <memory> <optional> <string> <variant> <vector>
+  <nlohmann/json.hpp> <yaml-cpp/yaml.h> <glm/glm.hpp>)
+
+set(MGR_CORE_SOURCES ${MGR_RUNTIME_SOURCES} ${MGR_NODE_SOURCES} ${MGR_CLI_SOURCES})
 if(MGR_FUZZ)
   # Coverage guides the fuzzers: it instruments the code they parse with (runtime/base, engine,
   # glsl and io, the .m3d reader, the viewer's script) and leaves out the compute-heavy rest
-  # (nodes, models, rendering, the tests), which the sanitized suite then runs faster.
+  # (nodes, models, rendering, the tests), which the sanitized suite then runs faster. The
+  # parsers are an object library of their own, with a precompiled header built with the same
+  # flag (clang refuses one built without it); mgr_core hands their objects on.
   file(GLOB MGR_FUZZED_SOURCES CONFIGURE_DEPENDS runtime/base/*.cpp runtime/engine/*.cpp runtime/glsl/*.cpp
     runtime/io/*.cpp nodes/shape/m3d.cpp tools/viewer/script.cpp)
-  # (clang refuses a precompiled header built without the coverage flag: they do without.)
-  set_source_files_properties(${MGR_FUZZED_SOURCES} PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link
-    SKIP_PRECOMPILE_HEADERS ON)
+  list(REMOVE_ITEM MGR_CORE_SOURCES ${MGR_FUZZED_SOURCES})
+  add_library(mgr_parsers OBJECT ${MGR_FUZZED_SOURCES})
+  mgr_core_usage(mgr_parsers)
+  target_compile_options(mgr_parsers PRIVATE -fsanitize=fuzzer-no-link)
+  target_precompile_headers(mgr_parsers PRIVATE ${MGR_PRECOMPILED})
 endif()
-target_include_directories(mgr_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${ITK_INCLUDE_DIRS})
-target_compile_options(mgr_core PUBLIC -Wall -Wextra)
-target_compile_definitions(mgr_core PUBLIC
-  MGR_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
-  MGR_VERSION="${PROJECT_VERSION}")
-target_link_libraries(mgr_core PUBLIC
-  yaml-cpp nlohmann_json::nlohmann_json glm::glm CLI11::CLI11 PkgConfig::EPOXY glfw ${ITK_LIBRARIES} gdcmCommon z
-  OpenMeshCore TinyGLTF::TinyGLTF PkgConfig::IMGUI DCMTK::dcmrt DCMTK::dcmdata EXPAT::EXPAT ${CMAKE_DL_LIBS})
+add_library(mgr_core OBJECT ${MGR_CORE_SOURCES})
+mgr_core_usage(mgr_core)
+target_precompile_headers(mgr_core PRIVATE ${MGR_PRECOMPILED})
+if(MGR_FUZZ)
+  target_link_libraries(mgr_core PUBLIC mgr_parsers)
+  target_sources(mgr_core INTERFACE $<TARGET_OBJECTS:mgr_parsers>)
+endif()
 
 # Picture files: OpenImageIO in a module that MGR loads on first use (runtime/io/oiio/codec.h):
 # its 260 libraries cost 0.2 s of every start. Every executable's build run path names the
@@ -95,17 +116,14 @@ target_link_libraries(mgr_oiio PRIVATE PkgConfig::OIIO)
 set_target_properties(mgr_oiio PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 add_dependencies(mgr_core mgr_oiio)
 
-# Precompiled headers: the standard, JSON, YAML and GLM headers nearly every file includes took
-# most of each file's compile time (docs/hardening.md, "CI time"). MGR's own headers stay out,
-# so each file still has to include what it uses.
-set(MGR_PRECOMPILED <algorithm> <filesystem> <functional> <map> <memory> <optional> <string> <variant> <vector>
-  <nlohmann/json.hpp> <yaml-cpp/yaml.h> <glm/glm.hpp>)
-target_precompile_headers(mgr_core PRIVATE ${MGR_PRECOMPILED})
-
 add_executable(mgr tools/cli/main.cpp)
 target_link_libraries(mgr PRIVATE mgr_core)
 
-add_subdirectory(bench)
+# The benchmarks (bench/); the sanitized build leaves them out.
+option(MGR_BENCH "Build the benchmarks" ON)
+if(MGR_BENCH)
+  add_subdirectory(bench)
+endif()
 
 include(CTest)
 if(BUILD_TESTING)

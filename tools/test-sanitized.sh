@@ -9,7 +9,7 @@ bash tools/install-deps.sh
 # -O1 and line tables only, as the sanitizers' docs advise: stacks keep their files and lines,
 # and the build takes 30 % less time than -O2 -g (clang 14 on mesh_test.cpp: 15.4 s, 22.0 s).
 flags="-O1 -gline-tables-only -DNDEBUG"
-CC=clang CXX=clang++ cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMGR_FUZZ=ON \
+CC=clang CXX=clang++ cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMGR_FUZZ=ON -DMGR_BENCH=OFF \
     -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$flags" -DCMAKE_C_FLAGS_RELWITHDEBINFO="$flags" >/dev/null
 cmake --build build-asan --parallel "$(nproc)"
 [ -d data/mricron ] || bash tools/fetch-data.sh

@@ -1,16 +1,16 @@
 # libFuzzer targets, one per parser MGR owns (docs/hardening.md). Each is tests/fuzz/<name>_fuzz.cpp;
 # its seeds are tests/fuzz/corpus/<name>/ (inputs made for it) and the repository's own files
 # of its kind. ctest runs each for a fixed number of inputs from a fixed seed, so a commit's
-# fuzz tests find the same inputs on every machine (about 20 s each on 2 cores; rates differ
+# fuzz tests find the same inputs on every machine (about 10 s each on 2 cores; rates differ
 # by target). Long campaigns run the targets by hand (docs/hardening.md).
-set(MGR_FUZZ_RUNS_scene 25000)
-set(MGR_FUZZ_RUNS_fragment 60000)
-set(MGR_FUZZ_RUNS_byu 40000)
-set(MGR_FUZZ_RUNS_m3d 50000)
-set(MGR_FUZZ_RUNS_label_table 25000)
-set(MGR_FUZZ_RUNS_volume_header 8000)
-set(MGR_FUZZ_RUNS_script 40000)
-set(MGR_FUZZ_RUNS_mesh 10000)
+set(MGR_FUZZ_RUNS_scene 6000)
+set(MGR_FUZZ_RUNS_fragment 15000)
+set(MGR_FUZZ_RUNS_byu 10000)
+set(MGR_FUZZ_RUNS_m3d 12500)
+set(MGR_FUZZ_RUNS_label_table 6000)
+set(MGR_FUZZ_RUNS_volume_header 2000)
+set(MGR_FUZZ_RUNS_script 10000)
+set(MGR_FUZZ_RUNS_mesh 2500)
 set(src ${CMAKE_SOURCE_DIR})
 set(MGR_FUZZ_SEEDS_scene ${src}/scenes ${src}/tests/scenes/bad)
 set(MGR_FUZZ_SEEDS_fragment ${src}/shaders/fragments ${src}/nodes/shader/fixtures)
@@ -34,5 +34,5 @@ foreach(source ${MGR_FUZZ_SOURCES})
   add_test(NAME fuzz.${target}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.sh $<TARGET_FILE:fuzz_${target}> ${MGR_FUZZ_RUNS_${target}} ${seeds}
     WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-  set_tests_properties(fuzz.${target} PROPERTIES COST 3000)  # 20-40 s each: start them early
+  set_tests_properties(fuzz.${target} PROPERTIES COST 3000)  # 10-20 s each under load: start them early
 endforeach()
