@@ -1,6 +1,7 @@
 #include "nodes/shape/fit_quality.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <future>
 #include <numeric>
@@ -148,6 +149,27 @@ void measureCoverage(const MedialModel& model, const Labels& labels, int value, 
     q.roundTrip = modelVoxels ? static_cast<double>(back) / static_cast<double>(modelVoxels) : 0.0;
 }
 
+// Möller-Trumbore: whether the open segment pq passes through the inside of triangle abc.
+bool segmentCrosses(const glm::dvec3& p, const glm::dvec3& q, const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c)
+{
+    const glm::dvec3 e1 = b - a, e2 = c - a, d = q - p, h = glm::cross(d, e2);
+    const double det = glm::dot(e1, h);
+    if (std::abs(det) < 1e-12) return false;
+    const glm::dvec3 s = p - a, qs = glm::cross(s, e1);
+    const double u = glm::dot(s, h) / det, v = glm::dot(d, qs) / det, t = glm::dot(e2, qs) / det;
+    const double in = 1e-6;
+    return u > in && v > in && u + v < 1 - in && t > in && t < 1 - in;
+}
+
+// Whether two triangles that share no corner intersect: an edge of one crosses the other.
+bool trianglesCross(const std::array<glm::dvec3, 3>& a, const std::array<glm::dvec3, 3>& b)
+{
+    for (int k = 0; k < 3; ++k)
+        if (segmentCrosses(a[k], a[(k + 1) % 3], b[0], b[1], b[2]) || segmentCrosses(b[k], b[(k + 1) % 3], a[0], a[1], a[2]))
+            return true;
+    return false;
+}
+
 }  // namespace
 
 double windingNumber(const Mesh& m, const glm::dvec3& p)
@@ -164,17 +186,89 @@ double windingNumber(const Mesh& m, const glm::dvec3& p)
     return sum / (4.0 * 3.14159265358979323846);
 }
 
+std::vector<std::uint8_t> surfaceDefects(const Mesh& m)
+{
+    std::vector<std::uint8_t> out(m.triangles.size(), 0);
+    double area = 0;
+    for (const auto& t : m.triangles)
+        area += 0.5 * glm::length(glm::cross(glm::dvec3(m.positions[t.y] - m.positions[t.x]), glm::dvec3(m.positions[t.z] - m.positions[t.x])));
+    const double mean = area / static_cast<double>(std::max<size_t>(1, m.triangles.size())), tiny = 1e-4 * mean;
+    const bool medial = m.medial.size() == m.positions.size();
+    std::vector<std::array<glm::dvec3, 3>> faces(m.triangles.size());
+    std::vector<bool> usable(m.triangles.size(), false);
+    glm::dvec3 lo(1e30);
+    for (size_t f = 0; f < m.triangles.size(); ++f) {
+        glm::dvec3 spoke(0);
+        for (int c = 0; c < 3; ++c) {
+            const unsigned v = m.triangles[f][c];
+            faces[f][static_cast<size_t>(c)] = glm::dvec3(m.positions[v]);
+            lo = glm::min(lo, faces[f][static_cast<size_t>(c)]);
+            if (medial) spoke += glm::dvec3(m.positions[v] - m.medial[v]);
+        }
+        const glm::dvec3 n = glm::cross(faces[f][1] - faces[f][0], faces[f][2] - faces[f][0]);
+        if (!(0.5 * glm::length(n) > tiny)) continue;  // a cap's point, a crest fan's shared tail
+        usable[f] = true;
+        // Turned over: facing the medial locus. At caps and crests the spokes run along the
+        // surface, where the sign of n . spoke is noise; a face turned over faces its spokes.
+        if (medial && glm::length(spoke) > 0 && glm::dot(glm::normalize(n), glm::normalize(spoke)) < -0.25) out[f] = 1;
+    }
+    // Crossings, through a grid of cells about four faces wide.
+    const double size = std::max(1e-6, 4.0 * std::sqrt(mean));
+    auto cellOf = [&](const glm::dvec3& p) { return glm::ivec3(glm::floor((p - lo) / size)); };
+    auto key = [](const glm::ivec3& c) {
+        return (static_cast<std::int64_t>(c.x) << 42) | (static_cast<std::int64_t>(c.y) << 21) | static_cast<std::int64_t>(c.z);
+    };
+    std::unordered_map<std::int64_t, std::vector<size_t>> grid;
+    for (size_t f = 0; f < faces.size(); ++f) {
+        if (!usable[f]) continue;
+        glm::dvec3 l = faces[f][0], h = l;
+        for (const auto& p : faces[f]) l = glm::min(l, p), h = glm::max(h, p);
+        const glm::ivec3 a = cellOf(l), b = cellOf(h);
+        for (int z = a.z; z <= b.z; ++z)
+            for (int y = a.y; y <= b.y; ++y)
+                for (int x = a.x; x <= b.x; ++x) grid[key({x, y, z})].push_back(f);
+    }
+    auto shareCorner = [&](size_t f, size_t g) {
+        for (const auto& p : faces[f])
+            for (const auto& q : faces[g])
+                if (glm::length(p - q) <= 1e-6 * size) return true;
+        return false;
+    };
+    for (const auto& cell : grid) {
+        const std::vector<size_t>& list = cell.second;
+        for (size_t x = 0; x < list.size(); ++x)
+            for (size_t y = x + 1; y < list.size(); ++y) {
+                const size_t f = list[x], g = list[y];
+                if ((out[f] && out[g]) || shareCorner(f, g) || !trianglesCross(faces[f], faces[g])) continue;
+                out[f] = 1, out[g] = 1;
+            }
+    }
+    return out;
+}
+
 double foldedShare(const Mesh& m, float epsilon)
 {
-    // At most 600 faces, evenly taken by index: the share settles long before.
+    const std::vector<std::uint8_t> defects = surfaceDefects(m);
+    auto areaOf = [&](size_t f) {
+        const auto& t = m.triangles[f];
+        return 0.5 * glm::length(glm::cross(glm::dvec3(m.positions[t.y] - m.positions[t.x]), glm::dvec3(m.positions[t.z] - m.positions[t.x])));
+    };
+    double total = 0, exact = 0;
+    for (size_t f = 0; f < m.triangles.size(); ++f) total += areaOf(f), exact += defects[f] ? areaOf(f) : 0.0;
+    if (!(total > 0)) return 0.0;
+    // Winding-number probes for what neither test sees, on at most 600 faces evenly taken by
+    // index (the share settles long before): a face whose outside lies inside, or whose inside
+    // lies outside.
     const size_t stride = std::max<size_t>(1, m.triangles.size() / 600);
-    double total = 0, folded = 0;
+    double sampled = 0, probed = 0;
     for (size_t f = 0; f < m.triangles.size(); f += stride) {
         const auto& t = m.triangles[f];
         const glm::dvec3 a(m.positions[t.x]), b(m.positions[t.y]), c(m.positions[t.z]);
         const glm::dvec3 n = glm::cross(b - a, c - a);
         const double area = 0.5 * glm::length(n);
         if (!(area > 1e-12)) continue;  // the end caps' points
+        sampled += area;
+        if (defects[f]) continue;
         // No farther in than a third of the way to the medial locus: a thin crest or an end
         // cap is thinner than epsilon, and an offset through it would be no fold.
         double depth = epsilon;
@@ -184,10 +278,9 @@ double foldedShare(const Mesh& m, float epsilon)
         const glm::dvec3 centre = (a + b + c) / 3.0, unit = n / (2.0 * area);
         const bool outsideIsOut = windingNumber(m, centre + double(epsilon) * unit) < 0.5;
         const bool insideIsIn = windingNumber(m, centre - depth * unit) > 0.5;
-        total += area;
-        if (!outsideIsOut || !insideIsIn) folded += area;
+        if (!outsideIsOut || !insideIsIn) probed += area;
     }
-    return total > 0 ? folded / total : 0.0;
+    return std::min(1.0, exact / total + (sampled > 0 ? probed / sampled : 0.0));
 }
 
 namespace {
@@ -262,6 +355,15 @@ std::vector<std::uint8_t> foldedCells(const MedialModel& model, int density)
     const Jacobians j = jacobians(model, density);
     for (size_t s = 0; s < j.dets.size(); ++s)
         if (std::abs(j.dets[s]) > j.tiny && (j.dets[s] > 0 ? 1 : -1) != j.majority) out[static_cast<size_t>(j.cell[s])] = 1;
+    // What the samples can miss between them: boundary faces turned over or crossing, but for
+    // the end caps' (the cells next to a row that is one point), which moving atoms does not mend.
+    const MedialModel::Dense d = model.dense(density);
+    const std::vector<std::uint8_t> faces = surfaceDefects(model.surface(1.0f, density));
+    const int last = static_cast<int>(model.rows.size()) - 2;
+    for (size_t f = 0; f < faces.size(); ++f) {
+        const int vertex = static_cast<int>(f / 2), row = vertex / d.around / density, k = vertex % d.around;
+        if (faces[f] && row > 0 && row < last) out[static_cast<size_t>(row * model.spokesPerRow() + k / density)] = 1;
+    }
     return out;
 }
 
@@ -276,7 +378,7 @@ FitQuality measureQuality(const MedialModel& model, const Labels& labels, int va
     q.voxel = voxel;
     // Folds and coverage on a second thread while the distances are measured here.
     auto side = std::async(std::launch::async, [&] {
-        q.folded = foldedShare(model.surface(1.0f, 2), 0.3f * voxel);
+        q.folded = foldedShare(model.surface(1.0f, 2), 0.05f * voxel);
         q.mapFolds = mapFoldShare(model, 2);
         measureCoverage(model, labels, value, q);
     });

@@ -14,16 +14,23 @@ namespace mgr {
 // surface, the folded share of the boundary and of the map. Throws IoError for an empty label.
 FitQuality measureQuality(const MedialModel& model, const Labels& labels, int value);
 
-// The share of a closed surface's area that is folded: a face whose outside (a point `epsilon`
-// mm along its normal) lies inside the surface by generalized winding number, or whose inside
-// lies outside (a pocket turned inside out). 0 for a well-formed surface.
+// Per face of a closed surface: 1 where it crosses another face (parts of the surface passing
+// through each other), or, given medial positions, where it is turned toward the medial locus.
+// Faces of no area and pairs that share a corner are no defect.
+std::vector<std::uint8_t> surfaceDefects(const Mesh& surface);
+
+// The share of a closed surface's area that is folded: the faces surfaceDefects names, and,
+// probed on a sample of the others, a face whose outside (a point `epsilon` mm along its
+// normal) lies inside the surface by generalized winding number, or whose inside lies outside
+// (a pocket turned inside out). 0 for a well-formed surface.
 double foldedShare(const Mesh& surface, float epsilon);
 
 // The share of the medial map's samples (each cell of `density`, at t in (0, 1]) whose
 // Jacobian det(dx/da, dx/db, dx/dt) has the minority sign: spokes that cross.
 double mapFoldShare(const MedialModel& model, int density);
 // Per cell of the model's grid (row * spokesPerRow() + spoke, between rows row and row + 1
-// and spokes spoke and spoke + 1): 1 where a sample of the map in it has the minority sign.
+// and spokes spoke and spoke + 1): 1 where a sample of the map in it has the minority sign or
+// a face of its boundary (at `density`) is a surface defect.
 std::vector<std::uint8_t> foldedCells(const MedialModel& model, int density);
 
 // Generalized winding number of a triangle mesh at p (Jacobson et al. 2013): 1 inside a closed

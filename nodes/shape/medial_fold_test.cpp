@@ -32,18 +32,12 @@ FitQuality fitAndMeasure(const Labels& labels, MedialKind kind, FitRequest reque
     return measureQuality(model, labels, 1);
 }
 
-// The targets: Dice >= 0.92, round trip >= 99 %, two-sided p95 <= 1.5 voxels, and no fold.
-// Tubes meet "no fold" exactly; slabs keep a residue at their crests and ends (docs/medial.md):
-// at most 0.2 % of the map's samples and 1 % of the boundary here.
-void checkGood(const FitQuality& q, MedialKind kind)
+// The targets: Dice >= 0.92, round trip >= 99 %, two-sided p95 <= 1.5 voxels, and no fold
+// (the boundary's share allows for a winding-number probe's sampling: one face in 600).
+void checkGood(const FitQuality& q, MedialKind)
 {
-    if (kind == MedialKind::Tube) {
-        CHECK(q.mapFolds == 0.0);
-        CHECK(q.folded <= 0.001);
-    } else {
-        CHECK(q.mapFolds <= 0.002);
-        CHECK(q.folded <= 0.01);
-    }
+    CHECK(q.mapFolds == 0.0);
+    CHECK(q.folded <= 0.002);
     CHECK(q.dice >= 0.92);
     CHECK(q.roundTrip >= 0.99);
     CHECK(q.p95 <= 1.5);
@@ -102,6 +96,59 @@ TEST_CASE("nodes/shape.medial: a folded map and a folded boundary are detected, 
     const Mesh s = tube(false).surface(1.0f, 4);
     CHECK(windingNumber(s, {0, 0, 0}) == doctest::Approx(1.0).epsilon(0.01));
     CHECK(windingNumber(s, {0, 0, 5}) == doctest::Approx(0.0).epsilon(0.01));
+}
+
+namespace {
+
+// A closed box of half-sizes `h` at `c`, faces outward, every vertex's medial point its centre.
+void addBox(Mesh& m, const glm::vec3& c, const glm::vec3& h)
+{
+    const auto base = static_cast<unsigned>(m.positions.size());
+    for (int i = 0; i < 8; ++i) {
+        m.positions.push_back(c + h * glm::vec3(i & 1 ? 1 : -1, i & 2 ? 1 : -1, i & 4 ? 1 : -1));
+        m.medial.push_back(c);
+    }
+    const unsigned quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+    for (const auto& q : quads) {
+        m.triangles.push_back(glm::uvec3(q[0], q[1], q[2]) + base);
+        m.triangles.push_back(glm::uvec3(q[0], q[2], q[3]) + base);
+    }
+}
+
+size_t countOf(const std::vector<std::uint8_t>& flags)
+{
+    size_t n = 0;
+    for (auto f : flags) n += f;
+    return n;
+}
+
+}  // namespace
+
+TEST_CASE("nodes/shape.medial: boundary faces that cross or turn over are folds, surfaces nearly touching are not")
+{
+    // Two boxes 0.1 mm apart: no fold, though a probe 0.3 mm out of a facing side lands in the other box.
+    Mesh apart;
+    addBox(apart, {-2.05f, 0, 0}, {2, 2, 2});
+    addBox(apart, {2.05f, 0, 0}, {2, 2, 2});
+    CHECK(countOf(surfaceDefects(apart)) == 0);
+    CHECK(foldedShare(apart, 0.05f) == 0.0);
+    CHECK(foldedShare(apart, 0.3f) > 0.0);
+    // Two boxes passing through each other: the faces that cross are found, and only those.
+    Mesh crossing;
+    addBox(crossing, {-1.5f, 0, 0}, {2, 2, 2});
+    addBox(crossing, {1.5f, 0.5f, 0.5f}, {2, 2, 2});
+    const std::vector<std::uint8_t> crossed = surfaceDefects(crossing);
+    CHECK(countOf(crossed) > 0);
+    CHECK(crossed[8] + crossed[9] == 0);  // the first box's far side, x = -3.5 (triangles 8 and 9)
+    CHECK(crossed[10] + crossed[11] == 2);  // its side at x = 0.5, inside the second box
+    CHECK(foldedShare(crossing, 0.05f) > 0.1);
+    // One box with a face turned toward its centre.
+    Mesh turned;
+    addBox(turned, {0, 0, 0}, {2, 2, 2});
+    std::swap(turned.triangles[4].y, turned.triangles[4].z);
+    const std::vector<std::uint8_t> over = surfaceDefects(turned);
+    CHECK(over[4] == 1);
+    CHECK(countOf(over) == 1);
 }
 
 TEST_CASE("nodes/shape.medial: the fit does not depend on the object's pose")

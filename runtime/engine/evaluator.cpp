@@ -16,7 +16,7 @@ namespace fs = std::filesystem;
 
 namespace {
 // Part of every hash: results of another MGR version are never reused from disk.
-constexpr const char* kEvaluatorVersion = "mgr-eval-3 " MGR_VERSION;  // 3: meshes carry their importance
+constexpr const char* kEvaluatorVersion = "mgr-eval-4 " MGR_VERSION;  // 4: fits repaired where their boundary crosses itself
 }  // namespace
 
 std::vector<fs::path> nodeFiles(const Scene& scene, const NodeSpec& node, const SchemaRegistry& schemas)
