@@ -219,10 +219,12 @@ std::vector<std::uint8_t> surfaceDefects(const Mesh& m)
         return (static_cast<std::int64_t>(c.x) << 42) | (static_cast<std::int64_t>(c.y) << 21) | static_cast<std::int64_t>(c.z);
     };
     std::unordered_map<std::int64_t, std::vector<size_t>> grid;
+    std::vector<glm::dvec3> low(faces.size()), high(faces.size());
     for (size_t f = 0; f < faces.size(); ++f) {
         if (!usable[f]) continue;
         glm::dvec3 l = faces[f][0], h = l;
         for (const auto& p : faces[f]) l = glm::min(l, p), h = glm::max(h, p);
+        low[f] = l, high[f] = h;
         const glm::ivec3 a = cellOf(l), b = cellOf(h);
         for (int z = a.z; z <= b.z; ++z)
             for (int y = a.y; y <= b.y; ++y)
@@ -239,6 +241,9 @@ std::vector<std::uint8_t> surfaceDefects(const Mesh& m)
         for (size_t x = 0; x < list.size(); ++x)
             for (size_t y = x + 1; y < list.size(); ++y) {
                 const size_t f = list[x], g = list[y];
+                if (glm::any(glm::lessThan(high[f], low[g])) || glm::any(glm::lessThan(high[g], low[f]))) continue;
+                // A pair whose boxes share several cells is tested in one: where their overlap starts.
+                if (key(cellOf(glm::max(low[f], low[g]))) != cell.first) continue;
                 if ((out[f] && out[g]) || shareCorner(f, g) || !trianglesCross(faces[f], faces[g])) continue;
                 out[f] = 1, out[g] = 1;
             }
