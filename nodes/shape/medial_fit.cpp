@@ -24,19 +24,40 @@ LabelField::LabelField(const Volume& labels, int value) : labels_(labels), value
     const auto& g = labels.geometry;
     voxel_ = static_cast<float>(std::min({g.spacing.x, g.spacing.y, g.spacing.z}));
     reach_ = static_cast<float>(glm::length(glm::dvec3(g.size) * g.spacing));
+    toIndex_ = glm::dmat3(1.0 / g.spacing.x, 0, 0, 0, 1.0 / g.spacing.y, 0, 0, 0, 1.0 / g.spacing.z) * glm::inverse(g.direction);
+    std::vector<std::uint8_t> in(static_cast<size_t>(g.size.x) * static_cast<size_t>(g.size.y) * static_cast<size_t>(g.size.z));
+    const size_t stride = static_cast<size_t>(std::max(1, labels.components));  // the first component
+    visitScalar(labels.scalar, [&](auto type) {
+        using T = typename decltype(type)::type;
+        const T* v = labels.as<T>();
+        for (size_t i = 0; i < in.size(); ++i) in[i] = std::trunc(static_cast<double>(v[i * stride])) == static_cast<double>(value);
+    });
+    glm::ivec3 lo(g.size), hi(-1);
+    for (int k = 0; k < g.size.z; ++k)
+        for (int j = 0; j < g.size.y; ++j)
+            for (int i = 0; i < g.size.x; ++i)
+                if (in[labels.index(i, j, k)]) lo = glm::min(lo, glm::ivec3(i, j, k)), hi = glm::max(hi, glm::ivec3(i, j, k));
+    if (hi.x < 0) return;
+    low_ = glm::max(lo - 1, glm::ivec3(0));
+    size_ = glm::min(hi + 2, g.size) - low_;
+    mask_.assign(static_cast<size_t>(size_.x) * static_cast<size_t>(size_.y) * static_cast<size_t>(size_.z), 0);
+    for (int k = 0; k < size_.z; ++k)
+        for (int j = 0; j < size_.y; ++j)
+            for (int i = 0; i < size_.x; ++i)
+                mask_[(static_cast<size_t>(k) * size_.y + j) * size_.x + i] = in[labels.index(low_.x + i, low_.y + j, low_.z + k)];
 }
 
 float LabelField::at(const glm::vec3& world) const
 {
-    const auto& g = labels_.geometry;
-    const glm::dvec3 p = g.worldToIndex(glm::dvec3(world));
+    const glm::dvec3 p = toIndex_ * (glm::dvec3(world) - labels_.geometry.origin) - glm::dvec3(low_);
     const glm::ivec3 lo = glm::ivec3(glm::floor(p));
+    if (glm::any(glm::lessThan(lo, glm::ivec3(-1))) || glm::any(glm::greaterThanEqual(lo, size_))) return 0.0f;
     const glm::dvec3 f = p - glm::dvec3(lo);
     double sum = 0;
     for (int c = 0; c < 8; ++c) {
         const glm::ivec3 q = lo + glm::ivec3(c & 1, (c >> 1) & 1, (c >> 2) & 1);
-        if (glm::any(glm::lessThan(q, glm::ivec3(0))) || glm::any(glm::greaterThanEqual(q, g.size))) continue;
-        if (static_cast<int>(labels_.at(labels_.index(q.x, q.y, q.z))) != value_) continue;
+        if (glm::any(glm::lessThan(q, glm::ivec3(0))) || glm::any(glm::greaterThanEqual(q, size_))) continue;
+        if (!mask_[(static_cast<size_t>(q.z) * size_.y + q.y) * size_.x + q.x]) continue;
         sum += (c & 1 ? f.x : 1 - f.x) * (c & 2 ? f.y : 1 - f.y) * (c & 4 ? f.z : 1 - f.z);
     }
     return static_cast<float>(sum);

@@ -1,5 +1,8 @@
 #pragma once
 // Fitting a medial model to a label, and measuring how well its boundary matches the label.
+#include <cstdint>
+#include <vector>
+
 #include "runtime/model/medial.h"
 #include "runtime/model/volume.h"
 
@@ -23,6 +26,11 @@ private:
     int value_;
     float voxel_;
     float reach_;  // no spoke is longer than the grid's diagonal
+    // 1 where the voxel has the value, over the label's bounding box grown by one voxel (the
+    // field's support), read once instead of through the volume's scalar type at every sample.
+    std::vector<std::uint8_t> mask_;
+    glm::ivec3 low_{0}, size_{0};
+    glm::dmat3 toIndex_{1.0};  // world - origin -> continuous index
 };
 
 // 0 in rows, columns or spokes: chosen from the object's size (docs/medial.md: about one row
