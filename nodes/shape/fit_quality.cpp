@@ -233,7 +233,7 @@ std::vector<std::uint8_t> surfaceDefects(const Mesh& m)
     auto shareCorner = [&](size_t f, size_t g) {
         for (const auto& p : faces[f])
             for (const auto& q : faces[g])
-                if (glm::length(p - q) <= 1e-6 * size) return true;
+                if (glm::length(p - q) <= 1e-3 * std::sqrt(mean)) return true;  // one point, but for rounding
         return false;
     };
     for (const auto& cell : grid) {
@@ -360,14 +360,12 @@ std::vector<std::uint8_t> foldedCells(const MedialModel& model, int density)
     const Jacobians j = jacobians(model, density);
     for (size_t s = 0; s < j.dets.size(); ++s)
         if (std::abs(j.dets[s]) > j.tiny && (j.dets[s] > 0 ? 1 : -1) != j.majority) out[static_cast<size_t>(j.cell[s])] = 1;
-    // What the samples can miss between them: boundary faces turned over or crossing, but for
-    // the end caps' (the cells next to a row that is one point), which moving atoms does not mend.
+    // What the samples can miss between them: boundary faces turned over or crossing.
     const MedialModel::Dense d = model.dense(density);
     const std::vector<std::uint8_t> faces = surfaceDefects(model.surface(1.0f, density));
-    const int last = static_cast<int>(model.rows.size()) - 2;
     for (size_t f = 0; f < faces.size(); ++f) {
         const int vertex = static_cast<int>(f / 2), row = vertex / d.around / density, k = vertex % d.around;
-        if (faces[f] && row > 0 && row < last) out[static_cast<size_t>(row * model.spokesPerRow() + k / density)] = 1;
+        if (faces[f]) out[static_cast<size_t>(row * model.spokesPerRow() + k / density)] = 1;
     }
     return out;
 }
