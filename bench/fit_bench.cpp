@@ -1,6 +1,7 @@
 // Medial fits on real anatomy and on the project's phantoms: for each structure the fit time,
 // the two-sided surface distance, the folded share of the boundary and of the map, Dice and
-// the round trip (docs/medial.md). Prints numbers; asserts nothing.
+// the round trip; and the medial locus's length and total turning (mm, degrees) at the grid and
+// with twice its rows (docs/medial.md). Prints numbers; asserts nothing.
 // Usage: mgr_bench_fit [DATA_DIR] [NAME_FILTER]
 #include <chrono>
 #include <cstdio>
@@ -52,8 +53,8 @@ int main(int argc, char** argv)
 {
     const fs::path data = argc > 1 ? fs::path(argv[1]) : fs::path(MGR_DATA_DIR) / "mricron";
     const std::string filter = argc > 2 ? argv[2] : "";
-    std::printf("%-36s %-10s %7s %6s %6s %6s %7s %7s %6s %6s\n", "structure", "model", "fit ms", "mean", "p95", "max",
-                "fold%", "mapf%", "Dice", "trip%");
+    std::printf("%-36s %-10s %7s %6s %6s %6s %7s %7s %6s %6s %6s %6s %5s %5s\n", "structure", "model", "fit ms", "mean", "p95", "max",
+                "fold%", "mapf%", "Dice", "trip%", "len", "len2x", "turn", "tu2x");
     std::string loaded;
     Labels labels;
     for (const Case& c : kCases) {
@@ -82,9 +83,18 @@ int main(int argc, char** argv)
         char kind[32];
         if (c.kind == MedialKind::Tube) std::snprintf(kind, sizeof kind, "tube %dx%d", model.grid.x, model.spokesPerRow());
         else std::snprintf(kind, sizeof kind, "slab %dx%d", model.grid.x, model.grid.y);
-        std::printf("%-36s %-10s %7.0f %6.2f %6.2f %6.2f %7.1f %7.1f %6.3f %6.1f   (measured in %.0f ms)\n", c.name, kind,
-                    ms(t0, t1), q.mean, q.p95, q.max, 100 * q.folded, 100 * q.mapFolds, q.dice, 100 * q.roundTrip,
-                    ms(t1, Clock::now()));
+        const double measured = ms(t1, Clock::now());
+        // The medial locus with twice the rows: a smooth one keeps its length and turning.
+        FitRequest finer = request;
+        finer.rows = 2 * model.grid.x;
+        finer.columns = model.grid.y;
+        finer.spokes = model.spokesPerRow();
+        if (c.kind == MedialKind::Tube) finer.columns = 1;
+        else finer.spokes = 0;
+        const CurveMeasure curve = medialCurves(model), fine = medialCurves(fitMedial(LabelField(one, c.label), finer));
+        std::printf("%-36s %-10s %7.0f %6.2f %6.2f %6.2f %7.1f %7.1f %6.3f %6.1f %6.0f %6.0f %5.0f %5.0f   (measured in %.0f ms)\n", c.name,
+                    kind, ms(t0, t1), q.mean, q.p95, q.max, 100 * q.folded, 100 * q.mapFolds, q.dice, 100 * q.roundTrip,
+                    curve.length, fine.length, curve.turning, fine.turning, measured);
         std::fflush(stdout);
     }
     return 0;

@@ -370,6 +370,28 @@ std::vector<std::uint8_t> foldedCells(const MedialModel& model, int density)
     return out;
 }
 
+CurveMeasure medialCurves(const MedialModel& model)
+{
+    CurveMeasure out;
+    const int spokes = model.spokesPerRow();
+    for (int k = 0; k < spokes; ++k) {
+        double length = 0, turning = 0;
+        glm::dvec3 previous(0.0);
+        for (size_t i = 1; i < model.rows.size(); ++i) {
+            const glm::dvec3 a(model.rows[i - 1].spokes[static_cast<size_t>(k)].tail), b(model.rows[i].spokes[static_cast<size_t>(k)].tail);
+            const double l = glm::length(b - a);
+            if (!(l > 1e-6)) continue;  // rows that share a point
+            length += l;
+            const glm::dvec3 d = (b - a) / l;
+            if (glm::length(previous) > 0) turning += std::acos(std::clamp(glm::dot(previous, d), -1.0, 1.0));
+            previous = d;
+        }
+        out.length = std::max(out.length, length);
+        out.turning = std::max(out.turning, turning * 180.0 / 3.14159265358979323846);
+    }
+    return out;
+}
+
 FitQuality measureQuality(const MedialModel& model, const Labels& labels, int value)
 {
     const std::optional<Mesh> label = labelSurface(labels, value);

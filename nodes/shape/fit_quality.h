@@ -33,6 +33,16 @@ double mapFoldShare(const MedialModel& model, int density);
 // a face of its boundary (at `density`) is a surface defect.
 std::vector<std::uint8_t> foldedCells(const MedialModel& model, int density);
 
+// The medial locus along u, row by row through the tails of each spoke (a tube's centre line;
+// a slab's atoms, one curve per place across the sheet): the longest curve's length (mm) and
+// the largest total turning (degrees, the sum of the angles between successive segments). For
+// a smooth locus both hold whatever the number of rows; a zigzag's grow with it.
+struct CurveMeasure {
+    double length = 0;
+    double turning = 0;
+};
+CurveMeasure medialCurves(const MedialModel& model);
+
 // Generalized winding number of a triangle mesh at p (Jacobson et al. 2013): 1 inside a closed
 // surface, 0 outside, by summed solid angles (Van Oosterom and Strackee 1983).
 double windingNumber(const Mesh& surface, const glm::dvec3& p);

@@ -415,7 +415,7 @@ std::vector<glm::vec3> gradientOf(const ObjectGrid& o, const std::vector<float>&
 }
 
 Axis objectAxis(const LabelField& field, const ObjectGrid& o, const std::vector<float>& u, float length,
-                const glm::vec3& endA, const glm::vec3& endB)
+                const glm::vec3& endA, const glm::vec3& endB, float smoothing)
 {
     const int bins = std::clamp(static_cast<int>(length / field.voxel()), 12, 160);
     const std::vector<glm::vec3> grad = gradientOf(o, u);
@@ -439,7 +439,10 @@ Axis objectAxis(const LabelField& field, const ObjectGrid& o, const std::vector<
             lvl.push_back(static_cast<float>(levels[b] / count[b]));
         }
     if (c.size() < 3) throw IoError("label " + std::to_string(field.value()) + " is too small to fit a medial model");
-    for (int pass = 0; pass < 3; ++pass) {
+    // Passes of a [1 2 1] / 4 filter, each adding half a slice to the variance: sigma = smoothing mm.
+    const float slice = std::max(length, field.voxel()) / static_cast<float>(c.size());
+    const int passes = std::max(3, static_cast<int>(std::lround(2.0f * std::pow(smoothing / slice, 2.0f))));
+    for (int pass = 0; pass < passes; ++pass) {
         auto sc = c;
         auto sn = nrm;
         for (size_t b = 1; b + 1 < c.size(); ++b) {
@@ -811,6 +814,69 @@ int repairFolds(MedialModel& model, const LabelField& field)
     return passes;
 }
 
+// The medial locus and its spokes smoothed along u: each atom of an inner row (the spokes of
+// the row that share a tail) moves toward the mean of the same atom in the rows either side,
+// each spoke turns toward the mean direction of the same spoke there, and is cast again from
+// the moved tail. A slab's atoms are placed row by row along each section's own midline, and
+// their columns wandered across the sheet from row to row (the putamen's turned 600 degrees in
+// all along 55 mm). Over `sigma` mm whatever the grid: passes of a [1 2 1] / 4 filter along the
+// rows, each adding half a row spacing squared to the variance. The rows next to the ends stay:
+// their neighbour is the end point, not a row of atoms.
+void smoothAlongU(MedialModel& model, const LabelField& field, float sigma)
+{
+    const int rows = static_cast<int>(model.rows.size()), spokes = model.spokesPerRow();
+    if (rows < 5) return;
+    auto centre = [&](int i) {
+        glm::vec3 sum(0.0f);
+        for (const Spoke& sp : model.rows[static_cast<size_t>(i)].spokes) sum += sp.tail;
+        return sum / static_cast<float>(spokes);
+    };
+    float length = 0;
+    for (int i = 1; i < rows; ++i) length += glm::length(centre(i) - centre(i - 1));
+    const float spacing = std::max(length / static_cast<float>(rows - 1), 1e-3f);
+    const int passes = std::min(64, static_cast<int>(std::lround(2.0f * std::pow(sigma / spacing, 2.0f))));
+    for (int pass = 0; pass < passes; ++pass) {
+        const std::vector<MedialRow> before = model.rows;
+        for (int i = 2; i + 2 < rows; ++i) {
+            const auto& row = before[static_cast<size_t>(i)].spokes;
+            std::vector<std::uint8_t> done(static_cast<size_t>(spokes), 0);
+            for (int k = 0; k < spokes; ++k) {
+                if (done[static_cast<size_t>(k)]) continue;
+                const glm::vec3 tail = row[static_cast<size_t>(k)].tail;
+                const glm::vec3 moved = 0.25f * (before[static_cast<size_t>(i - 1)].spokes[static_cast<size_t>(k)].tail +
+                                                 before[static_cast<size_t>(i + 1)].spokes[static_cast<size_t>(k)].tail) + 0.5f * tail;
+                const bool inside = field.at(moved) >= 0.5f;
+                for (int m = 0; m < spokes; ++m) {
+                    if (row[static_cast<size_t>(m)].tail != tail) continue;
+                    done[static_cast<size_t>(m)] = 1;
+                    auto direction = [&](int r) {
+                        const Spoke& o = before[static_cast<size_t>(r)].spokes[static_cast<size_t>(m)];
+                        const glm::vec3 v = o.tip - o.tail;
+                        return glm::length(v) > 1e-6f ? glm::normalize(v) : glm::vec3(0.0f);
+                    };
+                    glm::vec3 d = direction(i);
+                    d = 0.25f * (direction(i - 1) + direction(i + 1)) + 0.5f * d;
+                    if (!inside || glm::length(d) < 1e-6f) continue;
+                    d = glm::normalize(d);
+                    Spoke& sp = model.rows[static_cast<size_t>(i)].spokes[static_cast<size_t>(m)];
+                    sp.tail = moved;
+                    sp.tip = moved + field.toBoundary(moved, d) * d;
+                }
+            }
+        }
+    }
+}
+
+// How much a model folds, for choosing between two fits of one object: the share of the map's
+// samples of the minority sign and the share of the boundary's faces that surfaceDefects names.
+double foldScore(const MedialModel& model)
+{
+    const std::vector<std::uint8_t> faces = surfaceDefects(model.surface(1.0f, 2));
+    size_t bad = 0;
+    for (const auto f : faces) bad += f;
+    return mapFoldShare(model, 2) + (faces.empty() ? 0.0 : static_cast<double>(bad) / static_cast<double>(faces.size()));
+}
+
 // The grid a request leaves open (0), from the object's size: its length along the inside
 // (geodesic), and its spread across (second principal axis) and through (third), each
 // standard deviation being width / sqrt(12) for an even slab and radius / 2 for a round tube.
@@ -925,7 +991,14 @@ MedialModel fitBetween(const LabelField& field, const FitRequest& request, const
 {
     const std::vector<float> u = alongObject(o, ends.fromA, ends.fromB, 1.01f * field.voxel());
     const Harmonic harmonic(o, u);
-    const Axis axis = objectAxis(field, o, u, ends.length, ends.a, ends.b);
+    // A tube's axis is smoothed over half its radius (volume / length as a disc): it cannot bend
+    // on a shorter scale, and the slices' centroids wobble by a fraction of a voxel, which a
+    // row every two voxels read as turns of 15 degrees. A slab's sections need the axis's turns.
+    const glm::dvec3 h = o.grid.spacing;
+    const float radius = std::sqrt(static_cast<float>(static_cast<double>(o.voxels.size()) * h.x * h.y * h.z) /
+                                   (kPi * std::max(ends.length, field.voxel())));
+    const float smoothing = request.kind == MedialKind::Tube ? std::clamp(0.5f * radius, field.voxel(), 4.0f * field.voxel()) : 0.0f;
+    const Axis axis = objectAxis(field, o, u, ends.length, ends.a, ends.b, smoothing);
     const Curve& curve = axis.curve;
     float reach = 0;
     for (const auto& p : points) reach = std::max(reach, glm::length(p - mean));
@@ -960,8 +1033,22 @@ MedialModel fitBetween(const LabelField& field, const FitRequest& request, const
         else row.spokes = slabRing(field, c, n, b, r.columns, 2.0f * reach, band);
         model.rows.push_back(std::move(row));
     }
-    const int repairs = repairFolds(model, field);
-    if (repairs > 0) model.note = "folds repaired in " + std::to_string(repairs) + " passes";
+    // Over 2.5 voxels for a tube's centre line, 4 for a slab's atoms, whose columns wander more
+    // (docs/medial.md: the values tried and what they gave). Smoothing a sheet that curves
+    // across (a calcarine cortex) can cross its spokes: where the smoothed model still folds
+    // after repair and the unsmoothed one, repaired alike, folds less, the fit keeps that.
+    MedialModel rough = model;
+    smoothAlongU(model, field, (r.kind == MedialKind::Slab ? 4.0f : 2.5f) * field.voxel());
+    int repairs = repairFolds(model, field);
+    if (foldScore(model) > 0) {
+        const int roughRepairs = repairFolds(rough, field);
+        if (foldScore(rough) < foldScore(model)) {
+            model = std::move(rough);
+            repairs = roughRepairs;
+            model.note = "not smoothed along u: smoothing folded it more";
+        }
+    }
+    if (repairs > 0) model.note = (model.note.empty() ? "" : model.note + "; ") + "folds repaired in " + std::to_string(repairs) + " passes";
     return model;
 }
 

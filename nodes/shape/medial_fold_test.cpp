@@ -189,6 +189,41 @@ TEST_CASE("nodes/shape.medial: fold-free on a tube bent through 137 degrees, a b
     checkGood(a, MedialKind::Slab);
 }
 
+TEST_CASE("nodes/shape.medial: the medial locus is smooth: its length and turning hold whatever the rows")
+{
+    // A tube bent through 137 degrees round 24 mm: its centre line runs 57 mm along the bend,
+    // plus the ends cast to the caps. Before the locus was smoothed along u, rows every 1 mm
+    // read its voxels' wobble as turns of 15 degrees a row.
+    const Labels tube = bentTube(24, 6, 137);
+    std::vector<CurveMeasure> tubes;
+    for (const int rows : {10, 20, 40}) {
+        tubes.push_back(medialCurves(fitMedial(LabelField(tube, 1), FitRequest{MedialKind::Tube, rows, 1, 16})));
+        MESSAGE("bent tube, " << rows << " rows: " << tubes.back().length << " mm, turning " << tubes.back().turning << " degrees");
+    }
+    for (const CurveMeasure& c : tubes) {
+        CHECK(c.length == doctest::Approx(tubes.front().length).epsilon(0.03));
+        CHECK(c.turning >= 100.0);  // it does bend
+        CHECK(c.turning <= 1.6 * 137.0);
+    }
+    // Slabs: each atom's curve along u. The ellipsoid's are straight but for the ends, the
+    // arch's turn 180 degrees round it. Unsmoothed, the ellipsoid's turned 761 degrees at 30
+    // rows and 4107 at 60, and ran 75 then 109 mm; the arch's 581 and 1498 degrees.
+    const Labels arch = shapeLabels({64, 52, 40}, [](const glm::dvec3& p) {
+        const glm::dvec3 q = p + glm::dvec3(0, 0, 8);
+        return q.z >= 0 && std::abs(std::hypot(q.x, q.z) - 20.0) <= 3.0 && std::abs(q.y) <= 20.0;
+    });
+    for (const auto& [name, labels, bound] : {std::tuple{std::string("ellipsoid"), ellipsoid(23), 420.0}, std::tuple{std::string("arch"), arch, 500.0}}) {
+        const MedialModel fit = fitMedial(LabelField(labels, 1), FitRequest{MedialKind::Slab, 0, 0, 0});
+        const CurveMeasure c = medialCurves(fit);
+        const CurveMeasure fine = medialCurves(fitMedial(LabelField(labels, 1), FitRequest{MedialKind::Slab, 2 * fit.grid.x, fit.grid.y, 0}));
+        MESSAGE(name << ", " << fit.grid.x << " rows: " << c.length << " mm, turning " << c.turning << " degrees; "
+                     << 2 * fit.grid.x << " rows: " << fine.length << " mm, " << fine.turning << " degrees");
+        CHECK(fine.length == doctest::Approx(c.length).epsilon(0.1));
+        CHECK(c.turning <= bound);
+        CHECK(fine.turning <= 1.25 * c.turning);
+    }
+}
+
 TEST_CASE("nodes/shape.medial: the grid follows the kind and the object's size")
 {
     const Labels labels = bentTube(24, 6, 137);

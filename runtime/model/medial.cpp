@@ -51,9 +51,14 @@ std::vector<std::string> MedialModel::problems(const FitTolerance& tolerance) co
         out.push_back(text);
     }
     if (quality->folded > tolerance.folded || quality->mapFolds > 0) {
-        std::snprintf(text, sizeof text, "the model folds: %.2g %% of its boundary, %.2g %% of its map", 100.0 * quality->folded,
-                      100.0 * quality->mapFolds);
-        out.push_back(text);
+        // Two digits, and a sliver below a thousandth of a percent as that, not as 1.8e-06.
+        auto percent = [](double share) {
+            char p[32];
+            if (share > 0 && share < 1e-5) return std::string("under 0.001");
+            std::snprintf(p, sizeof p, "%.2g", 100.0 * share);
+            return std::string(p);
+        };
+        out.push_back("the model folds: " + percent(quality->folded) + " % of its boundary, " + percent(quality->mapFolds) + " % of its map");
     }
     return out;
 }

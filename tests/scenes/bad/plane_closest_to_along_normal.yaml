@@ -1,6 +1,6 @@
 # A working slice placed toward a neighbour that lies straight above a slab, in the mode whose
-# plane faces it: the plane would have to turn 80 degrees to hold both closest points.
-# expect: 13: the plane would turn 80 degrees to hold both closest points; use the other mode
+# plane faces it: the plane would have to turn 82 degrees to hold both closest points.
+# expect: 13: the plane would turn 82 degrees to hold both closest points; use the other mode
 # stage: evaluate
 mgr: 1
 nodes:
