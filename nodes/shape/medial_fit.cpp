@@ -25,26 +25,25 @@ LabelField::LabelField(const Volume& labels, int value) : labels_(labels), value
     voxel_ = static_cast<float>(std::min({g.spacing.x, g.spacing.y, g.spacing.z}));
     reach_ = static_cast<float>(glm::length(glm::dvec3(g.size) * g.spacing));
     toIndex_ = glm::dmat3(1.0 / g.spacing.x, 0, 0, 0, 1.0 / g.spacing.y, 0, 0, 0, 1.0 / g.spacing.z) * glm::inverse(g.direction);
-    std::vector<std::uint8_t> in(static_cast<size_t>(g.size.x) * static_cast<size_t>(g.size.y) * static_cast<size_t>(g.size.z));
     const size_t stride = static_cast<size_t>(std::max(1, labels.components));  // the first component
     visitScalar(labels.scalar, [&](auto type) {
         using T = typename decltype(type)::type;
         const T* v = labels.as<T>();
-        for (size_t i = 0; i < in.size(); ++i) in[i] = std::trunc(static_cast<double>(v[i * stride])) == static_cast<double>(value);
+        auto has = [&](int i, int j, int k) { return std::trunc(static_cast<double>(v[labels.index(i, j, k) * stride])) == value; };
+        glm::ivec3 lo(g.size), hi(-1);
+        for (int k = 0; k < g.size.z; ++k)
+            for (int j = 0; j < g.size.y; ++j)
+                for (int i = 0; i < g.size.x; ++i)
+                    if (has(i, j, k)) lo = glm::min(lo, glm::ivec3(i, j, k)), hi = glm::max(hi, glm::ivec3(i, j, k));
+        if (hi.x < 0) return;
+        low_ = glm::max(lo - 1, glm::ivec3(0));
+        size_ = glm::min(hi + 2, g.size) - low_;
+        mask_.assign(static_cast<size_t>(size_.x) * static_cast<size_t>(size_.y) * static_cast<size_t>(size_.z), 0);
+        for (int k = 0; k < size_.z; ++k)
+            for (int j = 0; j < size_.y; ++j)
+                for (int i = 0; i < size_.x; ++i)
+                    mask_[(static_cast<size_t>(k) * size_.y + j) * size_.x + i] = has(low_.x + i, low_.y + j, low_.z + k);
     });
-    glm::ivec3 lo(g.size), hi(-1);
-    for (int k = 0; k < g.size.z; ++k)
-        for (int j = 0; j < g.size.y; ++j)
-            for (int i = 0; i < g.size.x; ++i)
-                if (in[labels.index(i, j, k)]) lo = glm::min(lo, glm::ivec3(i, j, k)), hi = glm::max(hi, glm::ivec3(i, j, k));
-    if (hi.x < 0) return;
-    low_ = glm::max(lo - 1, glm::ivec3(0));
-    size_ = glm::min(hi + 2, g.size) - low_;
-    mask_.assign(static_cast<size_t>(size_.x) * static_cast<size_t>(size_.y) * static_cast<size_t>(size_.z), 0);
-    for (int k = 0; k < size_.z; ++k)
-        for (int j = 0; j < size_.y; ++j)
-            for (int i = 0; i < size_.x; ++i)
-                mask_[(static_cast<size_t>(k) * size_.y + j) * size_.x + i] = in[labels.index(low_.x + i, low_.y + j, low_.z + k)];
 }
 
 float LabelField::at(const glm::vec3& world) const
@@ -818,8 +817,8 @@ int repairFolds(MedialModel& model, const LabelField& field)
 // the row that share a tail) moves toward the mean of the same atom in the rows either side,
 // each spoke turns toward the mean direction of the same spoke there, and is cast again from
 // the moved tail. A slab's atoms are placed row by row along each section's own midline, and
-// their columns wandered across the sheet from row to row (the putamen's turned 600 degrees in
-// all along 55 mm). Over `sigma` mm whatever the grid: passes of a [1 2 1] / 4 filter along the
+// their columns wandered across the sheet from row to row (the putamen's turned 629 degrees in
+// all along its 64 mm). Over `sigma` mm whatever the grid: passes of a [1 2 1] / 4 filter along the
 // rows, each adding half a row spacing squared to the variance. The rows next to the ends stay:
 // their neighbour is the end point, not a row of atoms.
 void smoothAlongU(MedialModel& model, const LabelField& field, float sigma)
@@ -1040,9 +1039,9 @@ MedialModel fitBetween(const LabelField& field, const FitRequest& request, const
     MedialModel rough = model;
     smoothAlongU(model, field, (r.kind == MedialKind::Slab ? 4.0f : 2.5f) * field.voxel());
     int repairs = repairFolds(model, field);
-    if (foldScore(model) > 0) {
+    if (const double folds = foldScore(model); folds > 0) {
         const int roughRepairs = repairFolds(rough, field);
-        if (foldScore(rough) < foldScore(model)) {
+        if (foldScore(rough) < folds) {
             model = std::move(rough);
             repairs = roughRepairs;
             model.note = "not smoothed along u: smoothing folded it more";
