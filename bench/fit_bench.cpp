@@ -92,7 +92,7 @@ int main(int argc, char** argv)
         if (c.kind == MedialKind::Tube) finer.columns = 1;
         else finer.spokes = 0;
         const CurveMeasure curve = medialCurves(model), fine = medialCurves(fitMedial(LabelField(one, c.label), finer));
-        std::printf("%-36s %-10s %7.0f %6.2f %6.2f %6.2f %7.1f %7.1f %6.3f %6.1f %6.0f %6.0f %5.0f %5.0f   (measured in %.0f ms)\n", c.name,
+        std::printf("%-36s %-10s %7.0f %6.2f %6.2f %6.2f %7.3f %7.3f %6.3f %6.1f %6.0f %6.0f %5.0f %5.0f   (measured in %.0f ms)\n", c.name,
                     kind, ms(t0, t1), q.mean, q.p95, q.max, 100 * q.folded, 100 * q.mapFolds, q.dice, 100 * q.roundTrip,
                     curve.length, fine.length, curve.turning, fine.turning, measured);
         std::fflush(stdout);
