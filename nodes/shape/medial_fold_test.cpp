@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <functional>
 #include <numbers>
 
 #include "nodes/shape/fit_quality.h"
@@ -187,6 +188,37 @@ TEST_CASE("nodes/shape.medial: fold-free on a tube bent through 137 degrees, a b
     const FitQuality a = fitAndMeasure(arch, MedialKind::Slab);
     MESSAGE("bent slab: " << a.text());
     checkGood(a, MedialKind::Slab);
+}
+
+TEST_CASE("nodes/shape.medial: the locus measure: a straight tube turns 0, a quarter circle 90 degrees, a zigzag far more")
+{
+    // A tube whose row centres lie at `centre(i)`, rings of radius 2 square to x.
+    auto model = [](int rows, const std::function<glm::vec3(int)>& centre) {
+        MedialModel m;
+        m.kind = MedialKind::Tube;
+        m.grid = {rows, 1};
+        for (int i = 0; i < rows; ++i) {
+            MedialRow row;
+            row.u = static_cast<float>(i) / static_cast<float>(rows - 1);
+            for (int k = 0; k < 8; ++k) {
+                const float a = 2.0f * std::numbers::pi_v<float> * static_cast<float>(k) / 8.0f;
+                row.spokes.push_back({centre(i), centre(i) + glm::vec3(0, 2 * std::cos(a), 2 * std::sin(a))});
+            }
+            m.rows.push_back(row);
+        }
+        return m;
+    };
+    const CurveMeasure straight = medialCurves(model(11, [](int i) { return glm::vec3(2.0f * i, 0, 0); }));
+    CHECK(straight.length == doctest::Approx(20.0));
+    CHECK(straight.turning == doctest::Approx(0.0));
+    const CurveMeasure arc = medialCurves(model(31, [](int i) {
+        const float a = 0.5f * std::numbers::pi_v<float> * static_cast<float>(i) / 30.0f;
+        return glm::vec3(20.0f * std::sin(a), 20.0f * (1.0f - std::cos(a)), 0);
+    }));
+    CHECK(arc.length == doctest::Approx(10.0 * std::numbers::pi).epsilon(0.01));
+    CHECK(arc.turning == doctest::Approx(90.0).epsilon(0.04));
+    const CurveMeasure zigzag = medialCurves(model(11, [](int i) { return glm::vec3(2.0f * i, i % 2 ? 1.0f : -1.0f, 0); }));
+    CHECK(zigzag.turning > 600.0);  // 9 turns of 2 atan(1) = 90 degrees each
 }
 
 TEST_CASE("nodes/shape.medial: the medial locus is smooth: its length and turning hold whatever the rows")
