@@ -85,12 +85,7 @@ int main(int argc, char** argv)
         else std::snprintf(kind, sizeof kind, "slab %dx%d", model.grid.x, model.grid.y);
         const double measured = ms(t1, Clock::now());
         // The medial locus with twice the rows: a smooth one keeps its length and turning.
-        FitRequest finer = request;
-        finer.rows = 2 * model.grid.x;
-        finer.columns = model.grid.y;
-        finer.spokes = model.spokesPerRow();
-        if (c.kind == MedialKind::Tube) finer.columns = 1;
-        else finer.spokes = 0;
+        const FitRequest finer{c.kind, 2 * model.grid.x, model.grid.y, c.kind == MedialKind::Tube ? model.spokesPerRow() : 0};
         const CurveMeasure curve = medialCurves(model), fine = medialCurves(fitMedial(LabelField(one, c.label), finer));
         std::printf("%-36s %-10s %7.0f %6.2f %6.2f %6.2f %7.3f %7.3f %6.3f %6.1f %6.0f %6.0f %5.0f %5.0f   (measured in %.0f ms)\n", c.name,
                     kind, ms(t0, t1), q.mean, q.p95, q.max, 100 * q.folded, 100 * q.mapFolds, q.dice, 100 * q.roundTrip,
