@@ -266,6 +266,73 @@ std::string headerField(const std::string& header, const std::string& key, const
     return {};
 }
 
+// A NRRD header's fields ("key: value", up to the first empty line) as teem reads them: keys
+// in any case, "datafile" for "data file"; comments and key/value pairs (":=") skipped.
+struct NrrdFieldLine {
+    int line = 0;
+    std::string key, value;
+};
+
+std::string lowerCase(std::string text)
+{
+    for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return text;
+}
+
+std::vector<NrrdFieldLine> nrrdFields(const std::string& header)
+{
+    std::vector<NrrdFieldLine> fields;
+    std::istringstream lines(header);
+    std::string line;
+    for (int n = 1; std::getline(lines, line); ++n) {
+        if (!line.empty() && line.back() == '\r') line.pop_back();
+        if (n > 1 && line.empty()) break;  // the voxels follow
+        const size_t at = line.find(": ");
+        if (n == 1 || line[0] == '#' || at == std::string::npos) continue;
+        std::string key = lowerCase(line.substr(0, at));
+        if (key == "datafile") key = "data file";
+        fields.push_back({n, key, std::string(trim(std::string_view(line).substr(at + 2)))});
+    }
+    return fields;
+}
+
+const NrrdFieldLine* findNrrdField(const std::vector<NrrdFieldLine>& fields, const std::string& key)
+{
+    for (const auto& field : fields)
+        if (field.key == key) return &field;
+    return nullptr;
+}
+
+std::string nrrdField(const std::vector<NrrdFieldLine>& fields, const std::string& key)
+{
+    const NrrdFieldLine* field = findNrrdField(fields, key);
+    return field ? field->value : std::string();
+}
+
+// teem reads each of a NRRD's sizes with sscanf, so "1000?00" is 1000 and "1nan00000" is 1:
+// such a header reaches the voxels with sizes nobody wrote (found by fuzzing). MGR reads
+// whole numbers only, one per dimension, before ITK does.
+void checkNrrdHeader(const fs::path& path)
+{
+    const auto fields = nrrdFields(headerText(path));
+    const NrrdFieldLine* dimension = findNrrdField(fields, "dimension");
+    const NrrdFieldLine* sizes = findNrrdField(fields, "sizes");
+    if (!dimension || !sizes) return;  // teem names what is missing
+    const auto at = [&](const NrrdFieldLine& field) { return quoted(path) + ":" + std::to_string(field.line) + ": "; };
+    if (!isInteger(dimension->value) || dimension->value.size() > 2 || std::stoi(dimension->value) < 1 ||
+        std::stoi(dimension->value) > 16)
+        throw IoError(at(*dimension) + "dimension '" + dimension->value + "' is not a whole number from 1 to 16");
+    std::vector<std::string> words;
+    std::istringstream in(sizes->value);
+    for (std::string word; in >> word;) words.push_back(word);
+    for (const auto& word : words)
+        if (!isInteger(word) || word[0] == '-' || word[0] == '+')
+            throw IoError(at(*sizes) + "sizes '" + sizes->value + "': '" + word + "' is not a whole number");
+    if (words.size() != static_cast<size_t>(std::stoi(dimension->value)))
+        throw IoError(at(*sizes) + "sizes '" + sizes->value + "' gives " + std::to_string(words.size()) + " sizes for dimension " +
+                      dimension->value);
+}
+
 // Whether a MetaImage header says its data are compressed, as MetaIO reads the flag: true when
 // its value starts with T, t or 1 (the key exactly: not CompressedDataSize).
 bool metaCompressed(const std::string& header)
@@ -295,8 +362,9 @@ DataLocation locateData(const fs::path& path, const std::string& format)
         return single ? DataLocation{path, 0, true} : DataLocation{};
     }
     if (format == "NRRD") {
-        if (const std::string encoding = headerField(header, "encoding", ":"); encoding != "raw") return {};
-        if (const std::string data = headerField(header, "data file", ":"); !data.empty())
+        const auto fields = nrrdFields(header);
+        if (lowerCase(nrrdField(fields, "encoding")) != "raw") return {};
+        if (const std::string data = nrrdField(fields, "data file"); !data.empty())
             return {path.parent_path() / data, 0, true};
         const size_t end = header.find("\n\n");
         if (end == std::string::npos) return {};
@@ -460,6 +528,7 @@ itk::ImageIOBase::Pointer openImageIo(const fs::path& path)
     const std::string claimed = claimedFormat(path);
     itk::ImageIOBase::Pointer io = readerFor(claimed);
     if (claimed == "MetaImage") checkMetaHeader(path);
+    if (claimed == "NRRD") checkNrrdHeader(path);
     if (io && !io->CanReadFile(path.c_str())) io = nullptr;
     if (!io && (claimed.empty() || claimed == "DICOM"))
         io = itk::ImageIOFactory::CreateImageIO(path.c_str(), itk::IOFileModeEnum::ReadMode);

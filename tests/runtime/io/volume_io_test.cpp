@@ -409,3 +409,36 @@ TEST_CASE("runtime/io: a MetaImage slice-file pattern is refused before MetaIO h
     fs::copy_file(fs::path(MGR_SOURCE_DIR) / "tests" / "fuzz" / "corpus" / "volume_header" / "metaio_printf_pattern", dir / "found.mha");
     CHECK_THROWS_AS(readVolume(dir / "found.mha"), IoError);
 }
+
+TEST_CASE("runtime/io: NRRD sizes and dimension are whole numbers before teem reads them")
+{
+    TempDir dir;
+    auto nhdr = [&](const std::string& fields) {
+        writeText(dir / "v.nhdr", "NRRD0004\ntype: short\n" + fields + "encoding: raw\nendian: little\ndata file: v.raw\n");
+        return dir / "v.nhdr";
+    };
+    writeText(dir / "v.raw", std::string(7 * 6 * 5 * 2, '\0'));
+    CHECK(readVolumeInfo(nhdr("dimension: 3\nsizes: 7 6 5\n")).geometry.size == glm::ivec3(7, 6, 5));
+    const std::vector<std::pair<std::string, std::string>> bad = {
+        {"dimension: 3\nsizes: 7 6?0 5\n", "v.nhdr':4: sizes '7 6?0 5': '6?0' is not a whole number"},
+        {"dimension: 3\nsizes: 7 6 1nan5\n", "'1nan5' is not a whole number"},
+        {"dimension: 3\nsizes: 7 6 5.0\n", "'5.0' is not a whole number"},
+        {"dimension: 3\nsizes: 7 -6 5\n", "'-6' is not a whole number"},
+        {"dimension: 3\nsizes: 7 6\n", "gives 2 sizes for dimension 3"},
+        {"dimension: 3\nsizes: 7 6 5 1\n", "gives 4 sizes for dimension 3"},
+        {"dimension: 3x\nsizes: 7 6 5\n", "v.nhdr':3: dimension '3x' is not a whole number from 1 to 16"},
+        {"dimension: 40\nsizes: 7 6 5\n", "dimension '40'"},
+        {"DIMENSION: 3\nSizes: 7 6 x\n", "'x' is not a whole number"},  // teem reads field names in any case
+    };
+    for (const auto& [fields, message] : bad) {
+        CAPTURE(fields);
+        CHECK_THROWS_WITH_AS(readVolumeInfo(nhdr(fields)), doctest::Contains(message.c_str()), IoError);
+    }
+    // A field name in another case still locates the voxels: a cut file is named as truncated.
+    writeText(dir / "c.nhdr", "NRRD0004\ntype: short\ndimension: 3\nsizes: 7 6 5\nEncodIng: raw\nendian: little\nDataFile: c.raw\n");
+    writeText(dir / "c.raw", std::string(100, '\0'));
+    CHECK_THROWS_WITH_AS(readVolumeInfo(dir / "c.nhdr"), doctest::Contains("c.raw': truncated: expected 420 bytes"), IoError);
+    // The fuzzer's input (tests/fuzz/corpus/volume_header/nrrd_sscanf_sizes).
+    fs::copy_file(fs::path(MGR_SOURCE_DIR) / "tests" / "fuzz" / "corpus" / "volume_header" / "nrrd_sscanf_sizes", dir / "found.nhdr");
+    CHECK_THROWS_WITH_AS(readVolume(dir / "found.nhdr"), doctest::Contains(":5: sizes '100000 1000?00 1nan00000'"), IoError);
+}
