@@ -759,6 +759,33 @@ std::vector<Spoke> slabRing(const LabelField& field, const glm::vec3& c, glm::ve
 }
 }  // namespace
 
+// Moves an atom, the spokes of row i that share the tail of spoke k, toward the mean of the
+// same atom in the rows either side, and casts each of its spokes m again from there along
+// `direction(m)` (a zero vector leaves that spoke). A move that would leave the label moves
+// nothing when `outsideStays`, else the spokes turn where they are. Marks the atom's spokes in
+// `done`.
+template <class Direction>
+void moveAtom(MedialModel& model, const std::vector<MedialRow>& before, int i, int k, const LabelField& field, bool outsideStays,
+              std::vector<std::uint8_t>& done, Direction direction)
+{
+    const auto& row = before[static_cast<size_t>(i)].spokes;
+    const size_t at = static_cast<size_t>(k);
+    const glm::vec3 tail = row[at].tail;
+    glm::vec3 moved = 0.25f * (before[static_cast<size_t>(i - 1)].spokes[at].tail + before[static_cast<size_t>(i + 1)].spokes[at].tail) + 0.5f * tail;
+    const bool inside = field.at(moved) >= 0.5f;
+    if (!inside) moved = tail;
+    for (size_t m = 0; m < row.size(); ++m) {
+        if (row[m].tail != tail) continue;
+        done[m] = 1;
+        if (!inside && outsideStays) continue;
+        const glm::vec3 d = direction(static_cast<int>(m));
+        if (glm::length(d) < 1e-6f) continue;
+        Spoke& sp = model.rows[static_cast<size_t>(i)].spokes[m];
+        sp.tail = moved;
+        sp.tip = moved + field.toBoundary(moved, glm::normalize(d)) * glm::normalize(d);
+    }
+}
+
 // Where the map still folds (spokes crossing, fit_quality.h), the atoms at the corners of
 // each folded cell move toward the mean of their neighbours along u, and their spokes turn
 // toward the mean direction of their neighbours along u and around v and are cast again to
@@ -791,22 +818,13 @@ int repairFolds(MedialModel& model, const LabelField& field)
             std::vector<std::uint8_t> done(static_cast<size_t>(spokes), 0);
             for (int k = 0; k < spokes; ++k) {
                 if (!mark[static_cast<size_t>(i * spokes + k)] || done[static_cast<size_t>(k)]) continue;
-                const glm::vec3 tail = spokeAt(i, k).tail;
-                glm::vec3 moved = 0.25f * (spokeAt(i - 1, k).tail + spokeAt(i + 1, k).tail) + 0.5f * tail;
-                if (field.at(moved) < 0.5f) moved = tail;
-                for (int m = 0; m < spokes; ++m) {
-                    if (spokeAt(i, m).tail != tail) continue;
-                    done[static_cast<size_t>(m)] = 1;
+                moveAtom(model, before, i, k, field, false, done, [&](int m) {
                     glm::vec3 d = direction(i, m);
                     if (mark[static_cast<size_t>(i * spokes + m)])
                         d += strength * (0.5f * (direction(i - 1, m) + direction(i + 1, m)) +
                                          0.25f * (direction(i, m - 1) + direction(i, m + 1)));
-                    if (glm::length(d) < 1e-6f) continue;
-                    d = glm::normalize(d);
-                    Spoke& sp = model.rows[static_cast<size_t>(i)].spokes[static_cast<size_t>(m)];
-                    sp.tail = moved;
-                    sp.tip = moved + field.toBoundary(moved, d) * d;
-                }
+                    return d;
+                });
             }
         }
     }
@@ -837,30 +855,17 @@ void smoothAlongU(MedialModel& model, const LabelField& field, float sigma)
     for (int pass = 0; pass < passes; ++pass) {
         const std::vector<MedialRow> before = model.rows;
         for (int i = 2; i + 2 < rows; ++i) {
-            const auto& row = before[static_cast<size_t>(i)].spokes;
             std::vector<std::uint8_t> done(static_cast<size_t>(spokes), 0);
             for (int k = 0; k < spokes; ++k) {
                 if (done[static_cast<size_t>(k)]) continue;
-                const glm::vec3 tail = row[static_cast<size_t>(k)].tail;
-                const glm::vec3 moved = 0.25f * (before[static_cast<size_t>(i - 1)].spokes[static_cast<size_t>(k)].tail +
-                                                 before[static_cast<size_t>(i + 1)].spokes[static_cast<size_t>(k)].tail) + 0.5f * tail;
-                const bool inside = field.at(moved) >= 0.5f;
-                for (int m = 0; m < spokes; ++m) {
-                    if (row[static_cast<size_t>(m)].tail != tail) continue;
-                    done[static_cast<size_t>(m)] = 1;
+                moveAtom(model, before, i, k, field, true, done, [&](int m) {
                     auto direction = [&](int r) {
                         const Spoke& o = before[static_cast<size_t>(r)].spokes[static_cast<size_t>(m)];
                         const glm::vec3 v = o.tip - o.tail;
                         return glm::length(v) > 1e-6f ? glm::normalize(v) : glm::vec3(0.0f);
                     };
-                    glm::vec3 d = direction(i);
-                    d = 0.25f * (direction(i - 1) + direction(i + 1)) + 0.5f * d;
-                    if (!inside || glm::length(d) < 1e-6f) continue;
-                    d = glm::normalize(d);
-                    Spoke& sp = model.rows[static_cast<size_t>(i)].spokes[static_cast<size_t>(m)];
-                    sp.tail = moved;
-                    sp.tip = moved + field.toBoundary(moved, d) * d;
-                }
+                    return 0.25f * (direction(i - 1) + direction(i + 1)) + 0.5f * direction(i);
+                });
             }
         }
     }
