@@ -6,6 +6,7 @@
 #include <future>
 #include <map>
 #include <numeric>
+#include <optional>
 #include <limits>
 #include <queue>
 #include <unordered_map>
@@ -528,10 +529,81 @@ std::vector<Spoke> tubeRing(const LabelField& field, const glm::vec3& c, const g
     return ring;
 }
 
-// A slab's cross-section through c, in the plane of n (across the sheet) and b (through it):
-// the section of the label sampled on a fine 2D grid, its two ends farthest apart within it,
-// and the centroids of thin slices between them: the sheet's own midline, which may bend (a
-// corpus callosum, a gyrus) where a straight chord would leave the object.
+// A slab's row section may follow u's level set instead of its plane: the level set near the
+// row as a height z(x, y) along the plane's normal t over the plane's (n, b) coordinates, a
+// quadric fitted to the voxels within a voxel of the level. Planes of neighbouring rows tilt
+// against each other and meet inside a sheet that bends, and the band between rows then cuts
+// one section short here and the next there, the more the finer the rows (AAL's right
+// thalamus turned 196 degrees at 17 rows, 2 281 at 34); level sets never meet. Beyond the
+// voxels it was fitted to, the height stays what it is at their edge.
+struct Lift {
+    glm::vec3 c{0.0f}, n{1, 0, 0}, b{0, 1, 0}, t{0, 0, 1};
+    std::array<float, 6> a{};  // 1, x, y, x^2, xy, y^2
+    glm::vec2 lo{0.0f}, hi{0.0f};
+
+    float z(glm::vec2 p) const
+    {
+        p = glm::clamp(p, lo, hi);
+        return a[0] + a[1] * p.x + a[2] * p.y + a[3] * p.x * p.x + a[4] * p.x * p.y + a[5] * p.y * p.y;
+    }
+    glm::vec3 world(const glm::vec2& p) const { return c + p.x * n + p.y * b + z(p) * t; }
+    // The direction d (in the plane's coordinates) at p, along the level set.
+    glm::vec3 direction(glm::vec2 p, const glm::vec2& d) const
+    {
+        const bool inside = p.x > lo.x && p.x < hi.x && p.y > lo.y && p.y < hi.y;
+        p = glm::clamp(p, lo, hi);
+        const glm::vec2 slope = inside ? glm::vec2(a[1] + 2 * a[3] * p.x + a[4] * p.y, a[2] + a[4] * p.x + 2 * a[5] * p.y) : glm::vec2(0.0f);
+        return glm::normalize(d.x * n + d.y * b + glm::dot(slope, d) * t);
+    }
+};
+
+// Least squares of the quadric to the voxels whose u is within `tolerance` of `level`, its
+// curvature terms held toward 0 by a ridge of one voxel's worth; the plane (z = 0) with too
+// few voxels.
+Lift levelSurface(const ObjectGrid& o, const std::vector<float>& u, float level, float tolerance, const glm::vec3& c,
+                  const glm::vec3& n, const glm::vec3& b, const glm::vec3& t, float voxel)
+{
+    Lift lift{c, n, b, t};
+    double m[6][7] = {};
+    glm::vec2 lo(1e30f), hi(-1e30f);
+    int count = 0;
+    for (size_t i = 0; i < u.size(); ++i) {
+        if (std::abs(u[i] - level) > tolerance) continue;
+        const glm::vec3 q = o.world(static_cast<int>(i)) - c;
+        const double x = glm::dot(q, n), y = glm::dot(q, b), z = glm::dot(q, t);
+        const double f[6] = {1, x, y, x * x, x * y, y * y};
+        for (int r = 0; r < 6; ++r) {
+            for (int k = 0; k < 6; ++k) m[r][k] += f[r] * f[k];
+            m[r][6] += f[r] * z;
+        }
+        lo = glm::min(lo, glm::vec2(x, y)), hi = glm::max(hi, glm::vec2(x, y));
+        ++count;
+    }
+    if (count < 12) return lift;
+    const double ridge = 10.0 * static_cast<double>(count) * std::pow(static_cast<double>(voxel), 4.0);
+    for (int r = 3; r < 6; ++r) m[r][r] += ridge;
+    m[0][0] += 1e-6 * count, m[1][1] += 1e-6 * count * voxel * voxel, m[2][2] += 1e-6 * count * voxel * voxel;
+    for (int col = 0; col < 6; ++col) {  // Gauss-Jordan with partial pivoting
+        int pivot = col;
+        for (int r = col + 1; r < 6; ++r)
+            if (std::abs(m[r][col]) > std::abs(m[pivot][col])) pivot = r;
+        if (std::abs(m[pivot][col]) < 1e-12) return lift;
+        std::swap(m[col], m[pivot]);
+        for (int r = 0; r < 6; ++r) {
+            if (r == col) continue;
+            const double f = m[r][col] / m[col][col];
+            for (int k = col; k < 7; ++k) m[r][k] -= f * m[col][k];
+        }
+    }
+    for (int r = 0; r < 6; ++r) lift.a[static_cast<size_t>(r)] = static_cast<float>(m[r][6] / m[r][r]);
+    lift.lo = lo, lift.hi = hi;
+    return lift;
+}
+
+// A slab's cross-section through c, on the plane of n (across the sheet) and b (through it) or
+// lifted from it: the section of the label sampled on a fine 2D grid, its two ends farthest
+// apart within it, and the centroids of thin slices between them: the sheet's own midline,
+// which may bend (a corpus callosum, a gyrus) where a straight chord would leave the object.
 struct Section {
     std::vector<glm::vec2> midline;  // (along n, along b) from the end at -n to the end at +n
     std::vector<glm::vec2> through;  // per midline point: through the sheet, along w's level line
@@ -550,8 +622,7 @@ struct Band {
     }
 };
 
-Section sectionOf(const LabelField& field, const glm::vec3& c, const glm::vec3& n, const glm::vec3& b, float reach,
-                  const Band& band)
+Section sectionOf(const LabelField& field, const Lift& lift, float reach, const Band& band)
 {
     const float h = 0.5f * field.voxel();
     const int half = std::max(4, static_cast<int>(std::ceil(reach / h)));
@@ -560,7 +631,7 @@ Section sectionOf(const LabelField& field, const glm::vec3& c, const glm::vec3& 
     std::vector<std::uint8_t> in(static_cast<size_t>(side * side));
     for (int y = 0; y < side; ++y)
         for (int x = 0; x < side; ++x) {
-            const glm::vec3 p = c + coord(x) * n + coord(y) * b;
+            const glm::vec3 p = lift.world({coord(x), coord(y)});
             in[static_cast<size_t>(y * side + x)] = field.at(p) >= 0.5f && band.contains(p);
         }
     // The piece of the section nearest c, by breadth-first geodesic distance (8-neighbourhood).
@@ -701,24 +772,25 @@ Section sectionOf(const LabelField& field, const glm::vec3& c, const glm::vec3& 
 // A slab's ring: atoms along the section's midline with top and bottom spokes across it, and
 // at each end a fan of three crest spokes. Ring order, v ascending: crest of atom 0 (the
 // seam, v = 0), over the top to atom m-1, its crest (v = 0.5), back along the bottom.
-std::vector<Spoke> slabRing(const LabelField& field, const glm::vec3& c, glm::vec3& n, const glm::vec3& b, int columns,
-                            float reach, const Band& band)
+std::vector<Spoke> slabRing(const LabelField& field, const Lift& lift, glm::vec3& n, int columns, float reach, const Band& band)
 {
-    Section s = sectionOf(field, c, n, b, reach, band);
-    const glm::vec3 sectionAcross = glm::normalize(s.across.x * n + s.across.y * b);
+    Section s = sectionOf(field, lift, reach, band);
+    const glm::vec3 sectionAcross = glm::normalize(s.across.x * lift.n + s.across.y * lift.b);
     if (s.midline.size() < 2) {
         s.midline = {glm::vec2(-field.voxel(), 0), glm::vec2(field.voxel(), 0)};
         s.through = {glm::vec2(0, 1), glm::vec2(0, 1)};
     }
     // Extend the midline from its ends along its own direction to the section's boundary.
-    auto world = [&](const glm::vec2& p) { return c + p.x * n + p.y * b; };
-    auto dir3 = [&](const glm::vec2& d) { return glm::normalize(d.x * n + d.y * b); };
-    const glm::vec2 d0 = glm::normalize(s.midline.front() - s.midline[1]), d1 = glm::normalize(s.midline.back() - s.midline[s.midline.size() - 2]);
-    const float e0 = field.toBoundary(world(s.midline.front()), dir3(d0)), e1 = field.toBoundary(world(s.midline.back()), dir3(d1));
-    std::vector<glm::vec3> line{world(s.midline.front()) + e0 * dir3(d0)}, throughLine{dir3(s.through.front())};
-    for (size_t i = 0; i < s.midline.size(); ++i) line.push_back(world(s.midline[i])), throughLine.push_back(dir3(s.through[i]));
-    line.push_back(world(s.midline.back()) + e1 * dir3(d1));
-    throughLine.push_back(dir3(s.through.back()));
+    auto world = [&](const glm::vec2& p) { return lift.world(p); };
+    const glm::vec2 front = s.midline.front(), back = s.midline.back();
+    const glm::vec3 d0 = lift.direction(front, glm::normalize(front - s.midline[1]));
+    const glm::vec3 d1 = lift.direction(back, glm::normalize(back - s.midline[s.midline.size() - 2]));
+    const float e0 = field.toBoundary(world(front), d0), e1 = field.toBoundary(world(back), d1);
+    std::vector<glm::vec3> line{world(front) + e0 * d0}, throughLine{lift.direction(front, s.through.front())};
+    for (size_t i = 0; i < s.midline.size(); ++i)
+        line.push_back(world(s.midline[i])), throughLine.push_back(lift.direction(s.midline[i], s.through[i]));
+    line.push_back(world(back) + e1 * d1);
+    throughLine.push_back(lift.direction(back, s.through.back()));
     const Curve mid(line);
     auto throughAt = [&](float a) {
         size_t i = 1;
@@ -881,6 +953,33 @@ double foldScore(const MedialModel& model)
     return mapFoldShare(model, 2) + (faces.empty() ? 0.0 : static_cast<double>(bad) / static_cast<double>(faces.size()));
 }
 
+// A fit of an object with how much it folds (foldScore), its winding-number probes (what
+// fit_quality reports, measured when needed) and its locus's turning, to choose between fits.
+struct Candidate {
+    MedialModel model;
+    double score = 0;
+    std::optional<double> probed;
+    double turning = 0;
+
+    Candidate(MedialModel m) : model(std::move(m)), score(foldScore(model)), turning(medialCurves(model).turning) {}
+    double probes(float voxel)
+    {
+        if (!probed) probed = foldedShare(model.surface(1.0f, 2), 0.05f * voxel);
+        return *probed;
+    }
+};
+
+// The better of two fits of one object: the one that folds less, by the map and the boundary's
+// defects, then by the probes; or, folding as little, whose locus turns less. Shares closer than
+// 10^-5 are a tie: a face of no area reads as 10^-7.
+Candidate better(Candidate a, Candidate b, float voxel)
+{
+    constexpr double kTie = 1e-5;
+    if (std::abs(a.score - b.score) > kTie) return a.score < b.score ? std::move(a) : std::move(b);
+    if (std::abs(a.probes(voxel) - b.probes(voxel)) > kTie) return a.probes(voxel) < b.probes(voxel) ? std::move(a) : std::move(b);
+    return b.turning < a.turning ? std::move(b) : std::move(a);
+}
+
 // The grid a request leaves open (0), from the object's size: its length along the inside
 // (geodesic), and its spread across (second principal axis) and through (third), each
 // standard deviation being width / sqrt(12) for an even slab and radius / 2 for a round tube.
@@ -988,10 +1087,37 @@ glm::vec3 firstSpokeOf(const MedialModel& like)
     return glm::length(d) > 1e-6f ? glm::normalize(d) : glm::vec3(1, 0, 0);
 }
 
+// Smoothed along u over `sigma` mm and its folds repaired. Smoothing a sheet that curves
+// across (a calcarine cortex) can cross its spokes: where the smoothed model still folds after
+// repair, half the smoothing and none are tried, repaired alike, and the one that folds least
+// is kept. Over 2.5 voxels for a tube's centre line, 4 for a slab's atoms, whose columns wander
+// more (docs/medial.md: the values tried).
+MedialModel smoothedAndRepaired(const MedialModel& rough, const LabelField& field, float sigma)
+{
+    MedialModel model = rough;
+    smoothAlongU(model, field, sigma);
+    int repairs = repairFolds(model, field);
+    double folds = foldScore(model);
+    for (const float share : {0.5f, 0.0f}) {
+        if (folds <= 0) break;
+        MedialModel other = rough;
+        if (share > 0) smoothAlongU(other, field, share * sigma);
+        const int otherRepairs = repairFolds(other, field);
+        if (const double score = foldScore(other); score < folds) {
+            model = std::move(other);
+            repairs = otherRepairs, folds = score;
+            model.note = share > 0 ? "smoothed along u over half the usual length: smoothing folded it more"
+                                   : "not smoothed along u: smoothing folded it more";
+        }
+    }
+    if (repairs > 0) model.note = (model.note.empty() ? "" : model.note + "; ") + "folds repaired in " + std::to_string(repairs) + " passes";
+    return model;
+}
+
 // The model between the given ends.
-MedialModel fitBetween(const LabelField& field, const FitRequest& request, const ObjectGrid& o, const Ends& ends,
-                       const std::vector<glm::vec3>& points, const glm::vec3& mean, const std::array<glm::vec3, 3>& axes,
-                       const glm::vec3& start)
+Candidate fitBetween(const LabelField& field, const FitRequest& request, const ObjectGrid& o, const Ends& ends,
+                     const std::vector<glm::vec3>& points, const glm::vec3& mean, const std::array<glm::vec3, 3>& axes,
+                     const glm::vec3& start)
 {
     const std::vector<float> u = alongObject(o, ends.fromA, ends.fromB, 1.01f * field.voxel());
     const Harmonic harmonic(o, u);
@@ -1007,10 +1133,6 @@ MedialModel fitBetween(const LabelField& field, const FitRequest& request, const
     float reach = 0;
     for (const auto& p : points) reach = std::max(reach, glm::length(p - mean));
     const FitRequest r = sized(request, field, ends.length, points, mean, axes);
-    MedialModel model;
-    model.kind = r.kind;
-    model.grid = {r.rows, r.kind == MedialKind::Slab ? r.columns : 1};
-    const int around = r.kind == MedialKind::Slab ? 2 * r.columns + 6 : r.spokes;
     std::vector<float> along, level;
     for (int i = 0; i < r.rows; ++i) {
         along.push_back(rowPosition(i, r.rows) * curve.total());
@@ -1018,42 +1140,50 @@ MedialModel fitBetween(const LabelField& field, const FitRequest& request, const
     }
     // The frame is carried along the curve (parallel transport): it turns only as the curve
     // does, whatever the object's pose. It starts across the sheet (`start`: the second
-    // principal axis, or the reference model's own first spoke).
-    glm::vec3 n = start;
-    for (int i = 0; i < r.rows; ++i) {
-        const float s = along[static_cast<size_t>(i)];
-        const glm::vec3 c = curve.at(s), t = axis.normalAt(s);
-        glm::vec3 across = n - glm::dot(n, t) * t;
-        if (glm::length(across) < 1e-4f) across = glm::cross(t, axes[2]);
-        n = glm::normalize(across);
-        const glm::vec3 b = glm::cross(t, n);
-        MedialRow row;
-        row.u = s / curve.total();
-        const size_t at = static_cast<size_t>(i);
-        const Band band{&harmonic, i > 0 ? 0.5f * (level[at - 1] + level[at]) : 0.0f,
-                        at + 1 < level.size() ? 0.5f * (level[at] + level[at + 1]) : 1.0f};
-        if (i == 0 || i == r.rows - 1) row.spokes.assign(static_cast<size_t>(around), Spoke{c, c});
-        else if (r.kind == MedialKind::Tube) row.spokes = tubeRing(field, c, n, b, r.spokes);
-        else row.spokes = slabRing(field, c, n, b, r.columns, 2.0f * reach, band);
-        model.rows.push_back(std::move(row));
-    }
-    // Over 2.5 voxels for a tube's centre line, 4 for a slab's atoms, whose columns wander more
-    // (docs/medial.md: the values tried and what they gave). Smoothing a sheet that curves
-    // across (a calcarine cortex) can cross its spokes: where the smoothed model still folds
-    // after repair and the unsmoothed one, repaired alike, folds less, the fit keeps that.
-    MedialModel rough = model;
-    smoothAlongU(model, field, (r.kind == MedialKind::Slab ? 4.0f : 2.5f) * field.voxel());
-    int repairs = repairFolds(model, field);
-    if (const double folds = foldScore(model); folds > 0) {
-        const int roughRepairs = repairFolds(rough, field);
-        if (foldScore(rough) < folds) {
-            model = std::move(rough);
-            repairs = roughRepairs;
-            model.note = "not smoothed along u: smoothing folded it more";
+    // principal axis, or the reference model's own first spoke). A slab's sections are cut
+    // along u's level sets (`lifted`) or in their planes.
+    auto rows = [&](bool lifted) {
+        MedialModel model;
+        model.kind = r.kind;
+        model.grid = {r.rows, r.kind == MedialKind::Slab ? r.columns : 1};
+        const int around = r.kind == MedialKind::Slab ? 2 * r.columns + 6 : r.spokes;
+        glm::vec3 n = start;
+        for (int i = 0; i < r.rows; ++i) {
+            const float s = along[static_cast<size_t>(i)];
+            const glm::vec3 c = curve.at(s), t = axis.normalAt(s);
+            glm::vec3 across = n - glm::dot(n, t) * t;
+            if (glm::length(across) < 1e-4f) across = glm::cross(t, axes[2]);
+            n = glm::normalize(across);
+            const glm::vec3 b = glm::cross(t, n);
+            MedialRow row;
+            row.u = s / curve.total();
+            const size_t at = static_cast<size_t>(i);
+            const Band band{&harmonic, i > 0 ? 0.5f * (level[at - 1] + level[at]) : 0.0f,
+                            at + 1 < level.size() ? 0.5f * (level[at] + level[at + 1]) : 1.0f};
+            if (i == 0 || i == r.rows - 1) {
+                row.spokes.assign(static_cast<size_t>(around), Spoke{c, c});
+            } else if (r.kind == MedialKind::Tube) {
+                row.spokes = tubeRing(field, c, n, b, r.spokes);
+            } else {
+                // The voxels within a voxel of the level: u changes by about dLevel/ds per mm.
+                const float slope = std::abs(axis.levelAt(s + field.voxel()) - axis.levelAt(s - field.voxel())) / (2 * field.voxel());
+                const Lift lift = lifted && i >= 2 && i + 2 < r.rows
+                                      ? levelSurface(o, u, level[at], std::max(slope, 1e-4f) * field.voxel(), c, n, b, t, field.voxel())
+                                      : Lift{c, n, b, t};
+                row.spokes = slabRing(field, lift, n, r.columns, 2.0f * reach, band);
+            }
+            model.rows.push_back(std::move(row));
         }
-    }
-    if (repairs > 0) model.note = (model.note.empty() ? "" : model.note + "; ") + "folds repaired in " + std::to_string(repairs) + " passes";
-    return model;
+        return model;
+    };
+    const float sigma = (r.kind == MedialKind::Slab ? 4.0f : 2.5f) * field.voxel();
+    const auto fit = [&](bool lifted) { return Candidate(smoothedAndRepaired(rows(lifted), field, sigma)); };
+    if (r.kind == MedialKind::Tube) return fit(false);
+    // Planar sections are the better fit of some sheets, level-set sections of others
+    // (docs/medial.md): both, on two threads, and the better kept.
+    auto planar = std::async(std::launch::async, fit, false);
+    Candidate lifted = fit(true);
+    return better(planar.get(), std::move(lifted), field.voxel());
 }
 
 MedialModel fitMedial(const LabelField& field, const FitRequest& request)
@@ -1069,20 +1199,17 @@ MedialModel fitMedial(const LabelField& field, const FitRequest& request)
     signByWorld(axes);
     const auto along = [&](const Ends& ends, const glm::vec3& start) { return fitBetween(field, request, o, ends, points, mean, axes, start); };
     // A sheet may end in points (a lens) or in faces (a plate cut from a larger structure):
-    // both are fitted, side by side, and the one whose map folds less is kept (points on a tie).
-    std::future<MedialModel> faces;
+    // both are fitted, side by side, and the better kept (points on a tie).
+    std::future<Candidate> faces;
     if (request.kind == MedialKind::Slab)
         faces = std::async(std::launch::async, [&] { return along(orientedAlong(sheetEnds(o, points, mean, axes[0]), axes[0]), axes[1]); });
-    MedialModel best = along(orientedAlong(objectEnds(o), axes[0]), axes[1]);
-    if (faces.valid()) {
-        MedialModel other = faces.get();
-        if (mapFoldShare(other, 2) < mapFoldShare(best, 2)) best = std::move(other);
-    }
+    Candidate pointed = along(orientedAlong(objectEnds(o), axes[0]), axes[1]);
+    MedialModel best = faces.valid() ? better(std::move(pointed), faces.get(), field.voxel()).model : std::move(pointed.model);
     if (!request.like) return best;
     // Fitted like a reference: its ends, unless following them folds the map more (a slab whose
     // reference ended in faces, say); then the fit alone, whose ends are the ones nearer the
     // reference's.
-    MedialModel like = along(endsLike(o, *request.like), request.kind == MedialKind::Tube ? firstSpokeOf(*request.like) : axes[1]);
+    MedialModel like = along(endsLike(o, *request.like), request.kind == MedialKind::Tube ? firstSpokeOf(*request.like) : axes[1]).model;
     if (mapFoldShare(like, 2) <= mapFoldShare(best, 2) + 0.005) return like;
     best.note = (best.note.empty() ? "" : best.note + "; ") + "fitted alone: following the reference's ends folded the map";
     return best;

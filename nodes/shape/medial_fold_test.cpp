@@ -3,11 +3,13 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <functional>
 #include <numbers>
 
 #include "nodes/shape/fit_quality.h"
 #include "nodes/shape/medial_fit.h"
+#include "runtime/io/volume_io.h"
 #include "tests/support/harness.h"
 
 using namespace mgr;
@@ -266,4 +268,28 @@ TEST_CASE("nodes/shape.medial: the grid follows the kind and the object's size")
     const MedialModel asked = fitMedial(LabelField(labels, 1), FitRequest{MedialKind::Tube, 9, 1, 14});
     CHECK(asked.grid.x == 9);
     CHECK(asked.spokesPerRow() == 14);
+}
+
+TEST_CASE("nodes/shape.medial: an atlas slab's locus holds its turning with twice the rows")
+{
+    // AAL's right parahippocampal gyrus (40) and right thalamus (78): with sections in their
+    // planes only, their atoms turned 2 754 and 2 281 degrees at twice the rows, against 365
+    // and 196 at the default grid; the planes of neighbouring rows met inside the sheet and the
+    // band between them cut the sections short, row by row. Level-set sections keep them.
+    if (!haveSampleData()) {
+        MESSAGE("skipped: run tools/fetch-data.sh");
+        return;
+    }
+    Labels aal;
+    static_cast<Volume&>(aal) = readVolume(std::filesystem::path(MGR_DATA_DIR) / "mricron" / "aal.nii.gz");
+    for (const int label : {40, 78}) {
+        CAPTURE(label);
+        const MedialModel fit = fitMedial(LabelField(aal, label), FitRequest{MedialKind::Slab, 0, 0, 0});
+        const CurveMeasure c = medialCurves(fit);
+        const CurveMeasure fine = medialCurves(fitMedial(LabelField(aal, label), FitRequest{MedialKind::Slab, 2 * fit.grid.x, fit.grid.y, 0}));
+        MESSAGE(fit.grid.x << " rows: turning " << c.turning << " degrees; " << 2 * fit.grid.x << " rows: " << fine.turning);
+        CHECK(fine.turning <= 2.0 * c.turning);
+        CHECK(foldedShare(fit.surface(1.0f, 2), 0.05f) <= 1e-5);  // a face of no area reads as 1e-7
+        CHECK(mapFoldShare(fit, 2) == 0.0);
+    }
 }

@@ -16,7 +16,7 @@ namespace fs = std::filesystem;
 
 namespace {
 // Part of every hash: results of another MGR version are never reused from disk.
-constexpr const char* kEvaluatorVersion = "mgr-eval-4 " MGR_VERSION;  // 4: fits repaired where their boundary crosses itself
+constexpr const char* kEvaluatorVersion = "mgr-eval-5 " MGR_VERSION;  // 5: slabs also fitted with sections along u's level sets
 }  // namespace
 
 std::vector<fs::path> nodeFiles(const Scene& scene, const NodeSpec& node, const SchemaRegistry& schemas)
