@@ -953,6 +953,10 @@ double foldScore(const MedialModel& model)
     return mapFoldShare(model, 2) + (faces.empty() ? 0.0 : static_cast<double>(bad) / static_cast<double>(faces.size()));
 }
 
+// Fold shares closer than this are a tie, and one below it is none: a face of no area reads as
+// 10^-7.
+constexpr double kFoldTie = 1e-5;
+
 // A fit of an object with how much it folds (foldScore), its winding-number probes (what
 // fit_quality reports, measured when needed) and its locus's turning, to choose between fits.
 struct Candidate {
@@ -967,16 +971,15 @@ struct Candidate {
         if (!probed) probed = foldedShare(model.surface(1.0f, 2), 0.05f * voxel);
         return *probed;
     }
+    bool foldFree(float voxel) { return score <= kFoldTie && probes(voxel) <= kFoldTie; }
 };
 
 // The better of two fits of one object: the one that folds less, by the map and the boundary's
-// defects, then by the probes; or, folding as little, whose locus turns less. Shares closer than
-// 10^-5 are a tie: a face of no area reads as 10^-7.
+// defects, then by the probes; or, folding as little, whose locus turns less.
 Candidate better(Candidate a, Candidate b, float voxel)
 {
-    constexpr double kTie = 1e-5;
-    if (std::abs(a.score - b.score) > kTie) return a.score < b.score ? std::move(a) : std::move(b);
-    if (std::abs(a.probes(voxel) - b.probes(voxel)) > kTie) return a.probes(voxel) < b.probes(voxel) ? std::move(a) : std::move(b);
+    if (std::abs(a.score - b.score) > kFoldTie) return a.score < b.score ? std::move(a) : std::move(b);
+    if (std::abs(a.probes(voxel) - b.probes(voxel)) > kFoldTie) return a.probes(voxel) < b.probes(voxel) ? std::move(a) : std::move(b);
     return b.turning < a.turning ? std::move(b) : std::move(a);
 }
 
@@ -1089,29 +1092,24 @@ glm::vec3 firstSpokeOf(const MedialModel& like)
 
 // Smoothed along u over `sigma` mm and its folds repaired. Smoothing a sheet that curves
 // across (a calcarine cortex) can cross its spokes: where the smoothed model still folds after
-// repair, half the smoothing and none are tried, repaired alike, and the one that folds least
-// is kept. Over 2.5 voxels for a tube's centre line, 4 for a slab's atoms, whose columns wander
-// more (docs/medial.md: the values tried).
-MedialModel smoothedAndRepaired(const MedialModel& rough, const LabelField& field, float sigma)
+// repair (by foldScore or the probes), half the smoothing and then none are tried, repaired
+// alike, and the better kept. Over 2.5 voxels for a tube's centre line, 4 for a slab's atoms,
+// whose columns wander more (docs/medial.md: the values tried).
+Candidate smoothedAndRepaired(const MedialModel& rough, const LabelField& field, float sigma)
 {
-    MedialModel model = rough;
-    smoothAlongU(model, field, sigma);
-    int repairs = repairFolds(model, field);
-    double folds = foldScore(model);
-    for (const float share : {0.5f, 0.0f}) {
-        if (folds <= 0) break;
-        MedialModel other = rough;
-        if (share > 0) smoothAlongU(other, field, share * sigma);
-        const int otherRepairs = repairFolds(other, field);
-        if (const double score = foldScore(other); score < folds) {
-            model = std::move(other);
-            repairs = otherRepairs, folds = score;
-            model.note = share > 0 ? "smoothed along u over half the usual length: smoothing folded it more"
-                                   : "not smoothed along u: smoothing folded it more";
-        }
+    std::optional<Candidate> best;
+    for (const float share : {1.0f, 0.5f, 0.0f}) {
+        MedialModel model = rough;
+        if (share > 0) smoothAlongU(model, field, share * sigma);
+        const int repairs = repairFolds(model, field);
+        if (share < 1) model.note = share > 0 ? "smoothed along u over half the usual length: smoothing folded it more"
+                                              : "not smoothed along u: smoothing folded it more";
+        if (repairs > 0) model.note = (model.note.empty() ? "" : model.note + "; ") + "folds repaired in " + std::to_string(repairs) + " passes";
+        Candidate next(std::move(model));
+        best = best ? better(std::move(*best), std::move(next), field.voxel()) : std::move(next);
+        if (best->foldFree(field.voxel())) break;
     }
-    if (repairs > 0) model.note = (model.note.empty() ? "" : model.note + "; ") + "folds repaired in " + std::to_string(repairs) + " passes";
-    return model;
+    return std::move(*best);
 }
 
 // The model between the given ends.
@@ -1177,7 +1175,7 @@ Candidate fitBetween(const LabelField& field, const FitRequest& request, const O
         return model;
     };
     const float sigma = (r.kind == MedialKind::Slab ? 4.0f : 2.5f) * field.voxel();
-    const auto fit = [&](bool lifted) { return Candidate(smoothedAndRepaired(rows(lifted), field, sigma)); };
+    const auto fit = [&](bool lifted) { return smoothedAndRepaired(rows(lifted), field, sigma); };
     if (r.kind == MedialKind::Tube) return fit(false);
     // Planar sections are the better fit of some sheets, level-set sections of others
     // (docs/medial.md): both, on two threads, and the better kept.
