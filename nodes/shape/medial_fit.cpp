@@ -1197,7 +1197,7 @@ MedialModel fitMedial(const LabelField& field, const FitRequest& request)
     signByWorld(axes);
     const auto along = [&](const Ends& ends, const glm::vec3& start) { return fitBetween(field, request, o, ends, points, mean, axes, start); };
     // A sheet may end in points (a lens) or in faces (a plate cut from a larger structure):
-    // both are fitted, side by side, and the better kept (points on a tie).
+    // both are fitted, side by side, and the better kept (it folds less, or turns less).
     std::future<Candidate> faces;
     if (request.kind == MedialKind::Slab)
         faces = std::async(std::launch::async, [&] { return along(orientedAlong(sheetEnds(o, points, mean, axes[0]), axes[0]), axes[1]); });
