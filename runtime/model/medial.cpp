@@ -11,10 +11,11 @@ const char* medialKindName(MedialKind kind) { return kind == MedialKind::Slab ? 
 
 std::string FitQuality::text() const
 {
+    // Folds to three decimals, as the warning and docs/medial.md give them: one hid up to 0.05 %.
     char out[320];
     std::snprintf(out, sizeof out,
-                  "two-sided distance mean %.2f, p95 %.2f, max %.2f voxels (%.2f / %.2f / %.2f mm); folded %.1f %% of the "
-                  "boundary, %.1f %% of the map; Dice %.3f; round trip within 0.5 voxel %.1f %%",
+                  "two-sided distance mean %.2f, p95 %.2f, max %.2f voxels (%.2f / %.2f / %.2f mm); folded %.3f %% of the "
+                  "boundary, %.3f %% of the map; Dice %.3f; round trip within 0.5 voxel %.1f %%",
                   mean, p95, max, mean * voxel, p95 * voxel, max * voxel, 100.0 * folded, 100.0 * mapFolds, dice,
                   100.0 * roundTrip);
     return out;
