@@ -863,11 +863,14 @@ void moveAtom(MedialModel& model, const std::vector<MedialRow>& before, int i, i
 // toward the mean direction of their neighbours along u and around v and are cast again to
 // the boundary; a few passes. An atom is the spokes of a row that share a tail (a tube's
 // centre, a slab's top, bottom and crest spokes at one point of the sheet): they move together.
+// Fewer passes than kRepairPasses: no fold is left (foldScore 0).
+constexpr int kRepairPasses = 8;
+
 int repairFolds(MedialModel& model, const LabelField& field)
 {
     const int spokes = model.spokesPerRow(), rows = static_cast<int>(model.rows.size());
     int passes = 0;
-    for (; passes < 8; ++passes) {
+    for (; passes < kRepairPasses; ++passes) {
         const std::vector<std::uint8_t> folded = foldedCells(model, 2);
         std::vector<std::uint8_t> mark(static_cast<size_t>(rows * spokes), 0);
         bool any = false;
@@ -965,7 +968,11 @@ struct Candidate {
     std::optional<double> probed;
     double turning = 0;
 
-    Candidate(MedialModel m) : model(std::move(m)), score(foldScore(model)), turning(medialCurves(model).turning) {}
+    // `repaired`: the model came out of repairFolds with no fold left, so its score is 0.
+    Candidate(MedialModel m, bool repaired)
+        : model(std::move(m)), score(repaired ? 0.0 : foldScore(model)), turning(medialCurves(model).turning)
+    {
+    }
     double probes(float voxel)
     {
         if (!probed) probed = foldedShare(model.surface(1.0f, 2), 0.05f * voxel);
@@ -1105,7 +1112,7 @@ Candidate smoothedAndRepaired(const MedialModel& rough, const LabelField& field,
         if (share < 1) model.note = share > 0 ? "smoothed along u over half the usual length: smoothing folded it more"
                                               : "not smoothed along u: smoothing folded it more";
         if (repairs > 0) model.note = (model.note.empty() ? "" : model.note + "; ") + "folds repaired in " + std::to_string(repairs) + " passes";
-        Candidate next(std::move(model));
+        Candidate next(std::move(model), repairs < kRepairPasses);
         best = best ? better(std::move(*best), std::move(next), field.voxel()) : std::move(next);
         if (best->foldFree(field.voxel())) break;
     }
