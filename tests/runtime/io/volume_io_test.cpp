@@ -430,9 +430,10 @@ TEST_CASE("runtime/io: NRRD sizes and dimension are whole numbers before teem re
         {"dimension: 40\nsizes: 7 6 5\n", "dimension '40'"},
         {"DIMENSION: 3\nSizes: 7 6 x\n", "'x' is not a whole number"},  // teem reads field names in any case
     };
-    for (const auto& [fields, message] : bad) {
+    for (const auto& item : bad) {
+        const std::string& fields = item.first;  // not a structured binding: CAPTURE is a lambda (clang 14)
         CAPTURE(fields);
-        CHECK_THROWS_WITH_AS(readVolumeInfo(nhdr(fields)), doctest::Contains(message.c_str()), IoError);
+        CHECK_THROWS_WITH_AS(readVolumeInfo(nhdr(fields)), doctest::Contains(item.second.c_str()), IoError);
     }
     // A field name in another case still locates the voxels: a cut file is named as truncated.
     writeText(dir / "c.nhdr", "NRRD0004\ntype: short\ndimension: 3\nsizes: 7 6 5\nEncodIng: raw\nendian: little\nDataFile: c.raw\n");
