@@ -781,15 +781,14 @@ std::vector<Spoke> slabRing(const LabelField& field, const Lift& lift, glm::vec3
         s.through = {glm::vec2(0, 1), glm::vec2(0, 1)};
     }
     // Extend the midline from its ends along its own direction to the section's boundary.
-    auto world = [&](const glm::vec2& p) { return lift.world(p); };
     const glm::vec2 front = s.midline.front(), back = s.midline.back();
     const glm::vec3 d0 = lift.direction(front, glm::normalize(front - s.midline[1]));
     const glm::vec3 d1 = lift.direction(back, glm::normalize(back - s.midline[s.midline.size() - 2]));
-    const float e0 = field.toBoundary(world(front), d0), e1 = field.toBoundary(world(back), d1);
-    std::vector<glm::vec3> line{world(front) + e0 * d0}, throughLine{lift.direction(front, s.through.front())};
+    const float e0 = field.toBoundary(lift.world(front), d0), e1 = field.toBoundary(lift.world(back), d1);
+    std::vector<glm::vec3> line{lift.world(front) + e0 * d0}, throughLine{lift.direction(front, s.through.front())};
     for (size_t i = 0; i < s.midline.size(); ++i)
-        line.push_back(world(s.midline[i])), throughLine.push_back(lift.direction(s.midline[i], s.through[i]));
-    line.push_back(world(back) + e1 * d1);
+        line.push_back(lift.world(s.midline[i])), throughLine.push_back(lift.direction(s.midline[i], s.through[i]));
+    line.push_back(lift.world(back) + e1 * d1);
     throughLine.push_back(lift.direction(back, s.through.back()));
     const Curve mid(line);
     auto throughAt = [&](float a) {
@@ -852,9 +851,10 @@ void moveAtom(MedialModel& model, const std::vector<MedialRow>& before, int i, i
         if (!inside && outsideStays) continue;
         const glm::vec3 d = direction(static_cast<int>(m));
         if (glm::length(d) < 1e-6f) continue;
+        const glm::vec3 unit = glm::normalize(d);
         Spoke& sp = model.rows[static_cast<size_t>(i)].spokes[m];
         sp.tail = moved;
-        sp.tip = moved + field.toBoundary(moved, glm::normalize(d)) * glm::normalize(d);
+        sp.tip = moved + field.toBoundary(moved, unit) * unit;
     }
 }
 

@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include <algorithm>
+#include <cctype>
 #include <cstdint>
 #include <cstdio>
 
@@ -196,6 +197,13 @@ std::string formatNumber(double value)
     std::ostringstream out;
     out << value;  // the default stream format: %g with 6 digits
     return out.str();
+}
+
+std::string lowerCase(std::string_view s)
+{
+    std::string out(s);
+    for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return out;
 }
 
 }  // namespace mgr

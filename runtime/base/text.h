@@ -33,6 +33,7 @@ bool isUtf8(std::string_view s);        // well-formed UTF-8: no stray, overlong
 
 // `s` without leading and trailing white space, and every run of white space inside as one ' '.
 std::string collapseSpace(std::string_view s);
+std::string lowerCase(std::string_view s);  // ASCII letters only
 std::string_view trim(std::string_view s);
 
 // Human-readable byte count: "12.5 MiB".

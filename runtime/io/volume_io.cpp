@@ -273,12 +273,6 @@ struct NrrdFieldLine {
     std::string key, value;
 };
 
-std::string lowerCase(std::string text)
-{
-    for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return text;
-}
-
 std::vector<NrrdFieldLine> nrrdFields(const std::string& header)
 {
     std::vector<NrrdFieldLine> fields;
@@ -319,8 +313,8 @@ void checkNrrdHeader(const fs::path& path)
     const NrrdFieldLine* sizes = findNrrdField(fields, "sizes");
     if (!dimension || !sizes) return;  // teem names what is missing
     const auto at = [&](const NrrdFieldLine& field) { return quoted(path) + ":" + std::to_string(field.line) + ": "; };
-    if (!isInteger(dimension->value) || dimension->value.size() > 2 || std::stoi(dimension->value) < 1 ||
-        std::stoi(dimension->value) > 16)
+    const int axes = isInteger(dimension->value) && dimension->value.size() <= 2 ? std::stoi(dimension->value) : 0;
+    if (axes < 1 || axes > 16)
         throw IoError(at(*dimension) + "dimension '" + dimension->value + "' is not a whole number from 1 to 16");
     std::vector<std::string> words;
     std::istringstream in(sizes->value);
@@ -328,7 +322,7 @@ void checkNrrdHeader(const fs::path& path)
     for (const auto& word : words)
         if (!isInteger(word) || word[0] == '-' || word[0] == '+')
             throw IoError(at(*sizes) + "sizes '" + sizes->value + "': '" + word + "' is not a whole number");
-    if (words.size() != static_cast<size_t>(std::stoi(dimension->value)))
+    if (words.size() != static_cast<size_t>(axes))
         throw IoError(at(*sizes) + "sizes '" + sizes->value + "' gives " + std::to_string(words.size()) + " sizes for dimension " +
                       dimension->value);
 }
