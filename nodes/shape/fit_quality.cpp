@@ -170,6 +170,98 @@ bool trianglesCross(const std::array<glm::dvec3, 3>& a, const std::array<glm::dv
     return false;
 }
 
+// An axis-aligned box, and every pair of the listed boxes that overlap, each once: a bounding
+// volume hierarchy split at the median along its longest side, walked against itself (faces of
+// any size, unlike a uniform grid, where one long face is listed in many cells).
+struct Box {
+    glm::dvec3 lo{0.0}, hi{0.0};
+    bool overlaps(const Box& o) const { return !glm::any(glm::lessThan(hi, o.lo)) && !glm::any(glm::lessThan(o.hi, lo)); }
+};
+
+class BoxTree {
+public:
+    BoxTree(const std::vector<Box>& boxes, std::vector<size_t> items) : boxes_(boxes), items_(std::move(items))
+    {
+        if (!items_.empty()) build(0, items_.size());
+    }
+    template <class Visit> void pairs(Visit visit) const
+    {
+        if (!nodes_.empty()) within(0, visit);
+    }
+
+private:
+    struct Node {
+        Box box;
+        size_t first = 0, count = 0;  // a leaf's items
+        int left = -1, right = -1;
+    };
+    static constexpr size_t kLeaf = 8;
+
+    int build(size_t first, size_t end)
+    {
+        const int at = static_cast<int>(nodes_.size());
+        nodes_.push_back({});
+        Box box = boxes_[items_[first]];
+        for (size_t i = first; i < end; ++i) box.lo = glm::min(box.lo, boxes_[items_[i]].lo), box.hi = glm::max(box.hi, boxes_[items_[i]].hi);
+        nodes_[static_cast<size_t>(at)].box = box;
+        if (end - first <= kLeaf) {
+            nodes_[static_cast<size_t>(at)].first = first, nodes_[static_cast<size_t>(at)].count = end - first;
+            return at;
+        }
+        const glm::dvec3 side = box.hi - box.lo;
+        const int axis = side.x >= side.y && side.x >= side.z ? 0 : side.y >= side.z ? 1 : 2;
+        const size_t middle = first + (end - first) / 2;
+        std::nth_element(items_.begin() + static_cast<long>(first), items_.begin() + static_cast<long>(middle), items_.begin() + static_cast<long>(end),
+                         [&](size_t a, size_t b) { return boxes_[a].lo[axis] + boxes_[a].hi[axis] < boxes_[b].lo[axis] + boxes_[b].hi[axis]; });
+        const int left = build(first, middle), right = build(middle, end);
+        nodes_[static_cast<size_t>(at)].left = left, nodes_[static_cast<size_t>(at)].right = right;
+        return at;
+    }
+    const Node& node(int i) const { return nodes_[static_cast<size_t>(i)]; }
+    template <class Visit> void within(int n, Visit& visit) const
+    {
+        const Node& a = node(n);
+        if (a.left < 0) {
+            for (size_t x = a.first; x < a.first + a.count; ++x)
+                for (size_t y = x + 1; y < a.first + a.count; ++y) test(items_[x], items_[y], visit);
+            return;
+        }
+        within(a.left, visit);
+        within(a.right, visit);
+        across(a.left, a.right, visit);
+    }
+    template <class Visit> void across(int m, int n, Visit& visit) const
+    {
+        const Node &a = node(m), &b = node(n);
+        if (!a.box.overlaps(b.box)) return;
+        const bool aLeaf = a.left < 0, bLeaf = b.left < 0;
+        if (aLeaf && bLeaf) {
+            for (size_t x = a.first; x < a.first + a.count; ++x)
+                for (size_t y = b.first; y < b.first + b.count; ++y) test(items_[x], items_[y], visit);
+        } else if (bLeaf || (!aLeaf && extent(a.box) >= extent(b.box))) {  // the larger is split
+            across(a.left, n, visit);
+            across(a.right, n, visit);
+        } else {
+            across(m, b.left, visit);
+            across(m, b.right, visit);
+        }
+    }
+    template <class Visit> void test(size_t f, size_t g, Visit& visit) const
+    {
+        if (boxes_[f].overlaps(boxes_[g])) visit(std::min(f, g), std::max(f, g));
+    }
+    static double extent(const Box& b) { return glm::dot(b.hi - b.lo, glm::dvec3(1.0)); }
+
+    const std::vector<Box>& boxes_;
+    std::vector<size_t> items_;
+    std::vector<Node> nodes_;
+};
+
+template <class Visit> void overlappingPairs(const std::vector<Box>& boxes, std::vector<size_t> items, Visit visit)
+{
+    BoxTree(boxes, std::move(items)).pairs(visit);
+}
+
 }  // namespace
 
 double windingNumber(const Mesh& m, const glm::dvec3& p)
@@ -196,13 +288,11 @@ std::vector<std::uint8_t> surfaceDefects(const Mesh& m)
     const bool medial = m.medial.size() == m.positions.size();
     std::vector<std::array<glm::dvec3, 3>> faces(m.triangles.size());
     std::vector<bool> usable(m.triangles.size(), false);
-    glm::dvec3 lo(1e30);
     for (size_t f = 0; f < m.triangles.size(); ++f) {
         glm::dvec3 spoke(0);
         for (int c = 0; c < 3; ++c) {
             const unsigned v = m.triangles[f][c];
             faces[f][static_cast<size_t>(c)] = glm::dvec3(m.positions[v]);
-            lo = glm::min(lo, faces[f][static_cast<size_t>(c)]);
             if (medial) spoke += glm::dvec3(m.positions[v] - m.medial[v]);
         }
         const glm::dvec3 n = glm::cross(faces[f][1] - faces[f][0], faces[f][2] - faces[f][0]);
@@ -212,42 +302,29 @@ std::vector<std::uint8_t> surfaceDefects(const Mesh& m)
         // surface, where the sign of n . spoke is noise; a face turned over faces its spokes.
         if (medial && glm::length(spoke) > 0 && glm::dot(glm::normalize(n), glm::normalize(spoke)) < -0.25) out[f] = 1;
     }
-    // Crossings, through a grid of cells about four faces wide.
-    const double size = std::max(1e-6, 4.0 * std::sqrt(mean));
-    auto cellOf = [&](const glm::dvec3& p) { return glm::ivec3(glm::floor((p - lo) / size)); };
-    auto key = [](const glm::ivec3& c) {
-        return (static_cast<std::int64_t>(c.x) << 42) | (static_cast<std::int64_t>(c.y) << 21) | static_cast<std::int64_t>(c.z);
-    };
-    std::unordered_map<std::int64_t, std::vector<size_t>> grid;
-    std::vector<glm::dvec3> low(faces.size()), high(faces.size());
+    // Crossings: every pair of usable faces whose boxes overlap and that share no corner.
+    std::vector<Box> boxes(faces.size());
+    std::vector<size_t> listed;
     for (size_t f = 0; f < faces.size(); ++f) {
         if (!usable[f]) continue;
-        glm::dvec3 l = faces[f][0], h = l;
-        for (const auto& p : faces[f]) l = glm::min(l, p), h = glm::max(h, p);
-        low[f] = l, high[f] = h;
-        const glm::ivec3 a = cellOf(l), b = cellOf(h);
-        for (int z = a.z; z <= b.z; ++z)
-            for (int y = a.y; y <= b.y; ++y)
-                for (int x = a.x; x <= b.x; ++x) grid[key({x, y, z})].push_back(f);
+        listed.push_back(f);
+        boxes[f] = {faces[f][0], faces[f][0]};
+        for (const auto& p : faces[f]) boxes[f].lo = glm::min(boxes[f].lo, p), boxes[f].hi = glm::max(boxes[f].hi, p);
     }
+    const double near = std::pow(1e-3 * std::sqrt(mean), 2.0);
     auto shareCorner = [&](size_t f, size_t g) {
+        for (int c = 0; c < 3; ++c)
+            for (int d = 0; d < 3; ++d)
+                if (m.triangles[f][c] == m.triangles[g][d]) return true;
         for (const auto& p : faces[f])
             for (const auto& q : faces[g])
-                if (glm::length(p - q) <= 1e-3 * std::sqrt(mean)) return true;  // one point, but for rounding
+                if (glm::dot(p - q, p - q) <= near) return true;  // one point, but for rounding
         return false;
     };
-    for (const auto& cell : grid) {
-        const std::vector<size_t>& list = cell.second;
-        for (size_t x = 0; x < list.size(); ++x)
-            for (size_t y = x + 1; y < list.size(); ++y) {
-                const size_t f = list[x], g = list[y];
-                if (glm::any(glm::lessThan(high[f], low[g])) || glm::any(glm::lessThan(high[g], low[f]))) continue;
-                // A pair whose boxes share several cells is tested in one: where their overlap starts.
-                if (key(cellOf(glm::max(low[f], low[g]))) != cell.first) continue;
-                if ((out[f] && out[g]) || shareCorner(f, g) || !trianglesCross(faces[f], faces[g])) continue;
-                out[f] = 1, out[g] = 1;
-            }
-    }
+    overlappingPairs(boxes, listed, [&](size_t f, size_t g) {
+        if ((out[f] && out[g]) || shareCorner(f, g) || !trianglesCross(faces[f], faces[g])) return;
+        out[f] = 1, out[g] = 1;
+    });
     return out;
 }
 
@@ -301,33 +378,27 @@ struct Jacobians {
     int majority = 1;       // the model's orientation: +1 or -1
 };
 
-Jacobians jacobians(const MedialModel& model, int density)
+Jacobians jacobians(const MedialModel::Dense& d, int spokes, int density)
 {
-    const MedialModel::Dense d = model.dense(density);
-    const int spokes = model.spokesPerRow();
     Jacobians out;
-    const double h = 1e-3;
     for (int i = 0; i + 1 < d.rows; ++i)
         for (int k = 0; k < d.around; ++k) {
             const int k1 = (k + 1) % d.around;
-            auto at = [&](double a, double b, double t) {
-                auto bl = [&](const glm::vec3& p00, const glm::vec3& p01, const glm::vec3& p10, const glm::vec3& p11) {
-                    return glm::mix(glm::mix(glm::dvec3(p00), glm::dvec3(p01), b), glm::mix(glm::dvec3(p10), glm::dvec3(p11), b), a);
-                };
-                const glm::dvec3 tail = bl(d.tail(i, k), d.tail(i, k1), d.tail(i + 1, k), d.tail(i + 1, k1));
-                const glm::dvec3 tip = bl(d.tip(i, k), d.tip(i, k1), d.tip(i + 1, k), d.tip(i + 1, k1));
-                return glm::mix(tail, tip, t);
-            };
+            // Tails and tips bilinear over the cell, x = mix(tail, tip, t): its derivatives exactly.
+            const glm::dvec3 t00(d.tail(i, k)), t01(d.tail(i, k1)), t10(d.tail(i + 1, k)), t11(d.tail(i + 1, k1));
+            const glm::dvec3 p00(d.tip(i, k)), p01(d.tip(i, k1)), p10(d.tip(i + 1, k)), p11(d.tip(i + 1, k1));
             const int cell = (i / density) * spokes + (k / density);
             for (const double a : {0.25, 0.75})
-                for (const double b : {0.25, 0.75})
+                for (const double b : {0.25, 0.75}) {
+                    const glm::dvec3 tail = glm::mix(glm::mix(t00, t01, b), glm::mix(t10, t11, b), a);
+                    const glm::dvec3 tip = glm::mix(glm::mix(p00, p01, b), glm::mix(p10, p11, b), a);
+                    const glm::dvec3 tailA = glm::mix(t10, t11, b) - glm::mix(t00, t01, b), tipA = glm::mix(p10, p11, b) - glm::mix(p00, p01, b);
+                    const glm::dvec3 tailB = glm::mix(t01 - t00, t11 - t10, a), tipB = glm::mix(p01 - p00, p11 - p10, a);
                     for (const double t : {0.1, 0.55, 1.0}) {
-                        const glm::dvec3 da = (at(a + h, b, t) - at(a - h, b, t)) / (2 * h);
-                        const glm::dvec3 db = (at(a, b + h, t) - at(a, b - h, t)) / (2 * h);
-                        const glm::dvec3 dt = (at(a, b, std::min(1.0, t + h)) - at(a, b, t - h)) / (std::min(1.0, t + h) - (t - h));
-                        out.dets.push_back(glm::dot(da, glm::cross(db, dt)));
+                        out.dets.push_back(glm::dot(glm::mix(tailA, tipA, t), glm::cross(glm::mix(tailB, tipB, t), tip - tail)));
                         out.cell.push_back(cell);
                     }
+                }
         }
     if (out.dets.empty()) return out;
     std::vector<double> sizes;
@@ -344,7 +415,7 @@ Jacobians jacobians(const MedialModel& model, int density)
 
 double mapFoldShare(const MedialModel& model, int density)
 {
-    const Jacobians j = jacobians(model, density);
+    const Jacobians j = jacobians(model.dense(density), model.spokesPerRow(), density);
     size_t signed_ = 0, minority = 0;
     for (double v : j.dets) {
         if (std::abs(v) <= j.tiny) continue;
@@ -357,12 +428,12 @@ double mapFoldShare(const MedialModel& model, int density)
 std::vector<std::uint8_t> foldedCells(const MedialModel& model, int density)
 {
     std::vector<std::uint8_t> out(model.rows.size() > 0 ? (model.rows.size() - 1) * static_cast<size_t>(model.spokesPerRow()) : 0, 0);
-    const Jacobians j = jacobians(model, density);
+    const MedialModel::Dense d = model.dense(density);
+    const Jacobians j = jacobians(d, model.spokesPerRow(), density);
     for (size_t s = 0; s < j.dets.size(); ++s)
         if (std::abs(j.dets[s]) > j.tiny && (j.dets[s] > 0 ? 1 : -1) != j.majority) out[static_cast<size_t>(j.cell[s])] = 1;
     // What the samples can miss between them: boundary faces turned over or crossing.
-    const MedialModel::Dense d = model.dense(density);
-    const std::vector<std::uint8_t> faces = surfaceDefects(model.surface(1.0f, density));
+    const std::vector<std::uint8_t> faces = surfaceDefects(MedialModel::surface(d, 1.0f));
     for (size_t f = 0; f < faces.size(); ++f) {
         const int vertex = static_cast<int>(f / 2), row = vertex / d.around / density, k = vertex % d.around;
         if (faces[f]) out[static_cast<size_t>(row * model.spokesPerRow() + k / density)] = 1;

@@ -628,20 +628,29 @@ Section sectionOf(const LabelField& field, const Lift& lift, float reach, const 
     const int half = std::max(4, static_cast<int>(std::ceil(reach / h)));
     const int side = 2 * half + 1;
     auto coord = [&](int i) { return static_cast<float>(i - half) * h; };
-    std::vector<std::uint8_t> in(static_cast<size_t>(side * side));
-    for (int y = 0; y < side; ++y)
-        for (int x = 0; x < side; ++x) {
-            const glm::vec3 p = lift.world({coord(x), coord(y)});
-            in[static_cast<size_t>(y * side + x)] = field.at(p) >= 0.5f && band.contains(p);
+    // Whether a sample is in the label and the band, found when first asked: only the piece
+    // of the section nearest c is used, and the square may be far larger (reach is the object's).
+    std::vector<std::int8_t> in(static_cast<size_t>(side * side), -1);
+    auto inside = [&](int i) {
+        std::int8_t& known = in[static_cast<size_t>(i)];
+        if (known < 0) {
+            const glm::vec3 p = lift.world({coord(i % side), coord(i / side)});
+            known = field.at(p) >= 0.5f && band.contains(p);
         }
-    // The piece of the section nearest c, by breadth-first geodesic distance (8-neighbourhood).
+        return known == 1;
+    };
+    // The piece of the section nearest c: its sample nearest c (the first in row order of those
+    // as near), searched in square rings about c until a ring lies farther out than the best.
     int seed = -1;
     float best = 1e30f;
-    for (int i = 0; i < side * side; ++i)
-        if (in[static_cast<size_t>(i)]) {
-            const float d = std::hypot(coord(i % side), coord(i / side));
-            if (d < best) best = d, seed = i;
-        }
+    for (int r = 0; r <= half && static_cast<float>(r) * h <= best; ++r)
+        for (int y = half - r; y <= half + r; ++y)
+            for (int x = half - r; x <= half + r; x += (y == half - r || y == half + r || r == 0) ? 1 : 2 * r) {
+                const int i = y * side + x;
+                if (!inside(i)) continue;
+                const float d = std::hypot(coord(x), coord(y));
+                if (d < best || (d == best && i < seed)) best = d, seed = i;
+            }
     Section s;
     if (seed < 0) return s;
     auto distances = [&](int from) {
@@ -660,7 +669,7 @@ Section sectionOf(const LabelField& field, const Lift& lift, float reach, const 
                     const int qx = px + dx, qy = py + dy;
                     if ((!dx && !dy) || qx < 0 || qy < 0 || qx >= side || qy >= side) continue;
                     const int q = qy * side + qx;
-                    if (!in[static_cast<size_t>(q)]) continue;
+                    if (!inside(q)) continue;
                     const float nd = dist + h * ((dx && dy) ? 1.41421356f : 1.0f);
                     if (d[static_cast<size_t>(q)] < 0 || nd < d[static_cast<size_t>(q)]) d[static_cast<size_t>(q)] = nd, queue.push({nd, q});
                 }
@@ -670,14 +679,15 @@ Section sectionOf(const LabelField& field, const Lift& lift, float reach, const 
     // The section's own across direction: its principal axis, signed along n, which the caller
     // carries from row to row (so a sheet that twists is followed, and v keeps its side).
     const std::vector<float> fromSeed = distances(seed);
+    std::vector<int> piece;  // its samples, in row order
+    for (int i = 0; i < side * side; ++i)
+        if (fromSeed[static_cast<size_t>(i)] >= 0) piece.push_back(i);
     glm::dvec2 mean(0.0);
     int samples = 0;
-    for (int i = 0; i < side * side; ++i)
-        if (fromSeed[static_cast<size_t>(i)] >= 0) mean += glm::dvec2(coord(i % side), coord(i / side)), ++samples;
+    for (const int i : piece) mean += glm::dvec2(coord(i % side), coord(i / side)), ++samples;
     mean /= static_cast<double>(samples);
     double sxx = 0, sxy = 0, syy = 0;
-    for (int i = 0; i < side * side; ++i) {
-        if (fromSeed[static_cast<size_t>(i)] < 0) continue;
+    for (const int i : piece) {
         const glm::dvec2 d = glm::dvec2(coord(i % side), coord(i / side)) - mean;
         sxx += d.x * d.x, sxy += d.x * d.y, syy += d.y * d.y;
     }
@@ -692,8 +702,7 @@ Section sectionOf(const LabelField& field, const Lift& lift, float reach, const 
     // Its ends: the extreme points along that axis.
     int p = seed, q = seed;
     auto along = [&](int i) { return glm::dot(glm::vec2(coord(i % side), coord(i / side)), axis); };
-    for (int i = 0; i < side * side; ++i) {
-        if (fromSeed[static_cast<size_t>(i)] < 0) continue;
+    for (const int i : piece) {
         if (along(i) < along(p)) p = i;
         if (along(i) > along(q)) q = i;
     }
@@ -703,8 +712,7 @@ Section sectionOf(const LabelField& field, const Lift& lift, float reach, const 
     // its level lines (the directions through the sheet) never cross.
     std::vector<float> w(in.size(), -1.0f);
     std::vector<std::uint8_t> fixed(in.size(), 0);
-    for (int i = 0; i < side * side; ++i) {
-        if (fromP[static_cast<size_t>(i)] < 0) continue;
+    for (const int i : piece) {
         w[static_cast<size_t>(i)] = fromP[static_cast<size_t>(i)] / std::max(1e-6f, fromP[static_cast<size_t>(i)] + fromQ[static_cast<size_t>(i)]);
         if (fromP[static_cast<size_t>(i)] <= 1.01f * h) w[static_cast<size_t>(i)] = 0, fixed[static_cast<size_t>(i)] = 1;
         if (fromQ[static_cast<size_t>(i)] <= 1.01f * h) w[static_cast<size_t>(i)] = 1, fixed[static_cast<size_t>(i)] = 1;
@@ -716,8 +724,8 @@ Section sectionOf(const LabelField& field, const Lift& lift, float reach, const 
         return w[static_cast<size_t>(j)] >= 0 ? j : -1;
     };
     std::vector<int> free;  // the section's samples that are not held at 0 or 1
-    for (int i = 0; i < side * side; ++i)
-        if (w[static_cast<size_t>(i)] >= 0 && !fixed[static_cast<size_t>(i)]) free.push_back(i);
+    for (const int i : piece)
+        if (!fixed[static_cast<size_t>(i)]) free.push_back(i);
     for (int iteration = 0; iteration < 400; ++iteration) {
         float change = 0;
         for (const int i : free) {
@@ -737,9 +745,8 @@ Section sectionOf(const LabelField& field, const Lift& lift, float reach, const 
     const int bins = std::clamp(static_cast<int>(width / field.voxel()), 4, 80);
     std::vector<glm::dvec2> sum(static_cast<size_t>(bins), glm::dvec2(0.0)), grad(static_cast<size_t>(bins), glm::dvec2(0.0));
     std::vector<int> count(static_cast<size_t>(bins), 0);
-    for (int i = 0; i < side * side; ++i) {
+    for (const int i : piece) {
         const float wi = w[static_cast<size_t>(i)];
-        if (!(wi >= 0)) continue;  // outside the section (or no value)
         const size_t bin = static_cast<size_t>(std::clamp(static_cast<int>(std::min(wi, 1.0f) * static_cast<float>(bins)), 0, bins - 1));
         sum[bin] += glm::dvec2(coord(i % side), coord(i / side));
         ++count[bin];

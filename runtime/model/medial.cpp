@@ -100,16 +100,27 @@ glm::vec3 aroundRing(const MedialRow& row, float v, bool tip)
     return catmullRom(p(k - 1), p(k), p(k + 1), p(k + 2), x - static_cast<float>(k));
 }
 
-glm::vec3 evaluate(const std::vector<MedialRow>& rows, float u, float v, bool tip)
+// Catmull-Rom along the rows at fraction f between rows i and i + 1, through ring(j) for the
+// rows j; at the ends the missing neighbour is mirrored so the curve keeps its direction there.
+template <class Ring> glm::vec3 betweenRows(Ring ring, int n, int i, float f)
 {
-    const auto [i, f] = rowAt(rows, u);
-    const int n = static_cast<int>(rows.size());
-    auto ring = [&](int j) { return aroundRing(rows[static_cast<size_t>(std::clamp(j, 0, n - 1))], v, tip); };
-    // At the ends, mirror the missing neighbour so the curve keeps its direction there.
     const glm::vec3 p1 = ring(i), p2 = ring(i + 1);
     const glm::vec3 p0 = i > 0 ? ring(i - 1) : 2.0f * p1 - p2;
     const glm::vec3 p3 = i + 2 < n ? ring(i + 2) : 2.0f * p2 - p1;
     return catmullRom(p0, p1, p2, p3, f);
+}
+
+glm::vec3 evaluate(const std::vector<MedialRow>& rows, float u, float v, bool tip)
+{
+    const auto [i, f] = rowAt(rows, u);
+    const int n = static_cast<int>(rows.size());
+    return betweenRows([&](int j) { return aroundRing(rows[static_cast<size_t>(std::clamp(j, 0, n - 1))], v, tip); }, n, i, f);
+}
+
+// The same from rings sampled at `around` values of v per row (row-major).
+glm::vec3 alongRows(const std::vector<glm::vec3>& rings, int n, int around, int i, int k, float f)
+{
+    return betweenRows([&](int j) { return rings[static_cast<size_t>(std::clamp(j, 0, n - 1) * around + k)]; }, n, i, f);
 }
 
 }  // namespace
@@ -129,17 +140,31 @@ MedialModel::Dense MedialModel::dense(int density) const
         d.u.push_back(glm::mix(rows[static_cast<size_t>(row)].u, rows[static_cast<size_t>(row + 1)].u, f));
     }
     for (int k = 0; k < d.around; ++k) d.v.push_back(static_cast<float>(k) / static_cast<float>(d.around));
-    for (int i = 0; i < d.rows; ++i)
+    // Each row's ring at each v once (what evaluate() would compute four times per sample).
+    std::vector<glm::vec3> tailRing(static_cast<size_t>(n * d.around)), tipRing(tailRing.size());
+    for (int j = 0; j < n; ++j)
         for (int k = 0; k < d.around; ++k) {
-            d.tails.push_back(medial(d.u[static_cast<size_t>(i)], d.v[static_cast<size_t>(k)]));
-            d.tips.push_back(boundary(d.u[static_cast<size_t>(i)], d.v[static_cast<size_t>(k)]));
+            const size_t at = static_cast<size_t>(j * d.around + k);
+            tailRing[at] = aroundRing(rows[static_cast<size_t>(j)], d.v[static_cast<size_t>(k)], false);
+            tipRing[at] = aroundRing(rows[static_cast<size_t>(j)], d.v[static_cast<size_t>(k)], true);
         }
+    d.tails.resize(static_cast<size_t>(d.rows * d.around));
+    d.tips.resize(d.tails.size());
+    for (int i = 0; i < d.rows; ++i) {
+        const auto [row, f] = rowAt(rows, d.u[static_cast<size_t>(i)]);
+        for (int k = 0; k < d.around; ++k) {
+            const size_t out = static_cast<size_t>(i * d.around + k);
+            d.tails[out] = alongRows(tailRing, n, d.around, row, k, f);
+            d.tips[out] = alongRows(tipRing, n, d.around, row, k, f);
+        }
+    }
     return d;
 }
 
-Mesh MedialModel::surface(float t, int density) const
+Mesh MedialModel::surface(float t, int density) const { return surface(dense(density), t); }
+
+Mesh MedialModel::surface(const Dense& d, float t)
 {
-    const Dense d = dense(density);
     Mesh m;
     for (int i = 0; i < d.rows; ++i)
         for (int k = 0; k < d.around; ++k) {

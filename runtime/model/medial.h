@@ -91,6 +91,7 @@ public:
     // The surface at constant t (1: the boundary; the seed's AddLayer onion skins otherwise),
     // with per-vertex (u, v, t) and medial positions; normals point outward.
     Mesh surface(float t, int density) const;
+    static Mesh surface(const Dense& dense, float t);
 };
 
 // Catmull-Rom through p1..p2 (p0 and p3 are the neighbours), f in [0, 1].
