@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
 #include <future>
 #include <numeric>
 #include <unordered_map>
@@ -149,8 +150,10 @@ void measureCoverage(const MedialModel& model, const Labels& labels, int value, 
     q.roundTrip = modelVoxels ? static_cast<double>(back) / static_cast<double>(modelVoxels) : 0.0;
 }
 
-// Möller-Trumbore: whether the open segment pq passes through the inside of triangle abc.
-bool segmentCrosses(const glm::dvec3& p, const glm::dvec3& q, const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c)
+// Möller-Trumbore: whether the open segment pq passes through the inside of triangle abc, at
+// more than `near` of its length from either end.
+bool segmentCrosses(const glm::dvec3& p, const glm::dvec3& q, const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
+                    double near = 1e-6)
 {
     const glm::dvec3 e1 = b - a, e2 = c - a, d = q - p, h = glm::cross(d, e2);
     const double det = glm::dot(e1, h);
@@ -158,108 +161,29 @@ bool segmentCrosses(const glm::dvec3& p, const glm::dvec3& q, const glm::dvec3& 
     const glm::dvec3 s = p - a, qs = glm::cross(s, e1);
     const double u = glm::dot(s, h) / det, v = glm::dot(d, qs) / det, t = glm::dot(e2, qs) / det;
     const double in = 1e-6;
-    return u > in && v > in && u + v < 1 - in && t > in && t < 1 - in;
+    return u > in && v > in && u + v < 1 - in && t > near && t < 1 - near;
+}
+
+// Whether all of triangle a lies clearly on one side of triangle b's plane: then neither can
+// cross the other.
+bool oneSide(const std::array<glm::dvec3, 3>& a, const std::array<glm::dvec3, 3>& b)
+{
+    const glm::dvec3 n = glm::cross(b[1] - b[0], b[2] - b[0]);
+    double scale = 0;
+    for (const auto& p : a) scale = std::max(scale, glm::length(p - b[0]));
+    const double margin = 1e-9 * glm::length(n) * scale;
+    const double d0 = glm::dot(n, a[0] - b[0]), d1 = glm::dot(n, a[1] - b[0]), d2 = glm::dot(n, a[2] - b[0]);
+    return (d0 > margin && d1 > margin && d2 > margin) || (d0 < -margin && d1 < -margin && d2 < -margin);
 }
 
 // Whether two triangles that share no corner intersect: an edge of one crosses the other.
 bool trianglesCross(const std::array<glm::dvec3, 3>& a, const std::array<glm::dvec3, 3>& b)
 {
+    if (oneSide(a, b) || oneSide(b, a)) return false;
     for (int k = 0; k < 3; ++k)
         if (segmentCrosses(a[k], a[(k + 1) % 3], b[0], b[1], b[2]) || segmentCrosses(b[k], b[(k + 1) % 3], a[0], a[1], a[2]))
             return true;
     return false;
-}
-
-// An axis-aligned box, and every pair of the listed boxes that overlap, each once: a bounding
-// volume hierarchy split at the median along its longest side, walked against itself (faces of
-// any size, unlike a uniform grid, where one long face is listed in many cells).
-struct Box {
-    glm::dvec3 lo{0.0}, hi{0.0};
-    bool overlaps(const Box& o) const { return !glm::any(glm::lessThan(hi, o.lo)) && !glm::any(glm::lessThan(o.hi, lo)); }
-};
-
-class BoxTree {
-public:
-    BoxTree(const std::vector<Box>& boxes, std::vector<size_t> items) : boxes_(boxes), items_(std::move(items))
-    {
-        if (!items_.empty()) build(0, items_.size());
-    }
-    template <class Visit> void pairs(Visit visit) const
-    {
-        if (!nodes_.empty()) within(0, visit);
-    }
-
-private:
-    struct Node {
-        Box box;
-        size_t first = 0, count = 0;  // a leaf's items
-        int left = -1, right = -1;
-    };
-    static constexpr size_t kLeaf = 8;
-
-    int build(size_t first, size_t end)
-    {
-        const int at = static_cast<int>(nodes_.size());
-        nodes_.push_back({});
-        Box box = boxes_[items_[first]];
-        for (size_t i = first; i < end; ++i) box.lo = glm::min(box.lo, boxes_[items_[i]].lo), box.hi = glm::max(box.hi, boxes_[items_[i]].hi);
-        nodes_[static_cast<size_t>(at)].box = box;
-        if (end - first <= kLeaf) {
-            nodes_[static_cast<size_t>(at)].first = first, nodes_[static_cast<size_t>(at)].count = end - first;
-            return at;
-        }
-        const glm::dvec3 side = box.hi - box.lo;
-        const int axis = side.x >= side.y && side.x >= side.z ? 0 : side.y >= side.z ? 1 : 2;
-        const size_t middle = first + (end - first) / 2;
-        std::nth_element(items_.begin() + static_cast<long>(first), items_.begin() + static_cast<long>(middle), items_.begin() + static_cast<long>(end),
-                         [&](size_t a, size_t b) { return boxes_[a].lo[axis] + boxes_[a].hi[axis] < boxes_[b].lo[axis] + boxes_[b].hi[axis]; });
-        const int left = build(first, middle), right = build(middle, end);
-        nodes_[static_cast<size_t>(at)].left = left, nodes_[static_cast<size_t>(at)].right = right;
-        return at;
-    }
-    const Node& node(int i) const { return nodes_[static_cast<size_t>(i)]; }
-    template <class Visit> void within(int n, Visit& visit) const
-    {
-        const Node& a = node(n);
-        if (a.left < 0) {
-            for (size_t x = a.first; x < a.first + a.count; ++x)
-                for (size_t y = x + 1; y < a.first + a.count; ++y) test(items_[x], items_[y], visit);
-            return;
-        }
-        within(a.left, visit);
-        within(a.right, visit);
-        across(a.left, a.right, visit);
-    }
-    template <class Visit> void across(int m, int n, Visit& visit) const
-    {
-        const Node &a = node(m), &b = node(n);
-        if (!a.box.overlaps(b.box)) return;
-        const bool aLeaf = a.left < 0, bLeaf = b.left < 0;
-        if (aLeaf && bLeaf) {
-            for (size_t x = a.first; x < a.first + a.count; ++x)
-                for (size_t y = b.first; y < b.first + b.count; ++y) test(items_[x], items_[y], visit);
-        } else if (bLeaf || (!aLeaf && extent(a.box) >= extent(b.box))) {  // the larger is split
-            across(a.left, n, visit);
-            across(a.right, n, visit);
-        } else {
-            across(m, b.left, visit);
-            across(m, b.right, visit);
-        }
-    }
-    template <class Visit> void test(size_t f, size_t g, Visit& visit) const
-    {
-        if (boxes_[f].overlaps(boxes_[g])) visit(std::min(f, g), std::max(f, g));
-    }
-    static double extent(const Box& b) { return glm::dot(b.hi - b.lo, glm::dvec3(1.0)); }
-
-    const std::vector<Box>& boxes_;
-    std::vector<size_t> items_;
-    std::vector<Node> nodes_;
-};
-
-template <class Visit> void overlappingPairs(const std::vector<Box>& boxes, std::vector<size_t> items, Visit visit)
-{
-    BoxTree(boxes, std::move(items)).pairs(visit);
 }
 
 }  // namespace
@@ -276,6 +200,80 @@ double windingNumber(const Mesh& m, const glm::dvec3& p)
         sum += 2.0 * std::atan2(numerator, denominator);
     }
     return sum / (4.0 * 3.14159265358979323846);
+}
+
+namespace {
+
+// Whether a mesh is closed: its corners welded where they lie within rounding of each other
+// (a model's end cap, one point evaluated from many spokes), every edge is run as often one way
+// as the other (faces of no area count for nothing either way).
+bool isClosed(const Mesh& m)
+{
+    std::vector<unsigned> weld(m.positions.size());
+    std::iota(weld.begin(), weld.end(), 0u);
+    std::function<unsigned(unsigned)> root = [&](unsigned a) { return weld[a] == a ? a : weld[a] = root(weld[a]); };
+    {
+        glm::vec3 lo(1e30f), hi(-1e30f);
+        for (const auto& p : m.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
+        const float near = 1e-6f * glm::length(hi - lo) + 1e-6f;
+        std::vector<unsigned> order(m.positions.size());
+        std::iota(order.begin(), order.end(), 0u);
+        std::sort(order.begin(), order.end(), [&](unsigned a, unsigned b) { return m.positions[a].x < m.positions[b].x; });
+        for (size_t i = 0; i < order.size(); ++i)
+            for (size_t j = i + 1; j < order.size() && m.positions[order[j]].x - m.positions[order[i]].x <= near; ++j) {
+                const glm::vec3 d = glm::abs(m.positions[order[j]] - m.positions[order[i]]);
+                if (d.y <= near && d.z <= near) weld[root(order[j])] = root(order[i]);
+            }
+    }
+    std::vector<std::pair<unsigned, unsigned>> forward, backward;
+    for (const auto& t : m.triangles)
+        for (int c = 0; c < 3; ++c) {
+            const unsigned a = root(t[c]), b = root(t[(c + 1) % 3]);
+            if (a != b) forward.emplace_back(a, b), backward.emplace_back(b, a);
+        }
+    std::sort(forward.begin(), forward.end());
+    std::sort(backward.begin(), backward.end());
+    return forward == backward;
+}
+
+}  // namespace
+
+WindingQuery::WindingQuery(const Mesh& surface) : mesh_(surface), closed_(isClosed(surface))
+{
+    boxes_.resize(surface.triangles.size());
+    std::vector<size_t> items(boxes_.size());
+    Box all{glm::dvec3(1e30), glm::dvec3(-1e30)};
+    for (size_t f = 0; f < boxes_.size(); ++f) {
+        const auto& t = surface.triangles[f];
+        const glm::dvec3 a(surface.positions[t.x]), b(surface.positions[t.y]), c(surface.positions[t.z]);
+        boxes_[f] = {glm::min(a, glm::min(b, c)), glm::max(a, glm::max(b, c))};
+        all.lo = glm::min(all.lo, boxes_[f].lo), all.hi = glm::max(all.hi, boxes_[f].hi);
+        items[f] = f;
+    }
+    reach_ = boxes_.empty() ? 0.0 : 2.0 * glm::length(all.hi - all.lo) + 1.0;
+    tree_ = std::make_unique<BoxTree>(boxes_, std::move(items));
+}
+
+WindingQuery::~WindingQuery() = default;
+
+double WindingQuery::at(const glm::dvec3& p) const
+{
+    if (!closed_) return windingNumber(mesh_, p);
+    // Three directions no grid or axis of a model lines up with.
+    static const std::array<glm::dvec3, 3> rays{glm::normalize(glm::dvec3(0.5773, 0.6019, 0.5519)),
+                                                glm::normalize(glm::dvec3(-0.7071, 0.3127, 0.6344)),
+                                                glm::normalize(glm::dvec3(0.2113, -0.8660, 0.4533))};
+    std::array<int, 3> counts{};
+    for (size_t r = 0; r < rays.size(); ++r) {
+        const glm::dvec3 q = p + reach_ * rays[r];
+        tree_->along(p, q, [&](size_t f) {
+            const auto& t = mesh_.triangles[f];
+            const glm::dvec3 a(mesh_.positions[t.x]), b(mesh_.positions[t.y]), c(mesh_.positions[t.z]);
+            if (segmentCrosses(p, q, a, b, c, 0.0)) counts[r] += glm::dot(glm::cross(b - a, c - a), rays[r]) > 0 ? 1 : -1;
+        });
+    }
+    std::sort(counts.begin(), counts.end());
+    return counts[1];
 }
 
 std::vector<std::uint8_t> surfaceDefects(const Mesh& m)
@@ -321,7 +319,7 @@ std::vector<std::uint8_t> surfaceDefects(const Mesh& m)
                 if (glm::dot(p - q, p - q) <= near) return true;  // one point, but for rounding
         return false;
     };
-    overlappingPairs(boxes, listed, [&](size_t f, size_t g) {
+    BoxTree(boxes, std::move(listed)).pairs([&](size_t f, size_t g) {
         if ((out[f] && out[g]) || shareCorner(f, g) || !trianglesCross(faces[f], faces[g])) return;
         out[f] = 1, out[g] = 1;
     });
@@ -331,6 +329,7 @@ std::vector<std::uint8_t> surfaceDefects(const Mesh& m)
 double foldedShare(const Mesh& m, float epsilon)
 {
     const std::vector<std::uint8_t> defects = surfaceDefects(m);
+    const WindingQuery winding(m);
     auto areaOf = [&](size_t f) {
         const auto& t = m.triangles[f];
         return 0.5 * glm::length(glm::cross(glm::dvec3(m.positions[t.y] - m.positions[t.x]), glm::dvec3(m.positions[t.z] - m.positions[t.x])));
@@ -358,8 +357,8 @@ double foldedShare(const Mesh& m, float epsilon)
             for (const auto v : {t.x, t.y, t.z}) depth = std::min(depth, glm::length(glm::dvec3(m.positions[v] - m.medial[v])) / 3.0);
         depth = std::max(depth, 1e-3 * double(epsilon));
         const glm::dvec3 centre = (a + b + c) / 3.0, unit = n / (2.0 * area);
-        const bool outsideIsOut = windingNumber(m, centre + double(epsilon) * unit) < 0.5;
-        const bool insideIsIn = windingNumber(m, centre - depth * unit) > 0.5;
+        const bool outsideIsOut = winding.at(centre + double(epsilon) * unit) < 0.5;
+        const bool insideIsIn = winding.at(centre - depth * unit) > 0.5;
         if (!outsideIsOut || !insideIsIn) probed += area;
     }
     return std::min(1.0, exact / total + (sampled > 0 ? probed / sampled : 0.0));

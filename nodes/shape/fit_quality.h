@@ -2,8 +2,10 @@
 // How well a medial model fits its label and whether its map folds (issue: object coordinates
 // that hold on real anatomy). Shared by shape.medial, its tests and the benchmark.
 #include <cstdint>
+#include <memory>
 #include <vector>
 
+#include "runtime/model/box_tree.h"
 #include "runtime/model/medial.h"
 #include "runtime/model/mesh.h"
 #include "runtime/model/volume.h"
@@ -46,5 +48,25 @@ CurveMeasure medialCurves(const MedialModel& model);
 // Generalized winding number of a triangle mesh at p (Jacobson et al. 2013): 1 inside a closed
 // surface, 0 outside, by summed solid angles (Van Oosterom and Strackee 1983).
 double windingNumber(const Mesh& surface, const glm::dvec3& p);
+
+// The same at many points of one mesh. On a closed mesh (every edge run as often each way) the
+// winding number is the faces a ray from p crosses outward less those it crosses inward, found
+// through a box tree at about log(faces) per point instead of a solid angle per face: the
+// median of three rays, so that one through an edge does not miscount. Open meshes sum solid
+// angles. The mesh must outlive the query.
+class WindingQuery {
+public:
+    explicit WindingQuery(const Mesh& surface);
+    ~WindingQuery();
+    double at(const glm::dvec3& p) const;
+    bool closed() const { return closed_; }  // counted along rays
+
+private:
+    const Mesh& mesh_;
+    bool closed_;
+    std::vector<Box> boxes_;
+    std::unique_ptr<BoxTree> tree_;
+    double reach_ = 0;
+};
 
 }  // namespace mgr

@@ -70,27 +70,34 @@ Labels bentTube(double R, double r, double degrees)
 
 }  // namespace
 
+namespace {
+
+// A straight tube along x: rows at x = -10 .. 10, rings of radius 3; folded, its middle row is
+// put back behind the row before it.
+MedialModel straightTube(bool folded)
+{
+    MedialModel m;
+    m.kind = MedialKind::Tube;
+    m.grid = {7, 1};
+    for (int i = 0; i < 7; ++i) {
+        MedialRow row;
+        row.u = static_cast<float>(i) / 6.0f;
+        const float x = -10.0f + 20.0f * row.u - (folded && i == 3 ? 6.0f : 0.0f);
+        const float r = i == 0 || i == 6 ? 0.0f : 3.0f;
+        for (int k = 0; k < 12; ++k) {
+            const float a = 2.0f * std::numbers::pi_v<float> * static_cast<float>(k) / 12.0f;
+            row.spokes.push_back({{x, 0, 0}, {x, r * std::cos(a), r * std::sin(a)}});
+        }
+        m.rows.push_back(row);
+    }
+    return m;
+}
+
+}  // namespace
+
 TEST_CASE("nodes/shape.medial: a folded map and a folded boundary are detected, a good one is not")
 {
-    // A straight tube along x: rows at x = -10 .. 10, rings of radius 3.
-    auto tube = [](bool folded) {
-        MedialModel m;
-        m.kind = MedialKind::Tube;
-        m.grid = {7, 1};
-        for (int i = 0; i < 7; ++i) {
-            MedialRow row;
-            row.u = static_cast<float>(i) / 6.0f;
-            // Folded: the middle row is put back behind the row before it.
-            const float x = -10.0f + 20.0f * row.u - (folded && i == 3 ? 6.0f : 0.0f);
-            const float r = i == 0 || i == 6 ? 0.0f : 3.0f;
-            for (int k = 0; k < 12; ++k) {
-                const float a = 2.0f * std::numbers::pi_v<float> * static_cast<float>(k) / 12.0f;
-                row.spokes.push_back({{x, 0, 0}, {x, r * std::cos(a), r * std::sin(a)}});
-            }
-            m.rows.push_back(row);
-        }
-        return m;
-    };
+    const auto tube = straightTube;
     CHECK(mapFoldShare(tube(false), 2) == 0.0);
     CHECK(foldedShare(tube(false).surface(1.0f, 2), 0.3f) == doctest::Approx(0.0));
     CHECK(mapFoldShare(tube(true), 2) > 0.05);
@@ -126,6 +133,51 @@ size_t countOf(const std::vector<std::uint8_t>& flags)
 }
 
 }  // namespace
+
+TEST_CASE("nodes/shape.medial: the winding query counts what the solid angles sum to, on closed surfaces folded or not")
+{
+    // Points on a lattice through and around each surface, none on it: the ray count and the
+    // solid angles agree at every one (winding 2 where two closed surfaces overlap).
+    auto agree = [](const Mesh& m, int expectLargest) {
+        const WindingQuery query(m);
+        CHECK(query.closed());
+        int points = 0, largest = 0;
+        for (double x = -12.31; x <= 12.3; x += 0.7)
+            for (double y = -4.13; y <= 4.1; y += 0.55)
+                for (double z = -4.07; z <= 4.1; z += 0.55) {
+                    const glm::dvec3 p(x, y, z);
+                    const double exact = windingNumber(m, p);
+                    if (std::abs(exact - std::round(exact)) > 0.05) continue;  // near the surface
+                    const double px = p.x, py = p.y, pz = p.z;
+                    CAPTURE(px);
+                    CAPTURE(py);
+                    CAPTURE(pz);
+                    CHECK(query.at(p) == doctest::Approx(exact).epsilon(1e-6).scale(1.0));
+                    largest = std::max(largest, static_cast<int>(std::lround(std::abs(exact))));
+                    ++points;
+                }
+        CHECK(points > 3000);
+        CHECK(largest == expectLargest);
+    };
+    agree(straightTube(false).surface(1.0f, 4), 1);
+    agree(straightTube(true).surface(1.0f, 4), 1);
+    Mesh crossing;  // two boxes passing through each other: 2 where they overlap
+    addBox(crossing, {-1.5f, 0, 0}, {2, 2, 2});
+    addBox(crossing, {1.5f, 0.5f, 0.5f}, {2, 2, 2});
+    agree(crossing, 2);
+    // An open surface (the tube without its last ring of faces) has no whole winding numbers:
+    // the query sums solid angles as windingNumber does.
+    Mesh open = straightTube(false).surface(1.0f, 4);
+    open.triangles.resize(open.triangles.size() - 2 * 48);
+    const WindingQuery query(open);
+    CHECK_FALSE(query.closed());
+    for (const glm::dvec3 p : {glm::dvec3(9.5, 0, 0), glm::dvec3(0, 0, 0), glm::dvec3(0, 0, 5)})
+        CHECK(query.at(p) == doctest::Approx(windingNumber(open, p)).epsilon(1e-9));
+    const double atOpening = windingNumber(open, {9.5, 0, 0});  // about 0.31
+    CHECK(atOpening > 0.1);
+    CHECK(atOpening < 0.9);
+}
+
 
 TEST_CASE("nodes/shape.medial: boundary faces that cross or turn over are folds, surfaces nearly touching are not")
 {
