@@ -316,22 +316,36 @@ std::vector<float> alongObject(const ObjectGrid& o, const std::vector<float>& fr
     const float weight[6] = {static_cast<float>(1 / (h.x * h.x)), static_cast<float>(1 / (h.x * h.x)),
                              static_cast<float>(1 / (h.y * h.y)), static_cast<float>(1 / (h.y * h.y)),
                              static_cast<float>(1 / (h.z * h.z)), static_cast<float>(1 / (h.z * h.z))};
+    // The voxels not held, each with its neighbours inside and their weights (zero flux through
+    // the surface: an outside neighbour does not count).
+    struct Free {
+        size_t at;
+        int count = 0;
+        float total = 0;
+        std::array<int, 6> next{};
+        std::array<float, 6> weight{};
+    };
+    std::vector<Free> free;
+    for (size_t i = 0; i < n; ++i) {
+        if (fixed[i]) continue;
+        Free f{i};
+        for (int a = 0; a < 6; ++a) {
+            const int w = o.faces[i][static_cast<size_t>(a)];
+            if (w < 0) continue;
+            f.next[static_cast<size_t>(f.count)] = w, f.weight[static_cast<size_t>(f.count++)] = weight[a];
+            f.total += weight[a];
+        }
+        if (f.total != 0) free.push_back(f);
+    }
     constexpr float kOmega = 1.85f;
     for (int iteration = 0; iteration < 600; ++iteration) {
         float change = 0;
-        for (size_t i = 0; i < n; ++i) {
-            if (fixed[i]) continue;
-            float sum = 0, total = 0;
-            for (int a = 0; a < 6; ++a) {
-                const int w = o.faces[i][static_cast<size_t>(a)];
-                if (w < 0) continue;  // zero flux through the surface: the outside neighbour does not count
-                sum += weight[a] * u[static_cast<size_t>(w)];
-                total += weight[a];
-            }
-            if (total == 0) continue;
-            const float next = u[i] + kOmega * (sum / total - u[i]);
-            change = std::max(change, std::abs(next - u[i]));
-            u[i] = next;
+        for (const Free& f : free) {
+            float sum = 0;
+            for (int k = 0; k < f.count; ++k) sum += f.weight[static_cast<size_t>(k)] * u[static_cast<size_t>(f.next[static_cast<size_t>(k)])];
+            const float next = u[f.at] + kOmega * (sum / f.total - u[f.at]);
+            change = std::max(change, std::abs(next - u[f.at]));
+            u[f.at] = next;
         }
         if (change < 1e-5f) break;
     }
@@ -723,21 +737,30 @@ Section sectionOf(const LabelField& field, const Lift& lift, float reach, const 
         if ((k == 0 && x == side - 1) || (k == 1 && x == 0) || j < 0 || j >= side * side) return -1;
         return w[static_cast<size_t>(j)] >= 0 ? j : -1;
     };
-    std::vector<int> free;  // the section's samples that are not held at 0 or 1
-    for (const int i : piece)
-        if (!fixed[static_cast<size_t>(i)]) free.push_back(i);
+    // The section's samples that are not held at 0 or 1, each with its neighbours in the section.
+    struct Free {
+        int at;
+        int count = 0;
+        std::array<int, 4> next{};
+    };
+    std::vector<Free> free;
+    for (const int i : piece) {
+        if (fixed[static_cast<size_t>(i)]) continue;
+        Free f{i};
+        for (int k = 0; k < 4; ++k)
+            if (const int j = neighbour(i, k); j >= 0) f.next[static_cast<size_t>(f.count++)] = j;
+        if (f.count) free.push_back(f);
+    }
     for (int iteration = 0; iteration < 400; ++iteration) {
         float change = 0;
-        for (const int i : free) {
+        for (const Free& f : free) {
             float sum = 0;
-            int count = 0;
-            for (int k = 0; k < 4; ++k)
-                if (const int j = neighbour(i, k); j >= 0) sum += w[static_cast<size_t>(j)], ++count;
-            if (!count) continue;
+            for (int k = 0; k < f.count; ++k) sum += w[static_cast<size_t>(f.next[static_cast<size_t>(k)])];
+            float& wi = w[static_cast<size_t>(f.at)];
             // Over-relaxation may overshoot; w stays in [0, 1] (below 0 would read as outside).
-            const float next = std::clamp(w[static_cast<size_t>(i)] + 1.85f * (sum / static_cast<float>(count) - w[static_cast<size_t>(i)]), 0.0f, 1.0f);
-            change = std::max(change, std::abs(next - w[static_cast<size_t>(i)]));
-            w[static_cast<size_t>(i)] = next;
+            const float next = std::clamp(wi + 1.85f * (sum / static_cast<float>(f.count) - wi), 0.0f, 1.0f);
+            change = std::max(change, std::abs(next - wi));
+            wi = next;
         }
         if (change < 1e-5f) break;
     }
