@@ -23,7 +23,7 @@ cmake --build build-asan --parallel "$(nproc)"
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1:intercept_tls_get_addr=0"
 export LSAN_OPTIONS="suppressions=$root/tools/sanitizers/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-# The two tests that fit slabs at two grids, to measure the locus's turning, repeat the fitting
-# code the other medial tests run here, at 3 to 4 times their cost: they run in the plain suite
-# only (docs/hardening.md, CI time).
-ctest --test-dir build-asan --output-on-failure --parallel "$(nproc)" -E "medial locus is smooth|atlas slab's locus holds"
+# The two tests that fit slabs at two grids, to measure the locus's turning, and the one that
+# fits an atlas tube at grids near its size repeat the fitting code the other medial tests run
+# here, at 3 to 4 times their cost: they run in the plain suite only (docs/hardening.md, CI time).
+ctest --test-dir build-asan --output-on-failure --parallel "$(nproc)" -E "medial locus is smooth|atlas slab's locus holds|a sized fit that folds"

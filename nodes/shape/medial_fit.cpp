@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
 #include <future>
 #include <map>
 #include <numeric>
@@ -997,6 +998,8 @@ struct Candidate {
     double score = 0;
     std::optional<double> probed;
     double turning = 0;
+    bool lifted = false;     // a slab's sections follow u's level sets
+    float smoothing = 1.0f;  // the share of the smoothing along u it was made with
 
     // `repaired`: the model came out of repairFolds with no fold left, so its score is 0.
     Candidate(MedialModel m, bool repaired)
@@ -1013,18 +1016,20 @@ struct Candidate {
 
 // The better of two fits of one object: the one that folds less, by the map and the boundary's
 // defects, then by the probes; or, folding as little, whose locus turns less.
-Candidate better(Candidate a, Candidate b, float voxel)
+bool firstBetter(Candidate& a, Candidate& b, float voxel)
 {
-    if (std::abs(a.score - b.score) > kFoldTie) return a.score < b.score ? std::move(a) : std::move(b);
-    if (std::abs(a.probes(voxel) - b.probes(voxel)) > kFoldTie) return a.probes(voxel) < b.probes(voxel) ? std::move(a) : std::move(b);
-    return b.turning < a.turning ? std::move(b) : std::move(a);
+    if (std::abs(a.score - b.score) > kFoldTie) return a.score < b.score;
+    if (std::abs(a.probes(voxel) - b.probes(voxel)) > kFoldTie) return a.probes(voxel) < b.probes(voxel);
+    return !(b.turning < a.turning);
 }
+
+Candidate better(Candidate a, Candidate b, float voxel) { return firstBetter(a, b, voxel) ? std::move(a) : std::move(b); }
 
 // The grid a request leaves open (0), from the object's size: its length along the inside
 // (geodesic), and its spread across (second principal axis) and through (third), each
 // standard deviation being width / sqrt(12) for an even slab and radius / 2 for a round tube.
 FitRequest sized(FitRequest r, const LabelField& field, float length, const std::vector<glm::vec3>& points,
-                 const glm::vec3& mean, const std::array<glm::vec3, 3>& axes)
+                 const glm::vec3& mean, const std::array<glm::vec3, 3>& axes, glm::ivec2 shift)
 {
     double s1 = 0, s2 = 0;
     for (const auto& p : points) {
@@ -1035,10 +1040,11 @@ FitRequest sized(FitRequest r, const LabelField& field, float length, const std:
     const float width = 3.46f * std::sqrt(static_cast<float>(s1) / n);
     const float radius = std::sqrt(static_cast<float>(s1 + s2) / n) * 1.41f;  // both across axes
     auto clamp = [](float x, int lo, int hi) { return std::clamp(static_cast<int>(std::lround(x)), lo, hi); };
-    if (r.rows <= 0) r.rows = clamp(length / (2.0f * voxel), 8, 40);
-    if (r.kind == MedialKind::Slab && r.columns <= 0) r.columns = clamp(width / (2.5f * voxel), 4, 16);
+    // `shift`: rows and columns (a tube's spokes) more or fewer than the size gives (nearGrids).
+    if (r.rows <= 0) r.rows = clamp(length / (2.0f * voxel), 8, 40) + shift.x;
+    if (r.kind == MedialKind::Slab && r.columns <= 0) r.columns = clamp(width / (2.5f * voxel), 4, 16) + shift.y;
     if (r.kind == MedialKind::Tube) r.columns = 1;
-    if (r.spokes <= 0) r.spokes = clamp(6.2832f * radius / (1.5f * voxel), 12, 32);
+    if (r.spokes <= 0) r.spokes = clamp(6.2832f * radius / (1.5f * voxel), 12, 32) + (r.kind == MedialKind::Tube ? shift.y : 0);
     return r;
 }
 
@@ -1132,10 +1138,11 @@ glm::vec3 firstSpokeOf(const MedialModel& like)
 // repair (by foldScore or the probes), half the smoothing and then none are tried, repaired
 // alike, and the better kept. Over 2.5 voxels for a tube's centre line, 4 for a slab's atoms,
 // whose columns wander more (docs/medial.md: the values tried).
-Candidate smoothedAndRepaired(const MedialModel& rough, const LabelField& field, float sigma)
+Candidate smoothedAndRepaired(const MedialModel& rough, const LabelField& field, float sigma, std::optional<float> only)
 {
     std::optional<Candidate> best;
     for (const float share : {1.0f, 0.5f, 0.0f}) {
+        if (only && share != *only) continue;
         MedialModel model = rough;
         if (share > 0) smoothAlongU(model, field, share * sigma);
         const int repairs = repairFolds(model, field);
@@ -1143,31 +1150,52 @@ Candidate smoothedAndRepaired(const MedialModel& rough, const LabelField& field,
                                               : "not smoothed along u: smoothing folded it more";
         if (repairs > 0) model.note = (model.note.empty() ? "" : model.note + "; ") + "folds repaired in " + std::to_string(repairs) + " passes";
         Candidate next(std::move(model), repairs < kRepairPasses);
+        next.smoothing = share;
         best = best ? better(std::move(*best), std::move(next), field.voxel()) : std::move(next);
         if (best->foldFree(field.voxel())) break;
     }
     return std::move(*best);
 }
 
-// The model between the given ends.
-Candidate fitBetween(const LabelField& field, const FitRequest& request, const ObjectGrid& o, const Ends& ends,
+// What a fit between two ends needs whatever its grid: u along the object, u anywhere in it,
+// and the axis through its sections. A tube's axis is smoothed over half its radius (volume /
+// length as a disc): it cannot bend on a shorter scale, and the slices' centroids wobble by a
+// fraction of a voxel, which a row every two voxels read as turns of 15 degrees. A slab's
+// sections need the axis's turns.
+struct Along {
+    std::vector<float> u;
+    Harmonic harmonic;
+    Axis axis;
+
+    Along(const LabelField& field, MedialKind kind, const ObjectGrid& o, const Ends& ends)
+        : u(alongObject(o, ends.fromA, ends.fromB, 1.01f * field.voxel())), harmonic(o, u),
+          axis(objectAxis(field, o, u, ends.length, ends.a, ends.b, smoothing(field, kind, o, ends)))
+    {
+    }
+    static float smoothing(const LabelField& field, MedialKind kind, const ObjectGrid& o, const Ends& ends)
+    {
+        const glm::dvec3 h = o.grid.spacing;
+        const float radius = std::sqrt(static_cast<float>(static_cast<double>(o.voxels.size()) * h.x * h.y * h.z) /
+                                       (kPi * std::max(ends.length, field.voxel())));
+        return kind == MedialKind::Tube ? std::clamp(0.5f * radius, field.voxel(), 4.0f * field.voxel()) : 0.0f;
+    }
+};
+
+// The model between the given ends, at the grid the request and the object's size give,
+// `shift` rows and columns (spokes) more or fewer; `sections`: only planar (false) or
+// level-set (true) sections, else both tried; `smoothing`: only that share of the smoothing
+// along u, else the ladder of smoothedAndRepaired.
+Candidate fitBetween(const LabelField& field, const FitRequest& request, const ObjectGrid& o, const Ends& ends, const Along& path,
                      const std::vector<glm::vec3>& points, const glm::vec3& mean, const std::array<glm::vec3, 3>& axes,
-                     const glm::vec3& start)
+                     const glm::vec3& start, glm::ivec2 shift, std::optional<bool> sections, std::optional<float> smoothing)
 {
-    const std::vector<float> u = alongObject(o, ends.fromA, ends.fromB, 1.01f * field.voxel());
-    const Harmonic harmonic(o, u);
-    // A tube's axis is smoothed over half its radius (volume / length as a disc): it cannot bend
-    // on a shorter scale, and the slices' centroids wobble by a fraction of a voxel, which a
-    // row every two voxels read as turns of 15 degrees. A slab's sections need the axis's turns.
-    const glm::dvec3 h = o.grid.spacing;
-    const float radius = std::sqrt(static_cast<float>(static_cast<double>(o.voxels.size()) * h.x * h.y * h.z) /
-                                   (kPi * std::max(ends.length, field.voxel())));
-    const float smoothing = request.kind == MedialKind::Tube ? std::clamp(0.5f * radius, field.voxel(), 4.0f * field.voxel()) : 0.0f;
-    const Axis axis = objectAxis(field, o, u, ends.length, ends.a, ends.b, smoothing);
+    const std::vector<float>& u = path.u;
+    const Harmonic& harmonic = path.harmonic;
+    const Axis& axis = path.axis;
     const Curve& curve = axis.curve;
     float reach = 0;
     for (const auto& p : points) reach = std::max(reach, glm::length(p - mean));
-    const FitRequest r = sized(request, field, ends.length, points, mean, axes);
+    const FitRequest r = sized(request, field, ends.length, points, mean, axes, shift);
     std::vector<float> along, level;
     for (int i = 0; i < r.rows; ++i) {
         along.push_back(rowPosition(i, r.rows) * curve.total());
@@ -1212,13 +1240,49 @@ Candidate fitBetween(const LabelField& field, const FitRequest& request, const O
         return model;
     };
     const float sigma = (r.kind == MedialKind::Slab ? 4.0f : 2.5f) * field.voxel();
-    const auto fit = [&](bool lifted) { return smoothedAndRepaired(rows(lifted), field, sigma); };
+    const auto fit = [&](bool lifted) {
+        Candidate c = smoothedAndRepaired(rows(lifted), field, sigma, smoothing);
+        c.lifted = lifted;
+        return c;
+    };
     if (r.kind == MedialKind::Tube) return fit(false);
+    if (sections) return fit(*sections);
     // Planar sections are the better fit of some sheets, level-set sections of others
     // (docs/medial.md): both, on two threads, and the better kept.
     auto planar = std::async(std::launch::async, fit, false);
     Candidate lifted = fit(true);
     return better(planar.get(), std::move(lifted), field.voxel());
+}
+
+// A fit at the grid sized from the object that still folds a little (a cell near a cap that the
+// repair cannot open) often does not at a grid a row or a spoke away: the eight grids nearest
+// it are tried, two at a time, with the ends, (a slab's) sections and smoothing that won, until one is
+// fold-free, and the best kept. Rows (x) and columns or a tube's spokes (y) more or fewer; only
+// what the request leaves to the size, and not for larger folds (a long gyrus's), which no grid
+// near undoes and whose fits are the slowest (docs/medial.md).
+constexpr double kSliver = 0.005;
+const std::array<glm::ivec2, 8> kNearGrids{{{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {2, 0}, {-2, 0}, {1, 1}, {1, -1}}};
+
+Candidate nearGrids(Candidate best, const FitRequest& request, float voxel, const std::function<Candidate(glm::ivec2)>& fit)
+{
+    const bool rows = request.rows <= 0, across = (request.kind == MedialKind::Slab ? request.columns : request.spokes) <= 0;
+    if (!rows || best.foldFree(voxel) || best.score + best.probes(voxel) > kSliver) return best;
+    auto gridOf = [](const MedialModel& m) {
+        return std::to_string(m.grid.x) + " x " + std::to_string(m.kind == MedialKind::Slab ? m.grid.y : m.spokesPerRow());
+    };
+    const std::string sized = gridOf(best.model);
+    std::vector<glm::ivec2> grids;
+    for (const glm::ivec2& g : kNearGrids)
+        if (across || g.y == 0) grids.push_back(g);
+    for (size_t i = 0; i < grids.size() && !best.foldFree(voxel); i += 2) {
+        std::future<Candidate> second;
+        if (i + 1 < grids.size()) second = std::async(std::launch::async, fit, grids[i + 1]);
+        best = better(std::move(best), fit(grids[i]), voxel);
+        if (second.valid()) best = better(std::move(best), second.get(), voxel);
+    }
+    const std::string now = gridOf(best.model);
+    if (now != sized) best.model.note = (best.model.note.empty() ? "" : best.model.note + "; ") + "grid " + now + ": the " + sized + " sized from the object folded";
+    return best;
 }
 
 MedialModel fitMedial(const LabelField& field, const FitRequest& request)
@@ -1232,22 +1296,47 @@ MedialModel fitMedial(const LabelField& field, const FitRequest& request)
     glm::vec3 mean;
     auto axes = principalAxes(points, mean);
     signByWorld(axes);
-    const auto along = [&](const Ends& ends, const glm::vec3& start) { return fitBetween(field, request, o, ends, points, mean, axes, start); };
+    const auto along = [&](const Ends& ends, const Along& path, const glm::vec3& start, glm::ivec2 shift = {0, 0},
+                           std::optional<bool> sections = std::nullopt, std::optional<float> smoothing = std::nullopt) {
+        return fitBetween(field, request, o, ends, path, points, mean, axes, start, shift, sections, smoothing);
+    };
     // A sheet may end in points (a lens) or in faces (a plate cut from a larger structure):
     // both are fitted, side by side, and the better kept (it folds less, or turns less).
+    const Ends pointEnds = orientedAlong(objectEnds(o), axes[0]);
+    std::optional<Ends> faceEnds;
+    std::optional<Along> facePath;
     std::future<Candidate> faces;
-    if (request.kind == MedialKind::Slab)
-        faces = std::async(std::launch::async, [&] { return along(orientedAlong(sheetEnds(o, points, mean, axes[0]), axes[0]), axes[1]); });
-    Candidate pointed = along(orientedAlong(objectEnds(o), axes[0]), axes[1]);
-    MedialModel best = faces.valid() ? better(std::move(pointed), faces.get(), field.voxel()).model : std::move(pointed.model);
-    if (!request.like) return best;
+    if (request.kind == MedialKind::Slab) {
+        faceEnds = orientedAlong(sheetEnds(o, points, mean, axes[0]), axes[0]);
+        faces = std::async(std::launch::async, [&] {
+            facePath.emplace(field, request.kind, o, *faceEnds);
+            return along(*faceEnds, *facePath, axes[1]);
+        });
+    }
+    const Along pointPath(field, request.kind, o, pointEnds);
+    Candidate best = along(pointEnds, pointPath, axes[1]);
+    const Ends* ends = &pointEnds;
+    const Along* path = &pointPath;
+    if (faces.valid()) {
+        Candidate other = faces.get();
+        if (!firstBetter(best, other, field.voxel())) best = std::move(other), ends = &*faceEnds, path = &*facePath;
+    }
+    if (!request.like) {
+        const bool lifted = best.lifted;
+        const float smoothing = best.smoothing;
+        return nearGrids(std::move(best), request, field.voxel(),
+                         [&](glm::ivec2 shift) { return along(*ends, *path, axes[1], shift, lifted, smoothing); })
+            .model;
+    }
     // Fitted like a reference: its ends, unless following them folds the map more (a slab whose
     // reference ended in faces, say); then the fit alone, whose ends are the ones nearer the
     // reference's.
-    MedialModel like = along(endsLike(o, *request.like), request.kind == MedialKind::Tube ? firstSpokeOf(*request.like) : axes[1]).model;
-    if (mapFoldShare(like, 2) <= mapFoldShare(best, 2) + 0.005) return like;
-    best.note = (best.note.empty() ? "" : best.note + "; ") + "fitted alone: following the reference's ends folded the map";
-    return best;
+    const Ends likeEnds = endsLike(o, *request.like);
+    const Along likePath(field, request.kind, o, likeEnds);
+    MedialModel like = along(likeEnds, likePath, request.kind == MedialKind::Tube ? firstSpokeOf(*request.like) : axes[1]).model;
+    if (mapFoldShare(like, 2) <= mapFoldShare(best.model, 2) + 0.005) return like;
+    best.model.note = (best.model.note.empty() ? "" : best.model.note + "; ") + "fitted alone: following the reference's ends folded the map";
+    return std::move(best.model);
 }
 
 }  // namespace mgr

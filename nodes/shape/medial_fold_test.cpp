@@ -345,3 +345,26 @@ TEST_CASE("nodes/shape.medial: an atlas slab's locus holds its turning with twic
         CHECK(mapFoldShare(fit, 2) == 0.0);
     }
 }
+
+TEST_CASE("nodes/shape.medial: a sized fit that folds a little is fitted again at a grid near it, a grid asked for is kept")
+{
+    // AAL's left hippocampus (37): at the grid its size gives, 29 rows of 32 spokes, one cell
+    // near its head stays folded whatever the repair does (0.006 % of the boundary, 0.03 % of
+    // the map); a row or two more or fewer, it does not.
+    if (!haveSampleData()) {
+        MESSAGE("skipped: run tools/fetch-data.sh");
+        return;
+    }
+    Labels aal;
+    static_cast<Volume&>(aal) = readVolume(std::filesystem::path(MGR_DATA_DIR) / "mricron" / "aal.nii.gz");
+    const LabelField field(aal, 37);
+    const MedialModel sized = fitMedial(field, FitRequest{MedialKind::Tube, 0, 0, 0});
+    CHECK(foldedShare(sized.surface(1.0f, 2), 0.05f) <= 1e-5);
+    CHECK(mapFoldShare(sized, 2) == 0.0);
+    CHECK(sized.note.find("sized from the object folded") != std::string::npos);
+    const MedialModel asked = fitMedial(field, FitRequest{MedialKind::Tube, 29, 1, 32});
+    CHECK(asked.grid.x == 29);
+    CHECK(asked.spokesPerRow() == 32);
+    CHECK(mapFoldShare(asked, 2) + foldedShare(asked.surface(1.0f, 2), 0.05f) > 1e-5);
+    CHECK(asked.note.find("sized from the object") == std::string::npos);
+}
