@@ -43,6 +43,22 @@ const std::vector<Case> kCases = {
     {"HO Heschl's gyrus (45), x > 0", "HarvardOxford-cort-maxprob-thr0-1mm.nii.gz", 45, MedialKind::Tube, 0, 0, 0, 1},
     {"HO sup. temporal post. (10), x < 0", "HarvardOxford-cort-maxprob-thr0-1mm.nii.gz", 10, MedialKind::Slab, 0, 0, 0, -1},
     {"HO parahippocampal ant. (34), x > 0", "HarvardOxford-cort-maxprob-thr0-1mm.nii.gz", 34, MedialKind::Slab, 0, 0, 0, 1},
+    // Structures no test or earlier table used (docs/medial.md, checked on data not tuned for).
+    {"AAL parahippocampal R (40), tube", "aal.nii.gz", 40, MedialKind::Tube, 0, 0, 0},
+    {"AAL amygdala R (42)", "aal.nii.gz", 42, MedialKind::Tube, 0, 0, 0},
+    {"AAL caudate R (72)", "aal.nii.gz", 72, MedialKind::Tube, 0, 0, 0},
+    {"AAL calcarine L (43)", "aal.nii.gz", 43, MedialKind::Slab, 0, 0, 0},
+    {"AAL putamen R (74)", "aal.nii.gz", 74, MedialKind::Slab, 0, 0, 0},
+    {"AAL pallidum R (76)", "aal.nii.gz", 76, MedialKind::Slab, 0, 0, 0},
+    {"AAL thalamus R (78)", "aal.nii.gz", 78, MedialKind::Slab, 0, 0, 0},
+    {"JHU middle cerebellar peduncle (1)", "JHU-WhiteMatter-labels-1mm.nii.gz", 1, MedialKind::Slab, 0, 0, 0},
+    {"JHU splenium of corpus callosum (5)", "JHU-WhiteMatter-labels-1mm.nii.gz", 5, MedialKind::Slab, 0, 0, 0},
+    {"JHU ant. limb int. capsule \"L\" (18)", "JHU-WhiteMatter-labels-1mm.nii.gz", 18, MedialKind::Slab, 0, 0, 0},
+    {"JHU fornix (6)", "JHU-WhiteMatter-labels-1mm.nii.gz", 6, MedialKind::Tube, 0, 0, 0},
+    {"JHU corticospinal \"R\" (7)", "JHU-WhiteMatter-labels-1mm.nii.gz", 7, MedialKind::Tube, 0, 0, 0},
+    {"JHU corticospinal \"L\" (8)", "JHU-WhiteMatter-labels-1mm.nii.gz", 8, MedialKind::Tube, 0, 0, 0},
+    {"JHU cingulum \"R\" (35)", "JHU-WhiteMatter-labels-1mm.nii.gz", 35, MedialKind::Tube, 0, 0, 0},
+    {"JHU sup. long. fasciculus \"R\" (41)", "JHU-WhiteMatter-labels-1mm.nii.gz", 41, MedialKind::Tube, 0, 0, 0},
 };
 
 double ms(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); }
