@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <functional>
 #include <numbers>
+#include <optional>
 
 #include "nodes/shape/fit_quality.h"
 #include "nodes/shape/medial_fit.h"
@@ -322,18 +323,31 @@ TEST_CASE("nodes/shape.medial: the grid follows the kind and the object's size")
     CHECK(asked.spokesPerRow() == 14);
 }
 
+namespace {
+
+// AAL from the sample data (tools/fetch-data.sh); none, with a message, where it is not there.
+std::optional<Labels> aalAtlas()
+{
+    if (!haveSampleData()) {
+        MESSAGE("skipped: run tools/fetch-data.sh");
+        return std::nullopt;
+    }
+    Labels aal;
+    static_cast<Volume&>(aal) = readVolume(std::filesystem::path(MGR_DATA_DIR) / "mricron" / "aal.nii.gz");
+    return aal;
+}
+
+}  // namespace
+
 TEST_CASE("nodes/shape.medial: an atlas slab's locus holds its turning with twice the rows")
 {
     // AAL's right parahippocampal gyrus (40) and right thalamus (78): with sections in their
     // planes only, their atoms turned 2 754 and 2 281 degrees at twice the rows, against 365
     // and 196 at the default grid; the planes of neighbouring rows met inside the sheet and the
     // band between them cut the sections short, row by row. Level-set sections keep them.
-    if (!haveSampleData()) {
-        MESSAGE("skipped: run tools/fetch-data.sh");
-        return;
-    }
-    Labels aal;
-    static_cast<Volume&>(aal) = readVolume(std::filesystem::path(MGR_DATA_DIR) / "mricron" / "aal.nii.gz");
+    const std::optional<Labels> atlas = aalAtlas();
+    if (!atlas) return;
+    const Labels& aal = *atlas;
     for (const int label : {40, 78}) {
         CAPTURE(label);
         const MedialModel fit = fitMedial(LabelField(aal, label), FitRequest{MedialKind::Slab, 0, 0, 0});
@@ -351,12 +365,9 @@ TEST_CASE("nodes/shape.medial: a sized fit that folds a little is fitted again a
     // AAL's left hippocampus (37): at the grid its size gives, 29 rows of 32 spokes, one cell
     // near its head stays folded whatever the repair does (0.006 % of the boundary, 0.03 % of
     // the map); a row or two more or fewer, it does not.
-    if (!haveSampleData()) {
-        MESSAGE("skipped: run tools/fetch-data.sh");
-        return;
-    }
-    Labels aal;
-    static_cast<Volume&>(aal) = readVolume(std::filesystem::path(MGR_DATA_DIR) / "mricron" / "aal.nii.gz");
+    const std::optional<Labels> atlas = aalAtlas();
+    if (!atlas) return;
+    const Labels& aal = *atlas;
     const LabelField field(aal, 37);
     const MedialModel sized = fitMedial(field, FitRequest{MedialKind::Tube, 0, 0, 0});
     CHECK(foldedShare(sized.surface(1.0f, 2), 0.05f) <= 1e-5);
