@@ -430,7 +430,7 @@ std::vector<glm::vec3> gradientOf(const ObjectGrid& o, const std::vector<float>&
 }
 
 Axis objectAxis(const LabelField& field, const ObjectGrid& o, const std::vector<float>& u, float length,
-                const glm::vec3& endA, const glm::vec3& endB, float smoothing)
+                const glm::vec3& endA, const glm::vec3& endB, float smoothing, MedialKind kind)
 {
     const int bins = std::clamp(static_cast<int>(length / field.voxel()), 12, 160);
     const std::vector<glm::vec3> grad = gradientOf(o, u);
@@ -472,8 +472,15 @@ Axis objectAxis(const LabelField& field, const ObjectGrid& o, const std::vector<
         const glm::vec3 d = end - from;
         return glm::length(d) > 0.5f * field.voxel() ? glm::normalize(d) : glm::normalize(from - inner);
     };
-    const glm::vec3 startDir = toEnd(c.front(), endA, c[std::min<size_t>(3, c.size() - 1)]);
-    const glm::vec3 endDir = toEnd(c.back(), endB, c[c.size() - 1 - std::min<size_t>(3, c.size() - 1)]);
+    // A tube's ends lie halfway between that direction and square to its last sections: toward
+    // the end voxel alone, the last ring's plane stood oblique to the cap and one side of the
+    // cap folded (Heschl's gyrus). A slab's sections need its ends where the voxels are.
+    glm::vec3 startDir = toEnd(c.front(), endA, c[std::min<size_t>(3, c.size() - 1)]);
+    glm::vec3 endDir = toEnd(c.back(), endB, c[c.size() - 1 - std::min<size_t>(3, c.size() - 1)]);
+    if (kind == MedialKind::Tube) {
+        startDir = glm::normalize(glm::mix(startDir, -nrm.front(), 0.5f));
+        endDir = glm::normalize(glm::mix(endDir, nrm.back(), 0.5f));
+    }
     c.insert(c.begin(), c.front() + field.toBoundary(c.front(), startDir) * startDir);
     c.push_back(c.back() + field.toBoundary(c.back(), endDir) * endDir);
     nrm.insert(nrm.begin(), nrm.front());
@@ -1169,7 +1176,7 @@ struct Along {
 
     Along(const LabelField& field, MedialKind kind, const ObjectGrid& o, const Ends& ends)
         : u(alongObject(o, ends.fromA, ends.fromB, 1.01f * field.voxel())), harmonic(o, u),
-          axis(objectAxis(field, o, u, ends.length, ends.a, ends.b, smoothing(field, kind, o, ends)))
+          axis(objectAxis(field, o, u, ends.length, ends.a, ends.b, smoothing(field, kind, o, ends), kind))
     {
     }
     static float smoothing(const LabelField& field, MedialKind kind, const ObjectGrid& o, const Ends& ends)

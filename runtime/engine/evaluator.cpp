@@ -16,7 +16,7 @@ namespace fs = std::filesystem;
 
 namespace {
 // Part of every hash: results of another MGR version are never reused from disk.
-constexpr const char* kEvaluatorVersion = "mgr-eval-6 " MGR_VERSION;  // 6: a sized fit that folds a little tries the grids near it
+constexpr const char* kEvaluatorVersion = "mgr-eval-7 " MGR_VERSION;  // 7: a tube's ends half square to its last sections
 }  // namespace
 
 std::vector<fs::path> nodeFiles(const Scene& scene, const NodeSpec& node, const SchemaRegistry& schemas)
