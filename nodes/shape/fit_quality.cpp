@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <functional>
 #include <future>
 #include <numeric>
 #include <unordered_map>
@@ -209,9 +208,12 @@ namespace {
 // as the other (faces of no area count for nothing either way).
 bool isClosed(const Mesh& m)
 {
-    std::vector<unsigned> weld(m.positions.size());
+    std::vector<unsigned> weld(m.positions.size());  // each corner's link toward its group's first
     std::iota(weld.begin(), weld.end(), 0u);
-    std::function<unsigned(unsigned)> root = [&](unsigned a) { return weld[a] == a ? a : weld[a] = root(weld[a]); };
+    auto root = [&](unsigned a) {
+        while (weld[a] != a) a = weld[a] = weld[weld[a]];
+        return a;
+    };
     {
         glm::vec3 lo(1e30f), hi(-1e30f);
         for (const auto& p : m.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
@@ -326,9 +328,10 @@ std::vector<std::uint8_t> surfaceDefects(const Mesh& m)
     return out;
 }
 
-double foldedShare(const Mesh& m, float epsilon)
+double foldedShare(const Mesh& m, float epsilon) { return foldedShare(m, surfaceDefects(m), epsilon); }
+
+double foldedShare(const Mesh& m, const std::vector<std::uint8_t>& defects, float epsilon)
 {
-    const std::vector<std::uint8_t> defects = surfaceDefects(m);
     const WindingQuery winding(m);
     auto areaOf = [&](size_t f) {
         const auto& t = m.triangles[f];

@@ -26,6 +26,8 @@ std::vector<std::uint8_t> surfaceDefects(const Mesh& surface);
 // normal) lies inside the surface by generalized winding number, or whose inside lies outside
 // (a pocket turned inside out). 0 for a well-formed surface.
 double foldedShare(const Mesh& surface, float epsilon);
+// The same with surfaceDefects(surface) already found.
+double foldedShare(const Mesh& surface, const std::vector<std::uint8_t>& defects, float epsilon);
 
 // The share of the medial map's samples (each cell of `density`, at t in (0, 1]) whose
 // Jacobian det(dx/da, dx/db, dx/dt) has the minority sign: spokes that cross.

@@ -866,7 +866,6 @@ std::vector<Spoke> slabRing(const LabelField& field, const Lift& lift, glm::vec3
     n = sectionAcross;  // the next row starts from this section's across direction
     return ring;
 }
-}  // namespace
 
 // Moves an atom, the spokes of row i that share the tail of spoke k, toward the mean of the
 // same atom in the rows either side, and casts each of its spokes m again from there along
@@ -986,9 +985,8 @@ void smoothAlongU(MedialModel& model, const LabelField& field, float sigma)
 
 // How much a model folds, for choosing between two fits of one object: the share of the map's
 // samples of the minority sign and the share of the boundary's faces that surfaceDefects names.
-double foldScore(const MedialModel& model)
+double foldScore(const MedialModel& model, const std::vector<std::uint8_t>& faces)
 {
-    const std::vector<std::uint8_t> faces = surfaceDefects(model.surface(1.0f, 2));
     size_t bad = 0;
     for (const auto f : faces) bad += f;
     return mapFoldShare(model, 2) + (faces.empty() ? 0.0 : static_cast<double>(bad) / static_cast<double>(faces.size()));
@@ -1002,6 +1000,8 @@ constexpr double kFoldTie = 1e-5;
 // fit_quality reports, measured when needed) and its locus's turning, to choose between fits.
 struct Candidate {
     MedialModel model;
+    Mesh boundary;  // t = 1 at density 2: what the score and the probes read
+    std::optional<std::vector<std::uint8_t>> defects;  // its faces', once asked for
     double score = 0;
     std::optional<double> probed;
     double turning = 0;
@@ -1010,12 +1010,18 @@ struct Candidate {
 
     // `repaired`: the model came out of repairFolds with no fold left, so its score is 0.
     Candidate(MedialModel m, bool repaired)
-        : model(std::move(m)), score(repaired ? 0.0 : foldScore(model)), turning(medialCurves(model).turning)
+        : model(std::move(m)), boundary(model.surface(1.0f, 2)), turning(medialCurves(model).turning)
     {
+        if (!repaired) score = foldScore(model, faceDefects());
+    }
+    const std::vector<std::uint8_t>& faceDefects()
+    {
+        if (!defects) defects = surfaceDefects(boundary);
+        return *defects;
     }
     double probes(float voxel)
     {
-        if (!probed) probed = foldedShare(model.surface(1.0f, 2), 0.05f * voxel);
+        if (!probed) probed = foldedShare(boundary, faceDefects(), 0.05f * voxel);
         return *probed;
     }
     bool foldFree(float voxel) { return score <= kFoldTie && probes(voxel) <= kFoldTie; }
@@ -1169,13 +1175,14 @@ Candidate smoothedAndRepaired(const MedialModel& rough, const LabelField& field,
 // length as a disc): it cannot bend on a shorter scale, and the slices' centroids wobble by a
 // fraction of a voxel, which a row every two voxels read as turns of 15 degrees. A slab's
 // sections need the axis's turns.
-struct Along {
+struct Path {
+    float length;  // between the ends, along the inside
     std::vector<float> u;
     Harmonic harmonic;
     Axis axis;
 
-    Along(const LabelField& field, MedialKind kind, const ObjectGrid& o, const Ends& ends)
-        : u(alongObject(o, ends.fromA, ends.fromB, 1.01f * field.voxel())), harmonic(o, u),
+    Path(const LabelField& field, MedialKind kind, const ObjectGrid& o, const Ends& ends)
+        : length(ends.length), u(alongObject(o, ends.fromA, ends.fromB, 1.01f * field.voxel())), harmonic(o, u),
           axis(objectAxis(field, o, u, ends.length, ends.a, ends.b, smoothing(field, kind, o, ends), kind))
     {
     }
@@ -1188,13 +1195,20 @@ struct Along {
     }
 };
 
-// The model between the given ends, at the grid the request and the object's size give,
-// `shift` rows and columns (spokes) more or fewer; `sections`: only planar (false) or
-// level-set (true) sections, else both tried; `smoothing`: only that share of the smoothing
-// along u, else the ladder of smoothedAndRepaired.
-Candidate fitBetween(const LabelField& field, const FitRequest& request, const ObjectGrid& o, const Ends& ends, const Along& path,
+// How a fit departs from the default one (nearGrids): `shift` rows and columns (a tube's
+// spokes) more or fewer than the size gives; only planar (false) or level-set (true)
+// sections, else both tried; only that share of the smoothing along u, else the ladder of
+// smoothedAndRepaired.
+struct Variant {
+    glm::ivec2 shift{0, 0};
+    std::optional<bool> sections;
+    std::optional<float> smoothing;
+};
+
+// The model along the path between two ends, at the grid the request and the object's size give.
+Candidate fitBetween(const LabelField& field, const FitRequest& request, const ObjectGrid& o, const Path& path,
                      const std::vector<glm::vec3>& points, const glm::vec3& mean, const std::array<glm::vec3, 3>& axes,
-                     const glm::vec3& start, glm::ivec2 shift, std::optional<bool> sections, std::optional<float> smoothing)
+                     const glm::vec3& start, const Variant& variant)
 {
     const std::vector<float>& u = path.u;
     const Harmonic& harmonic = path.harmonic;
@@ -1202,7 +1216,7 @@ Candidate fitBetween(const LabelField& field, const FitRequest& request, const O
     const Curve& curve = axis.curve;
     float reach = 0;
     for (const auto& p : points) reach = std::max(reach, glm::length(p - mean));
-    const FitRequest r = sized(request, field, ends.length, points, mean, axes, shift);
+    const FitRequest r = sized(request, field, path.length, points, mean, axes, variant.shift);
     std::vector<float> along, level;
     for (int i = 0; i < r.rows; ++i) {
         along.push_back(rowPosition(i, r.rows) * curve.total());
@@ -1248,12 +1262,12 @@ Candidate fitBetween(const LabelField& field, const FitRequest& request, const O
     };
     const float sigma = (r.kind == MedialKind::Slab ? 4.0f : 2.5f) * field.voxel();
     const auto fit = [&](bool lifted) {
-        Candidate c = smoothedAndRepaired(rows(lifted), field, sigma, smoothing);
+        Candidate c = smoothedAndRepaired(rows(lifted), field, sigma, variant.smoothing);
         c.lifted = lifted;
         return c;
     };
     if (r.kind == MedialKind::Tube) return fit(false);
-    if (sections) return fit(*sections);
+    if (variant.sections) return fit(*variant.sections);
     // Planar sections are the better fit of some sheets, level-set sections of others
     // (docs/medial.md): both, on two threads, and the better kept.
     auto planar = std::async(std::launch::async, fit, false);
@@ -1292,6 +1306,8 @@ Candidate nearGrids(Candidate best, const FitRequest& request, float voxel, cons
     return best;
 }
 
+}  // namespace
+
 MedialModel fitMedial(const LabelField& field, const FitRequest& request)
 {
     const ObjectGrid o = objectGrid(field);
@@ -1303,44 +1319,37 @@ MedialModel fitMedial(const LabelField& field, const FitRequest& request)
     glm::vec3 mean;
     auto axes = principalAxes(points, mean);
     signByWorld(axes);
-    const auto along = [&](const Ends& ends, const Along& path, const glm::vec3& start, glm::ivec2 shift = {0, 0},
-                           std::optional<bool> sections = std::nullopt, std::optional<float> smoothing = std::nullopt) {
-        return fitBetween(field, request, o, ends, path, points, mean, axes, start, shift, sections, smoothing);
+    const auto along = [&](const Path& path, const glm::vec3& start, const Variant& variant = {}) {
+        return fitBetween(field, request, o, path, points, mean, axes, start, variant);
     };
     // A sheet may end in points (a lens) or in faces (a plate cut from a larger structure):
     // both are fitted, side by side, and the better kept (it folds less, or turns less).
     const Ends pointEnds = orientedAlong(objectEnds(o), axes[0]);
-    std::optional<Ends> faceEnds;
-    std::optional<Along> facePath;
+    std::optional<Path> facePath;
     std::future<Candidate> faces;
-    if (request.kind == MedialKind::Slab) {
-        faceEnds = orientedAlong(sheetEnds(o, points, mean, axes[0]), axes[0]);
+    if (request.kind == MedialKind::Slab)
         faces = std::async(std::launch::async, [&] {
-            facePath.emplace(field, request.kind, o, *faceEnds);
-            return along(*faceEnds, *facePath, axes[1]);
+            facePath.emplace(field, request.kind, o, orientedAlong(sheetEnds(o, points, mean, axes[0]), axes[0]));
+            return along(*facePath, axes[1]);
         });
-    }
-    const Along pointPath(field, request.kind, o, pointEnds);
-    Candidate best = along(pointEnds, pointPath, axes[1]);
-    const Ends* ends = &pointEnds;
-    const Along* path = &pointPath;
+    const Path pointPath(field, request.kind, o, pointEnds);
+    Candidate best = along(pointPath, axes[1]);
+    const Path* path = &pointPath;
     if (faces.valid()) {
         Candidate other = faces.get();
-        if (!firstBetter(best, other, field.voxel())) best = std::move(other), ends = &*faceEnds, path = &*facePath;
+        if (!firstBetter(best, other, field.voxel())) best = std::move(other), path = &*facePath;
     }
     if (!request.like) {
         const bool lifted = best.lifted;
         const float smoothing = best.smoothing;
-        return nearGrids(std::move(best), request, field.voxel(),
-                         [&](glm::ivec2 shift) { return along(*ends, *path, axes[1], shift, lifted, smoothing); })
+        return nearGrids(std::move(best), request, field.voxel(), [&](glm::ivec2 shift) { return along(*path, axes[1], {shift, lifted, smoothing}); })
             .model;
     }
     // Fitted like a reference: its ends, unless following them folds the map more (a slab whose
     // reference ended in faces, say); then the fit alone, whose ends are the ones nearer the
     // reference's.
-    const Ends likeEnds = endsLike(o, *request.like);
-    const Along likePath(field, request.kind, o, likeEnds);
-    MedialModel like = along(likeEnds, likePath, request.kind == MedialKind::Tube ? firstSpokeOf(*request.like) : axes[1]).model;
+    const Path likePath(field, request.kind, o, endsLike(o, *request.like));
+    MedialModel like = along(likePath, request.kind == MedialKind::Tube ? firstSpokeOf(*request.like) : axes[1]).model;
     if (mapFoldShare(like, 2) <= mapFoldShare(best.model, 2) + 0.005) return like;
     best.model.note = (best.model.note.empty() ? "" : best.model.note + "; ") + "fitted alone: following the reference's ends folded the map";
     return std::move(best.model);
