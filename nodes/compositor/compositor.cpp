@@ -67,6 +67,8 @@ std::unique_ptr<Program> makeProgram(NodeContext& c, const std::string& template
     p->request.compositorId = c.id();
     p->request.compositorMark = c.node().mark;
     p->request.defines = defines;
+    // A template with a region switch belongs to a node with a `regions` parameter (auto / off).
+    p->request.regions = !p->tmpl->regionSwitch.empty() && c.text("regions") == "auto";
     for (const auto& sink : p->tmpl->sinks) {
         if (!c.has(sink.name)) continue;
         auto f = std::dynamic_pointer_cast<const FragmentValue>(c.input(sink.name));

@@ -14,6 +14,7 @@
 #include "runtime/render/frame.h"
 #include "runtime/render/program_state.h"
 #include "runtime/base/text.h"
+#include "runtime/model/box_tree.h"
 #include "runtime/model/plane.h"
 #include "runtime/model/volume.h"
 
@@ -43,6 +44,7 @@ public:
     Clipping clipping;
     int maxPeels = 0;                                // the program's MGR_SURFACES (0: no surfaces)
     bool skipEmpty = false;                          // empty-space skipping was asked for and is safe
+    std::vector<Box> regions;                        // the region-bounded fragments' boxes (MGR_REGIONS)
     std::vector<WarpStep> warps;                     // the position sink's warps, each of known reach
     mutable std::shared_ptr<gl::Texture> occupancy;  // per brick, built at the first full frame
     mutable std::shared_ptr<gl::Texture> coarse;     // per block of kCoarse^3 bricks: any brick occupied
@@ -53,7 +55,8 @@ public:
     std::string describe() const override
     {
         return "ray caster, " + std::to_string(drawn.made->generated.fragments.size()) + " fragments" +
-               (skipEmpty ? ", empty-space skipping" : "") + (surfaces.empty() ? "" : ", " + surfaces.describe()) +
+               (skipEmpty ? ", empty-space skipping" : "") +
+               (drawn.made->generated.bounded.empty() ? "" : ", " + std::to_string(regions.size()) + " region boxes") + (surfaces.empty() ? "" : ", " + surfaces.describe()) +
                (importance.empty() ? "" : ", " + importance.describe());
     }
     Bounds bounds() const override { return boundsOf(drawn.frame); }
@@ -92,6 +95,11 @@ void RaycastRenderer::setFrameUniforms(const FrameRequest& request) const
     program.set("u_coarse_blocks", glm::vec3((bricks + kCoarse - 1) / kCoarse));
     program.set("u_coarse_factor", static_cast<float>(kCoarse));
     clipping.apply(program);
+    program.set("u_regions", static_cast<int>(regions.size()));
+    for (size_t k = 0; k < regions.size(); ++k) {
+        program.set("u_region_lo[" + std::to_string(k) + "]", glm::vec3(regions[k].lo));
+        program.set("u_region_hi[" + std::to_string(k) + "]", glm::vec3(regions[k].hi));
+    }
 }
 
 // Draws the surfaces and binds what they left from texture unit 2 on; the next free unit.
@@ -336,6 +344,18 @@ void RaycastRenderer::buildSkipping() const
     gl::checkErrors("empty-space skipping");
 }
 
+// The region-bounded fragments' boxes, at most kMaxRegionBoxes. A fragment whose regions are
+// unknown counts as everywhere.
+std::vector<Box> regionBoxes(const GeneratedProgram& generated)
+{
+    std::vector<Box> boxes;
+    for (const auto& f : generated.bounded) {
+        if (!f->regions) return {Box{glm::dvec3(-1e20), glm::dvec3(1e20)}};
+        boxes.insert(boxes.end(), f->regions->begin(), f->regions->end());
+    }
+    return mergedBoxes(std::move(boxes), kMaxRegionBoxes);
+}
+
 Settings readSettings(const NodeContext& c)
 {
     Settings s;
@@ -372,6 +392,7 @@ Outputs evaluate(NodeContext& c)
     // viewer's draft frames; `mgr render` builds it before its first picture all the same.
     r->skipEmpty = c.text("empty_space") == "auto" && occupancySafe(r->drawn.made->request);
     r->warps = warpChain(r->drawn.made->request).value_or(std::vector<WarpStep>{});
+    r->regions = regionBoxes(r->drawn.made->generated);
     return {{"frame", r}};
 }
 

@@ -89,6 +89,11 @@ TEST_CASE("nodes/shader.fragment: malformed headers are errors at their line, ne
         {"same_grid: here", "'same_grid' is a list of data inputs"},
         {"reach: {field: f, amount: a}", "'reach' belongs to a warp fragment and names its field input and a float param"},
         {"reach: 3", "'reach' is {field: INPUT, amount: PARAM}"},
+        {"outside: [color]", "'outside' is {OUTPUT: INPUT, ...}"},
+        {"outside: {color: base}", "'outside' maps 'color' to an input of its type"},  // no such input
+        {"inputs: {base: {type: vec3}}\n      outside: {color: base}", "'outside' maps 'color' to an input of its type"},
+        {"inputs: {base: {type: vec4}}\n      outside: {colour: base}", "'outside' maps 'colour' to an input of its type"},
+        {"inputs: {base: {type: vec4}}\n      outside: {color: base}", "'outside' needs an input with 'builtin: position'"},
     };
     for (const auto& c : cases) {
         const std::string& line = c.first;

@@ -1,5 +1,6 @@
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "runtime/glsl/program_builder.h"
@@ -453,4 +454,60 @@ TEST_CASE("nodes/shader.rules: on surfaces a source rule reads (u, v, t) from th
                                           "  paper: {type: shader.fragment, file: " + fragmentFile("surface_color") + "}\n"
                                           "  look: {type: shader.rules, base: paper.color, x2u: cat, rules: [{object: 1, source: {catalog: cat, volume: src, coordinates: mesh}}]}\n");
     CHECK(std::string(e.what()).find("mesh coordinates are read on surfaces") != std::string::npos);
+}
+
+namespace {
+// The pelvis phantom ray cast faint, with rules on the bladder (a colour), the prostate (a
+// world texture) and the rectum (a translucent colour).
+std::string pelvisRules(const std::string& viewExtra)
+{
+    return "mgr: 1\nnodes:\n"
+           "  p: {type: image.phantom, kind: pelvis}\n"
+           "  v: {type: shader.fragment, file: " + fragmentFile("sample") + ", inputs: {volume: p.intensity}}\n"
+           "  w: {type: shader.fragment, file: " + fragmentFile("window") + ", inputs: {value: v.value}, params: {center: 0, width: 2000}}\n"
+           "  g: {type: shader.fragment, file: " + fragmentFile("grayscale") + ", inputs: {level: w.windowed}, params: {opacity: 0.01}}\n"
+           "  bands: {type: texture.procedural, kind: bands, cells: 3, colors: [[0.2, 0.1, 0, 1], [1, 0.8, 0.3, 1]]}\n"
+           "  look:\n    type: shader.rules\n    base: g.color\n    labels: p.labels\n    rules:\n"
+           "      - {label: 3, color: [1, 0, 0, 1], opacity: 0.05}\n      - {label: 4, texture: bands, transform: {scale: 0.1}, opacity: 0.5}\n"
+           "      - {label: 5, color: [0, 1, 0, 1], opacity: 0.2}\n"
+           "  view: {type: compositor.raycast, volume: p.intensity, color: look.color" + viewExtra + "}\n"
+           "  bare: {type: compositor.raycast, volume: p.intensity, color: g.color}\n";
+}
+}  // namespace
+
+TEST_CASE("nodes/shader.rules: a ray caster runs the rules only where rays cross their regions' boxes, with the same picture")
+{
+    auto bounded = loadYaml(pelvisRules(""));
+    auto everywhere = loadYaml(pelvisRules(", regions: off"));
+    CHECK(bounded->evaluate("view")->describe().find("3 region boxes") != std::string::npos);
+    CHECK(everywhere->evaluate("view")->describe().find("region boxes") == std::string::npos);
+    // Seen from outside, obliquely, and from inside the bladder's box (the camera in a region).
+    const auto labels = bounded->evaluateAs<Labels>("p.labels");
+    glm::dvec3 bladder(0.0);
+    size_t voxels = 0;
+    const glm::ivec3 n = labels->geometry.size;
+    for (int k = 0; k < n.z; ++k)
+        for (int j = 0; j < n.y; ++j)
+            for (int i = 0; i < n.x; ++i)
+                if (labels->at(labels->index(i, j, k)) == 3) bladder += labels->geometry.indexToWorld({i, j, k}), ++voxels;
+    REQUIRE(voxels > 0);
+    bladder /= static_cast<double>(voxels);
+    std::vector<Camera> cameras(3);
+    cameras[1].azimuth = 60, cameras[1].elevation = 30;
+    cameras[2].pose = ViewPose{bladder, {0, 1, 0}, {0, 0, 1}};
+    for (const Camera& camera : cameras) {
+        FrameRequest r;
+        r.size = {64, 64};
+        r.camera = camera;
+        const Frame a = renderView(*bounded, "view", r), b = renderView(*everywhere, "view", r);
+        const Frame bare = renderView(*bounded, "bare", r);
+        double most = 0, fromBare = 0;
+        for (size_t i = 0; i < a.rgba.size(); ++i) {
+            most = std::max(most, double(std::abs(a.rgba[i] - b.rgba[i])));
+            fromBare = std::max(fromBare, double(std::abs(a.rgba[i] - bare.rgba[i])));
+        }
+        CHECK(most == 0.0);      // the same samples, the same sums
+        CAPTURE(camera.azimuth);
+        CHECK(fromBare > 0.1);   // and the rules show
+    }
 }

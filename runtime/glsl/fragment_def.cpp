@@ -1,5 +1,6 @@
 #include "runtime/glsl/fragment_def.h"
 
+#include <algorithm>
 #include <cctype>
 #include <fstream>
 #include <optional>
@@ -134,6 +135,18 @@ void readHeader(FragmentDef& d, const YAML::Node& header, const fs::path& file, 
         const FragmentParam* amount = d.param(d.reachAmount);
         if (d.stage != Stage::Warp || !in || in->type != "field" || !amount || amount->type != "float")
             fail(file, d.headerLine, "'reach' belongs to a warp fragment and names its field input and a float param");
+    }
+    if (const YAML::Node outside = header["outside"]) {
+        if (!outside.IsMap()) fail(file, d.headerLine, "'outside' is {OUTPUT: INPUT, ...}: what each output equals outside the node's regions");
+        for (const auto& pair : outside) {
+            const FragmentPort* out = d.output(pair.first.Scalar());
+            const FragmentPort* in = pair.second.IsScalar() ? d.input(pair.second.Scalar()) : nullptr;
+            if (!out || !in || in->isData() || in->type != out->type)
+                fail(file, d.headerLine, "'outside' maps '" + pair.first.Scalar() + "' to an input of its type: each key an output, each value a value input of the same GLSL type");
+            d.outside.emplace_back(out->name, in->name);
+        }
+        if (std::none_of(d.inputs.begin(), d.inputs.end(), [](const FragmentPort& p) { return p.builtin == "position"; }))
+            fail(file, d.headerLine, "'outside' needs an input with 'builtin: position': the regions hold or not where it lies");
     }
 }
 

@@ -58,6 +58,10 @@ struct FragmentDef {
     // largest displacement of its field input F (for times in [0, 1]), beyond what its
     // position input moved. Lets a ray caster keep empty-space skipping under the warp.
     std::string reachField, reachAmount;
+    // Header "outside: {OUTPUT: INPUT, ...}": the fragment's node says where the fragment acts
+    // (FragmentValue::regions, world boxes); outside them each OUTPUT equals its INPUT. Lets a
+    // ray caster run the fragment only where a ray crosses those boxes.
+    std::vector<std::pair<std::string, std::string>> outside;
 
     std::filesystem::path file;
     std::string body;   // everything after the header

@@ -4,9 +4,12 @@
 // set of these into one program.
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "runtime/glsl/fragment_def.h"
+#include "runtime/model/box_tree.h"
 #include "runtime/engine/port.h"
 #include "runtime/engine/scene_error.h"
 
@@ -31,6 +34,9 @@ public:
     SourceMark mark;           // the node, for messages
     SourceMark sourceMark;     // inline source: where its first line is in the scene file
     std::string scenePath;
+    // A fragment whose header says what it gives `outside` its regions: the world boxes they lie
+    // in, set by its node; nullopt (unknown, e.g. at a dry run) counts as everywhere.
+    std::optional<std::vector<Box>> regions;
 
     static constexpr PortType kType{"fragment"};
     PortType type() const override { return kType; }

@@ -286,13 +286,54 @@ struct Builder {
         return args;
     }
 
+    // A fragment with an `outside` is called under the region switch when its regions are judged
+    // at the ray's own point: its position input is the builtin, and no warp moves that point.
+    bool regionBounded(const FragmentValue& f) const
+    {
+        if (!request.regions || tmpl.regionSwitch.empty() || f.def->outside.empty() || request.sinks.count("position")) return false;
+        for (const auto& in : f.def->inputs)
+            if (in.builtin == "position" && f.inputs.at(in.name).builtin != "position") return false;
+        return true;
+    }
+
+    void findBounded()
+    {
+        for (const Instance& f : fragments)
+            if (regionBounded(*f)) program.bounded.push_back(f);
+    }
+
+    bool isBounded(const FragmentValue& f) const
+    {
+        return std::any_of(program.bounded.begin(), program.bounded.end(), [&](const Instance& b) { return b.get() == &f; });
+    }
+
+    // What an `outside` output is given: the value its input is wired to.
+    std::string outsideValue(const FragmentValue& f, const std::string& input)
+    {
+        const FragmentBinding& b = f.inputs.at(input);
+        return b.fragment ? valueName(*b.fragment, b.port) : "ray_" + b.builtin;
+    }
+
+    void emitCall(const FragmentValue& f)
+    {
+        const std::string call = f.def->functionName() + "(" + join(arguments(f), ", ") + ");";
+        if (!isBounded(f)) {
+            w.line(call);
+            return;
+        }
+        w.line("if (" + tmpl.regionSwitch + ") " + call);
+        std::string outside;
+        for (const auto& [output, input] : f.def->outside) outside += valueName(f, output) + " = " + outsideValue(f, input) + "; ";
+        w.line("else { " + outside + "}");
+    }
+
     void emitStage(Stage stage, int resumeLine, int templateSource)
     {
         for (const Instance& f : fragments) {
             if (f->def->stage != stage) continue;
             w.lineDirective(std::max(1, f->mark.line), w.source({f->scenePath, f->nodeId, f->mark, true}));
             for (const auto& o : f->def->outputs) w.line(o.type + " " + valueName(*f, o.name) + ";");
-            w.line(f->def->functionName() + "(" + join(arguments(*f), ", ") + ");");
+            emitCall(*f);
             program.fragments.push_back(f->nodeId);
         }
         for (const auto& [name, sink] : request.sinks) {
@@ -314,6 +355,7 @@ struct Builder {
                 w.line(line);
                 for (const auto& d : request.defines) w.line("#define " + d);
                 for (const auto& [name, sink] : request.sinks) w.line("#define MGR_SINK_" + name + " 1");
+                if (!program.bounded.empty()) w.line("#define MGR_REGIONS " + std::to_string(kMaxRegionBoxes));
                 w.lineDirective(n + 1, source);
             } else if (line.find("#pragma mgr_declarations") != std::string::npos) {
                 declareLibraries();
@@ -371,6 +413,7 @@ TemplateDef TemplateDef::load(const fs::path& file)
         t.sinks.push_back({s.first.Scalar(), s.second["type"].Scalar(), *after, doc});
     }
     for (const auto& n : header["nodes"]) t.nodes.push_back(n.Scalar());
+    if (header["regions"]) t.regionSwitch = header["regions"].Scalar();
     for (const auto& n : header["requires"]) t.libraries.push_back(n.Scalar());
     for (const auto& n : header["needs"]) {
         if (!t.sink(n.Scalar())) throw RuntimeError(file.string() + ": 'needs' names '" + n.Scalar() + "', which is no sink");
@@ -394,6 +437,7 @@ GeneratedProgram generateProgram(const ProgramRequest& request)
 {
     Builder b{request, *request.compositorTemplate, orderedFragments(request.sinks), {}, {}, {}, {}};
     b.checkStages();
+    b.findBounded();
     b.writeTemplate();
     b.program.source = b.w.text();
     b.program.sources = b.w.takeSources();

@@ -35,6 +35,10 @@ struct TemplateDef {
     std::vector<std::string> libraries;           // header `requires`: shaders/lib/<name>.glsl the template calls into
     std::vector<Sink> sinks;
     std::vector<std::string> needs;  // at least one of these sinks must be set (header `needs`)
+    // Header `regions: NAME`: a bool the template's code holds true where samples may lie in
+    // the regions of fragments with an `outside` (FragmentDef); the generator calls those only
+    // under it, else assigns their `outside` values, and #defines MGR_REGIONS kMaxRegionBoxes.
+    std::string regionSwitch;
 
     static TemplateDef load(const std::filesystem::path& file);
     const Sink* sink(const std::string& name) const;
@@ -76,7 +80,13 @@ struct GeneratedProgram {
     std::vector<SamplerSetting> samplers;
     std::vector<std::string> fragments;  // node ids, in call order
     std::set<std::string> sinks;         // the sinks that are set
+    // The fragments called only under the template's region switch: their regions are the
+    // boxes the template must be told (empty: no MGR_REGIONS).
+    std::vector<std::shared_ptr<const FragmentValue>> bounded;
 };
+
+// The region boxes a template with a region switch is given at most (MGR_REGIONS).
+constexpr int kMaxRegionBoxes = 16;
 
 struct ProgramRequest {
     const TemplateDef* compositorTemplate = nullptr;
@@ -84,6 +94,7 @@ struct ProgramRequest {
     std::string compositorId;
     SourceMark compositorMark;
     std::vector<std::string> defines;  // "NAME VALUE" lines for the template's own switches
+    bool regions = false;  // call fragments with an `outside` under the template's region switch
 };
 
 // Throws SceneError for wiring the generator cannot do (a value from a later stage, a sink

@@ -31,7 +31,32 @@ struct Box {
         }
         return true;
     }
+    double volume() const
+    {
+        const glm::dvec3 d = glm::max(hi - lo, glm::dvec3(0.0));
+        return d.x * d.y * d.z;
+    }
 };
+
+inline Box hull(const Box& a, const Box& b) { return {glm::min(a.lo, b.lo), glm::max(a.hi, b.hi)}; }
+
+// At most `most` boxes covering the given ones: while there are more, the two whose hull adds
+// the least volume become their hull.
+inline std::vector<Box> mergedBoxes(std::vector<Box> boxes, size_t most)
+{
+    while (boxes.size() > std::max<size_t>(most, 1)) {
+        size_t bestA = 0, bestB = 1;
+        double least = 0;
+        for (size_t a = 0; a < boxes.size(); ++a)
+            for (size_t b = a + 1; b < boxes.size(); ++b) {
+                const double added = hull(boxes[a], boxes[b]).volume() - boxes[a].volume() - boxes[b].volume();
+                if ((a == 0 && b == 1) || added < least) least = added, bestA = a, bestB = b;
+            }
+        boxes[bestA] = hull(boxes[bestA], boxes[bestB]);
+        boxes.erase(boxes.begin() + static_cast<std::ptrdiff_t>(bestB));
+    }
+    return boxes;
+}
 
 // Items are indices into `boxes`, which must outlive the tree.
 class BoxTree {

@@ -9,6 +9,7 @@ sinks:
   color: {type: vec4, after: shade, doc: "The fragment output (vec4) that is each sample's colour and opacity."}
   accumulated: {type: vec4, after: composite, doc: "A composite fragment output (vec4) replacing front-to-back 'over' (e.g. MIP)."}
 needs: [color, accumulated]  # at least one of them
+regions: ray_in_regions  # true in the stretch where a ray crosses the region-bounded fragments' boxes
 ---*/
 #version 450 core
 #pragma mgr_declarations
@@ -78,6 +79,30 @@ float exitDistance(vec3 b, vec3 d)
     return max(min(min(tt.x, tt.y), tt.z), 0.0);
 }
 
+#ifdef MGR_REGIONS
+// The boxes (world mm) of the fragments called only where a ray crosses them (shader.rules'
+// regions; FragmentDef::outside): the ray marches past them with the lean code, where those
+// fragments' outside values pass through, and through them with the full code.
+uniform int u_regions;
+uniform vec3 u_region_lo[MGR_REGIONS];
+uniform vec3 u_region_hi[MGR_REGIONS];
+
+// The stretch of the ray from the first box it enters to the last it leaves; (1e30, 1e30) when
+// it misses them all.
+vec2 regionInterval(vec3 origin, vec3 dir)
+{
+    vec2 span = vec2(1e30, -1e30);
+    vec3 inv = 1.0 / dir;
+    for (int k = 0; k < u_regions; ++k) {
+        vec3 a = (u_region_lo[k] - origin) * inv, b = (u_region_hi[k] - origin) * inv;
+        vec3 lo = min(a, b), hi = max(a, b);
+        float enter = max(max(lo.x, lo.y), lo.z), leave = min(min(hi.x, hi.y), hi.z);
+        if (enter <= leave) span = vec2(min(span.x, enter), max(span.y, leave));
+    }
+    return span.x <= span.y ? span : vec2(1e30);
+}
+#endif
+
 #ifdef MGR_SURFACES
 // The distance along the ray of the surface point at this pixel's window depth z.
 float surfaceDistance(float z, vec3 origin, vec3 dir)
@@ -87,52 +112,32 @@ float surfaceDistance(float z, vec3 origin, vec3 dir)
 }
 #endif
 
-void main()
-{
-    vec4 nearPoint = u_inverse_view_projection * vec4(v_ndc, -1.0, 1.0);
-    vec4 farPoint = u_inverse_view_projection * vec4(v_ndc, 1.0, 1.0);
-    vec3 origin = nearPoint.xyz / nearPoint.w;
-    vec3 dir = normalize(farPoint.xyz / farPoint.w - origin);
-    vec2 interval = boxInterval(origin, dir);
-    float tStart = max(interval.x, 0.0);  // the camera may be inside the volume
-    float tEnd = interval.y;
-    vec3 cutNormal;  // where the ray starts on a clip's cut face: its normal
-    mgr_clip_interval(origin, dir, tStart, tEnd, cutNormal);
-    float tCut = tStart;
-    vec4 ray_accumulated = vec4(0.0);
-    float hitDistance = -1.0;
-#ifdef MGR_SURFACES
-    ivec2 pixel = ivec2(gl_FragCoord.xy);
-    float opaqueZ = texelFetch(u_opaque_depth, pixel, 0).r;
-    float opaqueT = opaqueZ < 1.0 ? surfaceDistance(opaqueZ, origin, dir) : 1e30;
-    // Samples end half a step before an opaque surface: a sample stands for the step behind
-    // it, and a surface on a cut face (a cut plane) would otherwise show speckles of volume.
-    tEnd = min(tEnd, opaqueT - 0.5 * u_step);
-    float layerT[MGR_SURFACES];
-    vec4 layerColor[MGR_SURFACES];
-    int layers = 0;
-    for (int k = 0; k < MGR_SURFACES; ++k) {
-        if (k >= u_peels) break;
-        float z = texelFetch(u_peel_depth[k], pixel, 0).r;
-        if (z >= 1.0) break;  // no nearer layer left: none farther either
-        layerT[layers] = surfaceDistance(z, origin, dir);
-        layerColor[layers] = texelFetch(u_peel_color[k], pixel, 0);
-        ++layers;
-    }
-    int nextLayer = 0;
-#endif
-    float t = tStart + jitter(uvec2(gl_FragCoord.xy)) * u_jitter * u_step;
+// The ray's state, shared by main() and the marches along it.
+vec3 origin, dir;
+float t;                  // the next sample's distance along the ray, mm
+int steps;                // samples taken or skipped so far
+float tCut;               // where the ray entered the volume behind any clip
+vec3 cutNormal;           // the clip's cut face normal there
+vec4 ray_accumulated;
+float hitDistance;        // where the ray became half opaque; -1: not yet
+vec3 brickOrigin, brickDir;
+ivec3 lastBrick;
+bool occupied;
 #ifdef MGR_IMPORTANCE
-    // The culled stretch a ray starts in (the camera inside an importance shadow, as it is on
-    // its axis) is crossed testing importance alone; later culled samples are skipped one by one.
-    MgrImportanceRay importanceRay = mgr_importance_ray(origin, dir);
-    for (int i = 0; i < u_max_steps && t < tEnd && mgr_importance_kept_along(importanceRay, t) <= 0.0; ++i) t += u_step;
+MgrImportanceRay importanceRay;
 #endif
-    vec3 brickOrigin = (u_box_world_to_tex * vec4(origin, 1.0)).xyz * u_brick_scale;
-    vec3 brickDir = (u_box_world_to_tex * vec4(dir, 0.0)).xyz * u_brick_scale;
-    ivec3 lastBrick = ivec3(-1);
-    bool occupied = true;
-    for (int i = 0; i < u_max_steps && t < tEnd; ++i, t += u_step) {
+#ifdef MGR_SURFACES
+float layerT[MGR_SURFACES];
+vec4 layerColor[MGR_SURFACES];
+int layers;
+int nextLayer;
+#endif
+
+// Samples from t on while t < tTo, front to back. ray_in_regions is a constant at each call:
+// the compiler keeps only the code for it. Early termination sets t past every end.
+void march(const bool ray_in_regions, float tTo)
+{
+    for (; steps < u_max_steps && t < tTo; ++steps, t += u_step) {
 #ifdef MGR_SURFACES
         // Layers the ray has passed since the last sample, in depth order.
         for (; nextLayer < layers && layerT[nextLayer] <= t; ++nextLayer) {
@@ -188,8 +193,65 @@ void main()
 #endif
 #pragma mgr_stage(composite)
         if (hitDistance < 0.0 && ray_accumulated.a >= 0.5) hitDistance = t;
-        if (ray_accumulated.a >= u_termination) break;  // early ray termination
+        if (ray_accumulated.a >= u_termination) {  // early ray termination
+            t = 1e30;
+            break;
+        }
     }
+}
+
+void main()
+{
+    vec4 nearPoint = u_inverse_view_projection * vec4(v_ndc, -1.0, 1.0);
+    vec4 farPoint = u_inverse_view_projection * vec4(v_ndc, 1.0, 1.0);
+    origin = nearPoint.xyz / nearPoint.w;
+    dir = normalize(farPoint.xyz / farPoint.w - origin);
+    vec2 interval = boxInterval(origin, dir);
+    float tStart = max(interval.x, 0.0);  // the camera may be inside the volume
+    float tEnd = interval.y;
+    mgr_clip_interval(origin, dir, tStart, tEnd, cutNormal);
+    tCut = tStart;
+    ray_accumulated = vec4(0.0);
+    hitDistance = -1.0;
+#ifdef MGR_SURFACES
+    ivec2 pixel = ivec2(gl_FragCoord.xy);
+    float opaqueZ = texelFetch(u_opaque_depth, pixel, 0).r;
+    float opaqueT = opaqueZ < 1.0 ? surfaceDistance(opaqueZ, origin, dir) : 1e30;
+    // Samples end half a step before an opaque surface: a sample stands for the step behind
+    // it, and a surface on a cut face (a cut plane) would otherwise show speckles of volume.
+    tEnd = min(tEnd, opaqueT - 0.5 * u_step);
+    layers = 0;
+    nextLayer = 0;
+    for (int k = 0; k < MGR_SURFACES; ++k) {
+        if (k >= u_peels) break;
+        float z = texelFetch(u_peel_depth[k], pixel, 0).r;
+        if (z >= 1.0) break;  // no nearer layer left: none farther either
+        layerT[layers] = surfaceDistance(z, origin, dir);
+        layerColor[layers] = texelFetch(u_peel_color[k], pixel, 0);
+        ++layers;
+    }
+#endif
+    t = tStart + jitter(uvec2(gl_FragCoord.xy)) * u_jitter * u_step;
+    steps = 0;
+#ifdef MGR_IMPORTANCE
+    // The culled stretch a ray starts in (the camera inside an importance shadow, as it is on
+    // its axis) is crossed testing importance alone; later culled samples are skipped one by one.
+    importanceRay = mgr_importance_ray(origin, dir);
+    for (int i = 0; i < u_max_steps && t < tEnd && mgr_importance_kept_along(importanceRay, t) <= 0.0; ++i) t += u_step;
+#endif
+    brickOrigin = (u_box_world_to_tex * vec4(origin, 1.0)).xyz * u_brick_scale;
+    brickDir = (u_box_world_to_tex * vec4(dir, 0.0)).xyz * u_brick_scale;
+    lastBrick = ivec3(-1);
+    occupied = true;
+#ifdef MGR_REGIONS
+    // Lean before the regions, full through them, lean after: the same samples as one march.
+    vec2 regions = regionInterval(origin, dir);
+    march(false, min(regions.x, tEnd));
+    march(true, min(regions.y, tEnd));
+    march(false, tEnd);
+#else
+    march(true, tEnd);
+#endif
 #ifdef MGR_SURFACES
     // Layers past the volume's last sample, then the opaque surface.
     for (; nextLayer < layers; ++nextLayer) {

@@ -123,3 +123,50 @@ TEST_CASE("runtime/glsl: #line numbers map a driver message back to its file, li
     CHECK(call.nodeId() == "grey");
     CHECK(call.line() == 5);
 }
+
+namespace {
+// A tint with an `outside`: where its node's regions do not hold, its colour is its base.
+const std::string kTint = "  tint:\n    type: shader.fragment\n    inputs: {base: grey.color@POSITION}\n    source: |\n"
+                          "      /*--- mgr-fragment\n      name: tint\n      stage: classify\n"
+                          "      inputs: {base: {type: vec4}, position: {type: vec3, builtin: position}}\n"
+                          "      outputs: {color: {type: vec4}}\n      outside: {color: base}\n      ---*/\n"
+                          "      void mgr_tint(vec4 base, vec3 position, out vec4 color) { color = base * 0.5; }\n"
+                          "  move:\n    type: shader.fragment\n    source: |\n"
+                          "      /*--- mgr-fragment\n      name: move\n      stage: warp\n"
+                          "      inputs: {position: {type: vec3, builtin: position}}\n"
+                          "      outputs: {moved: {type: vec3}}\n      ---*/\n"
+                          "      void mgr_move(vec3 position, out vec3 moved) { moved = position + 1.0; }\n";
+
+GeneratedProgram tinted(bool regions, const std::string& position = "", bool positionSink = false)
+{
+    std::string tint = kTint;
+    tint.replace(tint.find("@POSITION"), 9, position.empty() ? "" : ", position: " + position);
+    auto scene = loadYaml(kScene + tint);
+    const TemplateDef tmpl = TemplateDef::load(shaderDir() / "compositors" / "raycast.glsl");
+    ProgramRequest request;
+    request.compositorTemplate = &tmpl;
+    request.compositorId = "view";
+    request.compositorMark = {"s.yaml", 1, 1};
+    request.regions = regions;
+    request.sinks["color"] = SinkBinding{scene->evaluateAs<FragmentValue>("tint"), "color", "color"};
+    if (positionSink) request.sinks["position"] = SinkBinding{scene->evaluateAs<FragmentValue>("move"), "moved", "position"};
+    return generateProgram(request);
+}
+}  // namespace
+
+TEST_CASE("runtime/glsl: a fragment with an outside runs under the template's region switch, only at the ray's own point")
+{
+    const GeneratedProgram on = tinted(true);
+    CHECK(on.source.find("#define MGR_REGIONS 16") != std::string::npos);
+    CHECK(on.source.find("if (ray_in_regions) mgr_tint(v_grey_color, ray_position, v_tint_color);") != std::string::npos);
+    CHECK(on.source.find("else { v_tint_color = v_grey_color; }") != std::string::npos);
+    REQUIRE(on.bounded.size() == 1);
+    CHECK(on.bounded[0]->nodeId == "tint");
+    // Asked not to; its position moved by a warp it reads; every sample moved by a warp sink.
+    for (const GeneratedProgram& off : {tinted(false), tinted(true, "move.moved"), tinted(true, "", true)}) {
+        CHECK(off.bounded.empty());
+        CHECK(off.source.find("#define MGR_REGIONS") == std::string::npos);
+        CHECK(off.source.find("if (ray_in_regions)") == std::string::npos);
+        CHECK(off.source.find("mgr_tint(v_grey_color, ") != std::string::npos);
+    }
+}

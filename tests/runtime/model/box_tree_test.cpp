@@ -1,5 +1,6 @@
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <random>
 #include <set>
 #include <utility>
@@ -64,4 +65,25 @@ TEST_CASE("runtime/model/box_tree: every overlapping pair once, and the boxes a 
     CHECK(unit.touches({-1, 1.0, 0.5}, {2, 1.0, 0.5}));
     CHECK_FALSE(unit.touches({-1, 1.5, 0.5}, {2, 1.5, 0.5}));
     CHECK_FALSE(unit.touches({-1, -1, 0.5}, {0.4, 3, 0.5}));  // passes beside a corner
+}
+
+TEST_CASE("runtime/model/box_tree: merged boxes are at most as many as asked, cover every box, and join the nearest first")
+{
+    const std::vector<Box> boxes = randomBoxes(40, 7);
+    for (size_t most : {1u, 5u, 16u, 40u, 60u}) {
+        const std::vector<Box> merged = mergedBoxes(boxes, most);
+        CHECK(merged.size() == std::min<size_t>(most, boxes.size()));
+        for (const Box& b : boxes) {
+            const bool covered = std::any_of(merged.begin(), merged.end(), [&](const Box& m) {
+                return glm::all(glm::lessThanEqual(m.lo, b.lo)) && glm::all(glm::lessThanEqual(b.hi, m.hi));
+            });
+            CHECK(covered);
+        }
+    }
+    // Two tight pairs far apart: two boxes are each pair's hull, not a hull across the gap.
+    const std::vector<Box> pairs{{glm::dvec3(0), glm::dvec3(1)}, {glm::dvec3(1.5, 0, 0), glm::dvec3(2.5, 1, 1)},
+                                 {glm::dvec3(100, 0, 0), glm::dvec3(101, 1, 1)}, {glm::dvec3(100, 1.5, 0), glm::dvec3(101, 2.5, 1)}};
+    const std::vector<Box> two = mergedBoxes(pairs, 2);
+    REQUIRE(two.size() == 2);
+    CHECK(two[0].volume() + two[1].volume() == doctest::Approx(5.0));
 }
