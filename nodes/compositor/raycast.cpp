@@ -351,7 +351,8 @@ std::vector<Box> regionBoxes(const GeneratedProgram& generated)
     std::vector<Box> boxes;
     for (const auto& f : generated.bounded) {
         if (!f->regions) return {Box{glm::dvec3(-1e20), glm::dvec3(1e20)}};
-        boxes.insert(boxes.end(), f->regions->begin(), f->regions->end());
+        for (const Box& b : *f->regions)  // two fragments on one object give one box
+            if (std::none_of(boxes.begin(), boxes.end(), [&](const Box& o) { return o.lo == b.lo && o.hi == b.hi; })) boxes.push_back(b);
     }
     return mergedBoxes(std::move(boxes), kMaxRegionBoxes);
 }

@@ -2,6 +2,9 @@
 // the header of its .glsl file (or inline source), so a new look needs no C++.
 #include "nodes/shader/fragment.h"
 
+#include <climits>
+#include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "runtime/glsl/fragment_cache.h"
@@ -170,6 +173,75 @@ Json fragmentSchema(const FragmentDef& def, bool forFile)
     return s;
 }
 
+std::optional<std::vector<Box>> valueBoxes(const Volume& v, int component, const std::set<int>& values)
+{
+    constexpr int kLargest = 65535;
+    if (component >= v.components || (!values.empty() && (*values.begin() < 0 || *values.rbegin() > kLargest))) return std::nullopt;
+    std::vector<glm::ivec3> lo(kLargest + 1, glm::ivec3(INT_MAX)), hi(kLargest + 1, glm::ivec3(INT_MIN));
+    bool unknown = false;  // a value the boxes cannot hold
+    const glm::ivec3 n = v.geometry.size;
+    visitScalar(v.scalar, [&](auto type) {
+        using T = typename decltype(type)::type;
+        const T* data = v.as<T>();
+        size_t at = static_cast<size_t>(component);
+        for (int k = 0; k < n.z; ++k)
+            for (int j = 0; j < n.y; ++j)
+                for (int i = 0; i < n.x; ++i, at += static_cast<size_t>(v.components)) {
+                    const double value = static_cast<double>(data[at]);
+                    if (value == 0) continue;
+                    if (!(value > 0 && value <= kLargest && value == std::floor(value))) {
+                        unknown = true;
+                        continue;
+                    }
+                    const size_t slot = static_cast<size_t>(value);
+                    lo[slot] = glm::min(lo[slot], glm::ivec3(i, j, k));
+                    hi[slot] = glm::max(hi[slot], glm::ivec3(i, j, k));
+                }
+    });
+    if (unknown && values.empty()) return std::nullopt;  // asked for every value, and one is beyond reach
+    std::vector<Box> boxes;
+    for (int value = 1; value <= kLargest; ++value) {
+        const size_t slot = static_cast<size_t>(value);
+        if (lo[slot].x > hi[slot].x || (!values.empty() && !values.count(value))) continue;
+        const glm::dvec3 a = glm::dvec3(lo[slot]) - 0.55, b = glm::dvec3(hi[slot]) + 0.55;
+        Box box{glm::dvec3(std::numeric_limits<double>::max()), glm::dvec3(-std::numeric_limits<double>::max())};
+        for (int corner = 0; corner < 8; ++corner) {
+            const glm::dvec3 w = v.geometry.indexToWorld({corner & 1 ? b.x : a.x, corner & 2 ? b.y : a.y, corner & 4 ? b.z : a.z});
+            box.lo = glm::min(box.lo, w);
+            box.hi = glm::max(box.hi, w);
+        }
+        boxes.push_back(box);
+    }
+    return boxes;
+}
+
+namespace {
+
+// The param's nonzero values (an int, or a vector's components, rounded).
+std::set<int> regionValues(const Json& value)
+{
+    std::set<int> values;
+    const auto add = [&](const Json& x) {
+        if (x.is_number() && std::lround(x.get<double>()) != 0) values.insert(static_cast<int>(std::lround(x.get<double>())));
+    };
+    if (value.is_array())
+        for (const Json& x : value) add(x);
+    else add(value);
+    return values;
+}
+
+// A header `region`'s boxes from the map input's data; nullopt without data (a dry run).
+std::optional<std::vector<Box>> headerRegions(const FragmentValue& f)
+{
+    const FragmentDef::Region& r = *f.def->region;
+    if (!r.cap.empty()) return std::vector<Box>{};  // no boxes: the compositor knows where its caps are
+    const auto* map = dynamic_cast<const Volume*>(f.inputs.at(r.map).data.get());
+    if (!map) return std::nullopt;
+    return valueBoxes(*map, r.component, regionValues(f.params.at(r.values)));
+}
+
+}  // namespace
+
 std::shared_ptr<const FragmentValue> buildFragment(const Scene& scene, const NodeSpec& node, const InputResolver& resolve)
 {
     auto f = std::make_shared<FragmentValue>();
@@ -197,6 +269,7 @@ std::shared_ptr<const FragmentValue> buildFragment(const Scene& scene, const Nod
         }
         f->inputs[in.name] = b;
     }
+    if (f->def->region) f->regions = headerRegions(*f);
     return f;
 }
 

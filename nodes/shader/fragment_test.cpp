@@ -94,6 +94,8 @@ TEST_CASE("nodes/shader.fragment: malformed headers are errors at their line, ne
         {"inputs: {base: {type: vec3}}\n      outside: {color: base}", "'outside' maps 'color' to an input of its type"},
         {"inputs: {base: {type: vec4}}\n      outside: {colour: base}", "'outside' maps 'colour' to an input of its type"},
         {"inputs: {base: {type: vec4}}\n      outside: {color: base}", "'outside' needs an input with 'builtin: position'"},
+        {"region: {map: color, values: k}", "'region' is {map: DATA_INPUT, component: 0-3, values: PARAM}"},  // no outside, no such input
+        {"region: {cap: color}", "'region: {cap: INPUT, unless: PARAM}' names the input with 'builtin: cut_normal'"},
     };
     for (const auto& c : cases) {
         const std::string& line = c.first;

@@ -4,8 +4,6 @@
 // any other fragment.
 #include <algorithm>
 #include <cctype>
-#include <climits>
-#include <limits>
 #include <map>
 #include <set>
 #include <tuple>
@@ -284,45 +282,6 @@ std::string generatedSource(const NodeSpec& node, const Atlas& atlas, const std:
     return header.str() + signature.str() + body.str();
 }
 
-// Per value of one component, the world box of the voxel cells that hold it (a nearest-voxel
-// lookup reads the value within half a voxel of a centre), grown by a twentieth of a voxel
-// for rounding. Values no voxel holds have no box.
-std::map<int, Box> valueBoxes(const Volume& v, int component, const std::set<int>& values)
-{
-    if (values.empty()) return {};
-    const int largest = *values.rbegin();
-    std::vector<glm::ivec3> lo(static_cast<size_t>(largest) + 1, glm::ivec3(INT_MAX)), hi(lo.size(), glm::ivec3(INT_MIN));
-    const glm::ivec3 n = v.geometry.size;
-    visitScalar(v.scalar, [&](auto type) {
-        using T = typename decltype(type)::type;
-        const T* data = v.as<T>();
-        size_t at = static_cast<size_t>(component);
-        for (int k = 0; k < n.z; ++k)
-            for (int j = 0; j < n.y; ++j)
-                for (int i = 0; i < n.x; ++i, at += static_cast<size_t>(v.components)) {
-                    const double value = static_cast<double>(data[at]);
-                    if (!(value >= 0 && value <= largest)) continue;
-                    const size_t slot = static_cast<size_t>(value);
-                    lo[slot] = glm::min(lo[slot], glm::ivec3(i, j, k));
-                    hi[slot] = glm::max(hi[slot], glm::ivec3(i, j, k));
-                }
-    });
-    std::map<int, Box> boxes;
-    for (int value : values) {
-        const size_t slot = static_cast<size_t>(value);
-        if (value < 0 || lo[slot].x > hi[slot].x) continue;
-        const glm::dvec3 a = glm::dvec3(lo[slot]) - 0.55, b = glm::dvec3(hi[slot]) + 0.55;
-        Box box{glm::dvec3(std::numeric_limits<double>::max()), glm::dvec3(-std::numeric_limits<double>::max())};
-        for (int corner = 0; corner < 8; ++corner) {
-            const glm::dvec3 w = v.geometry.indexToWorld({corner & 1 ? b.x : a.x, corner & 2 ? b.y : a.y, corner & 4 ? b.z : a.z});
-            box.lo = glm::min(box.lo, w);
-            box.hi = glm::max(box.hi, w);
-        }
-        boxes[value] = box;
-    }
-    return boxes;
-}
-
 // Where the rules may hold: per rule, the box of its object's voxels in the catalog's x2u or
 // of its label's voxels. Unknown (nullopt) at a dry run, with no data.
 std::optional<std::vector<Box>> ruleRegions(const Json& rules, const Volume* x2u, const Volume* labels)
@@ -333,7 +292,9 @@ std::optional<std::vector<Box>> ruleRegions(const Json& rules, const Volume* x2u
     std::vector<Box> regions;
     for (const auto& [set, volume, component] : {std::tuple{&objects, x2u, 3}, std::tuple{&values, labels, 0}}) {
         if (set->empty()) continue;
-        for (const auto& [value, box] : valueBoxes(*volume, component, *set)) regions.push_back(box);
+        const auto boxes = valueBoxes(*volume, component, *set);
+        if (!boxes) return std::nullopt;
+        regions.insert(regions.end(), boxes->begin(), boxes->end());
     }
     return regions;
 }

@@ -140,13 +140,36 @@ void readHeader(FragmentDef& d, const YAML::Node& header, const fs::path& file, 
         if (!outside.IsMap()) fail(file, d.headerLine, "'outside' is {OUTPUT: INPUT, ...}: what each output equals outside the node's regions");
         for (const auto& pair : outside) {
             const FragmentPort* out = d.output(pair.first.Scalar());
-            const FragmentPort* in = pair.second.IsScalar() ? d.input(pair.second.Scalar()) : nullptr;
-            if (!out || !in || in->isData() || in->type != out->type)
-                fail(file, d.headerLine, "'outside' maps '" + pair.first.Scalar() + "' to an input of its type: each key an output, each value a value input of the same GLSL type");
-            d.outside.emplace_back(out->name, in->name);
+            const std::string value = pair.second.IsScalar() ? pair.second.Scalar() : "";
+            const FragmentPort* in = d.input(value);
+            if (!out || (value != "0" && (!in || in->isData() || in->type != out->type)))
+                fail(file, d.headerLine, "'outside' maps '" + pair.first.Scalar() + "' to an input of its type: each key an output, each value a value input of the same GLSL type or 0");
+            d.outside.emplace_back(out->name, value);
         }
         if (std::none_of(d.inputs.begin(), d.inputs.end(), [](const FragmentPort& p) { return p.builtin == "position"; }))
             fail(file, d.headerLine, "'outside' needs an input with 'builtin: position': the regions hold or not where it lies");
+    }
+    if (const YAML::Node region = header["region"]) {
+        const auto text = [&](const char* key) { return region.IsMap() && region[key] && region[key].IsScalar() ? region[key].Scalar() : ""; };
+        FragmentDef::Region r{text("map"), text("values"), 0, text("cap"), text("unless")};
+        if (!r.cap.empty()) {
+            const FragmentPort* cap = d.input(r.cap);
+            const FragmentParam* unless = r.unless.empty() ? nullptr : d.param(r.unless);
+            if (d.outside.empty() || !cap || cap->builtin != "cut_normal" || (!r.unless.empty() && (!unless || unless->type != "bool")))
+                fail(file, d.headerLine, "'region: {cap: INPUT, unless: PARAM}' names the input with 'builtin: cut_normal' and a bool param, beside an 'outside'");
+        } else {
+            const FragmentPort* map = d.input(r.map);
+            const FragmentParam* values = d.param(r.values);
+            const bool numbers = values && (values->type == "int" || values->type == "float" || values->type.rfind("vec", 0) == 0);
+            try {
+                r.component = region.IsMap() && region["component"] ? region["component"].as<int>() : 0;
+            } catch (const YAML::Exception&) {
+                r.component = -1;
+            }
+            if (d.outside.empty() || !map || !map->isData() || !numbers || r.component < 0 || r.component > 3)
+                fail(file, d.headerLine, "'region' is {map: DATA_INPUT, component: 0-3, values: PARAM} (an int or vector param), beside an 'outside'");
+        }
+        d.region = r;
     }
 }
 

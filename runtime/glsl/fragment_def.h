@@ -58,10 +58,21 @@ struct FragmentDef {
     // largest displacement of its field input F (for times in [0, 1]), beyond what its
     // position input moved. Lets a ray caster keep empty-space skipping under the warp.
     std::string reachField, reachAmount;
-    // Header "outside: {OUTPUT: INPUT, ...}": the fragment's node says where the fragment acts
-    // (FragmentValue::regions, world boxes); outside them each OUTPUT equals its INPUT. Lets a
-    // ray caster run the fragment only where a ray crosses those boxes.
+    // Header "outside: {OUTPUT: INPUT or 0, ...}": the fragment's node says where the fragment
+    // acts (FragmentValue::regions, world boxes); outside them each OUTPUT equals its INPUT (or
+    // its type's zero). Lets a ray caster run the fragment only where a ray crosses those boxes.
     std::vector<std::pair<std::string, std::string>> outside;
+    // Header "region: {map: INPUT, component: N, values: PARAM}": the regions are the voxels of
+    // the data input INPUT whose component N is one of the param's nonzero values (an int or a
+    // vector of them; none nonzero: any nonzero value). shader.fragment computes their boxes.
+    // Or "region: {cap: INPUT, unless: PARAM}": the fragment acts only where INPUT, the builtin
+    // cut_normal, is nonzero (a ray's stretch behind a clip's cut face), unless the bool PARAM.
+    struct Region {
+        std::string map, values;
+        int component = 0;
+        std::string cap, unless;
+    };
+    std::optional<Region> region;
 
     std::filesystem::path file;
     std::string body;   // everything after the header

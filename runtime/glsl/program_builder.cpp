@@ -293,13 +293,18 @@ struct Builder {
         if (!request.regions || tmpl.regionSwitch.empty() || f.def->outside.empty() || request.sinks.count("position")) return false;
         for (const auto& in : f.def->inputs)
             if (in.builtin == "position" && f.inputs.at(in.name).builtin != "position") return false;
+        if (const auto& r = f.def->region; r && !r->cap.empty())
+            return f.inputs.at(r->cap).builtin == "cut_normal" && (r->unless.empty() || !f.params.at(r->unless).get<bool>());
         return true;
     }
 
     void findBounded()
     {
         for (const Instance& f : fragments)
-            if (regionBounded(*f)) program.bounded.push_back(f);
+            if (regionBounded(*f)) {
+                program.bounded.push_back(f);
+                program.capBounded = program.capBounded || (f->def->region && !f->def->region->cap.empty());
+            }
     }
 
     bool isBounded(const FragmentValue& f) const
@@ -307,9 +312,10 @@ struct Builder {
         return std::any_of(program.bounded.begin(), program.bounded.end(), [&](const Instance& b) { return b.get() == &f; });
     }
 
-    // What an `outside` output is given: the value its input is wired to.
-    std::string outsideValue(const FragmentValue& f, const std::string& input)
+    // What an `outside` output is given: the value its input is wired to, or its type's zero.
+    std::string outsideValue(const FragmentValue& f, const std::string& output, const std::string& input)
     {
+        if (input == "0") return f.def->output(output)->type + "(0)";
         const FragmentBinding& b = f.inputs.at(input);
         return b.fragment ? valueName(*b.fragment, b.port) : "ray_" + b.builtin;
     }
@@ -323,7 +329,7 @@ struct Builder {
         }
         w.line("if (" + tmpl.regionSwitch + ") " + call);
         std::string outside;
-        for (const auto& [output, input] : f.def->outside) outside += valueName(f, output) + " = " + outsideValue(f, input) + "; ";
+        for (const auto& [output, input] : f.def->outside) outside += valueName(f, output) + " = " + outsideValue(f, output, input) + "; ";
         w.line("else { " + outside + "}");
     }
 
@@ -356,6 +362,7 @@ struct Builder {
                 for (const auto& d : request.defines) w.line("#define " + d);
                 for (const auto& [name, sink] : request.sinks) w.line("#define MGR_SINK_" + name + " 1");
                 if (!program.bounded.empty()) w.line("#define MGR_REGIONS " + std::to_string(kMaxRegionBoxes));
+                if (program.capBounded) w.line("#define MGR_REGION_CAPS 1");
                 w.lineDirective(n + 1, source);
             } else if (line.find("#pragma mgr_declarations") != std::string::npos) {
                 declareLibraries();

@@ -37,7 +37,8 @@ struct TemplateDef {
     std::vector<std::string> needs;  // at least one of these sinks must be set (header `needs`)
     // Header `regions: NAME`: a bool the template's code holds true where samples may lie in
     // the regions of fragments with an `outside` (FragmentDef); the generator calls those only
-    // under it, else assigns their `outside` values, and #defines MGR_REGIONS kMaxRegionBoxes.
+    // under it, else assigns their `outside` values, and #defines MGR_REGIONS kMaxRegionBoxes
+    // (and MGR_REGION_CAPS when one acts only where the builtin cut_normal is nonzero).
     std::string regionSwitch;
 
     static TemplateDef load(const std::filesystem::path& file);
@@ -83,6 +84,7 @@ struct GeneratedProgram {
     // The fragments called only under the template's region switch: their regions are the
     // boxes the template must be told (empty: no MGR_REGIONS).
     std::vector<std::shared_ptr<const FragmentValue>> bounded;
+    bool capBounded = false;  // one of them acts only on caps (#define MGR_REGION_CAPS)
 };
 
 // The region boxes a template with a region switch is given at most (MGR_REGIONS).

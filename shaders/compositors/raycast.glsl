@@ -87,8 +87,8 @@ uniform int u_regions;
 uniform vec3 u_region_lo[MGR_REGIONS];
 uniform vec3 u_region_hi[MGR_REGIONS];
 
-// The stretch of the ray from the first box it enters to the last it leaves; (1e30, 1e30) when
-// it misses them all.
+// The stretch of the ray from the first box it enters to the last it leaves; empty (x > y)
+// when it misses them all.
 vec2 regionInterval(vec3 origin, vec3 dir)
 {
     vec2 span = vec2(1e30, -1e30);
@@ -99,7 +99,7 @@ vec2 regionInterval(vec3 origin, vec3 dir)
         float enter = max(max(lo.x, lo.y), lo.z), leave = min(min(hi.x, hi.y), hi.z);
         if (enter <= leave) span = vec2(min(span.x, enter), max(span.y, leave));
     }
-    return span.x <= span.y ? span : vec2(1e30);
+    return span;
 }
 #endif
 
@@ -246,6 +246,11 @@ void main()
 #ifdef MGR_REGIONS
     // Lean before the regions, full through them, lean after: the same samples as one march.
     vec2 regions = regionInterval(origin, dir);
+#ifdef MGR_REGION_CAPS
+    // And the cap behind a cut face, where ray_cut_normal is not 0 (a step more: rounding).
+    if (dot(cutNormal, cutNormal) > 0.0) regions = vec2(min(regions.x, tCut), max(regions.y, tCut + u_cap_depth + u_step));
+#endif
+    if (regions.x > regions.y) regions = vec2(1e30);  // no region on this ray: lean all along
     march(false, min(regions.x, tEnd));
     march(true, min(regions.y, tEnd));
     march(false, tEnd);

@@ -16,6 +16,8 @@ params:
 outputs:
   bumped_gradient: {type: vec3, doc: "The gradient, its direction tipped off caps and cut planes (there: the gradient unchanged)."}
   bumped_cut_normal: {type: vec3, doc: "On a cap or a cut plane: its normal tipped; elsewhere 0."}
+outside: {bumped_gradient: gradient, bumped_cut_normal: cut_normal}
+region: {cap: cut_normal, unless: boundaries}  # off the boundaries, it acts on caps only
 ---*/
 void mgr_bump(vec3 gradient, sampler3D solid, MgrTexture solid_info, vec3 position, vec3 cut_normal, mat4 transform,
               float strength, bool boundaries, float step, out vec3 bumped_gradient, out vec3 bumped_cut_normal)

@@ -18,6 +18,8 @@ params:
 outputs:
   windowed: {type: vec4}
   cap_normal: {type: vec3, doc: "On a window's face: the face's unit normal (the gradient of the coordinate it bounds); else the input cut_normal. Wire it to phong's or gooch's cut_normal."}
+outside: {windowed: color, cap_normal: cut_normal}
+region: {map: x2u, component: 3, values: object}  # the object's voxels (3: x2u's object channel)
 ---*/
 void mgr_catalog_window(vec4 color, sampler3D x2u, MgrVolume x2u_info, vec3 position, vec3 direction, vec3 cut_normal,
                         int object, vec2 u, vec2 v, vec2 t, float cap, out vec4 windowed, out vec3 cap_normal)

@@ -18,6 +18,8 @@ params:
 outputs:
   bumped_gradient: {type: vec3, doc: "The gradient, its direction tipped inside the object off caps and cut planes."}
   bumped_cut_normal: {type: vec3, doc: "On a cap or a cut plane inside the object: its normal tipped; elsewhere the cut normal as it came."}
+outside: {bumped_gradient: gradient, bumped_cut_normal: cut_normal}
+region: {map: x2u, component: 3, values: object}  # the object's voxels (3: x2u's object channel)
 ---*/
 // The same three points as mgr_bump_world's, each through the catalog's split coordinates
 // (Eqn. 6) and the transform: three x2u fetches and three texture fetches.

@@ -15,6 +15,8 @@ params:
 outputs:
   textured: {type: vec4}
   texel: {type: vec4, doc: "The texel inside the object, else 0."}
+outside: {textured: color, texel: 0}
+region: {map: x2u, component: 3, values: object}  # the object's voxels (3: x2u's object channel)
 ---*/
 void mgr_model_texture(vec4 color, sampler3D solid, MgrTexture solid_info, sampler3D x2u, MgrVolume x2u_info, vec3 position,
                        int object, mat4 transform, float amount, out vec4 textured, out vec4 texel)

@@ -16,6 +16,8 @@ params:
 outputs:
   clipped: {type: vec4}
   cap_normal: {type: vec3, doc: "On a cut face: the plane's unit normal; else the input cut_normal. Wire it to phong's or gooch's cut_normal."}
+outside: {clipped: color, cap_normal: cut_normal}
+region: {map: labels, values: regions}  # the listed labels' voxels
 ---*/
 bool mgr_region_listed(int value, vec4 regions)
 {

@@ -120,14 +120,14 @@ TEST_CASE("fragments/catalog_window: in the ray caster a window's floor is lit a
     // The tube, solid and uniform (phong leaves its flat inside unshaded), seen from the front
     // with the outer half of its wall cut away over u in [0.3, 0.7], all around: a core at t = 0.5.
     const std::string dir = (shaderDir() / "fragments").string();
-    auto scene = [&](double cap) {
+    auto scene = [&](double cap, const std::string& extra = "") {
         return kScene + "  colour: {type: shader.fragment, file: " + dir + "/catalog_uvt.glsl, inputs: {x2u: cat.x2u}, params: {opacity: 1}}\n"
                "  cut: {type: shader.fragment, file: " + dir + "/catalog_window.glsl, inputs: {color: colour.color, x2u: cat.x2u},"
                " params: {u: [0.3, 0.7], v: [0.0, 1.0], t: [0.5, 1.0], cap: " + std::to_string(cap) + "}}\n"
                "  grad: {type: shader.fragment, file: " + dir + "/gradient.glsl, inputs: {volume: arc.intensity}}\n"
                "  lit: {type: shader.fragment, file: " + dir + "/phong.glsl,"
                " inputs: {color: cut.windowed, gradient: grad.gradient, cut_normal: cut.cap_normal}, params: {min_gradient: 50}}\n"
-               "  view: {type: compositor.raycast, volume: arc.intensity, color: lit.shaded, step: 0.5}\n";
+               "  view: {type: compositor.raycast, volume: arc.intensity, color: lit.shaded, step: 0.5" + extra + "}\n";
     };
     auto uncut = kScene + "  colour: {type: shader.fragment, file: " + dir + "/catalog_uvt.glsl, inputs: {x2u: cat.x2u}, params: {opacity: 1}}\n"
                  "  grad: {type: shader.fragment, file: " + dir + "/gradient.glsl, inputs: {volume: arc.intensity}}\n"
@@ -158,6 +158,10 @@ TEST_CASE("fragments/catalog_window: in the ray caster a window's floor is lit a
     CHECK(windowPixels > 300);  // 548 here
     CHECK(changed > windowPixels / 4);          // the floor is shaded now
     CHECK(changedOutsideWindow < changed / 20); // and nothing else changed
+    // Run only inside the object's box (the ray caster's regions), it gives the same picture.
+    const Frame everywhere = renderView(*loadYaml(scene(2.0, ", regions: off")), "view", r);
+    CHECK(capped->evaluate("view")->describe().find("1 region boxes") != std::string::npos);
+    CHECK(a.rgba == everywhere.rgba);
 }
 
 TEST_CASE("fragments/catalog_window: a range outside [0, 1] is an error at its line")

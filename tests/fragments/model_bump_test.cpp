@@ -1,7 +1,9 @@
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 
+#include "runtime/glsl/program_builder.h"
 #include "runtime/model/catalog.h"
 #include "runtime/model/texture.h"
 #include "tests/fragments/textures.h"
@@ -77,4 +79,48 @@ TEST_CASE("fragments/model_bump: ridges across u tip the normal along the object
     CAPTURE(total);
     CHECK(total >= 4);
     CHECK(along == total);
+}
+
+TEST_CASE("fragments/model_bump: in the ray caster, run only in its object's box or on caps, the picture is every sample's")
+{
+    // The catalogued tube cut open by a coronal clip with caps: model_texture and model_bump on
+    // object 1 (their boxes) and bump on the caps only (the cap stretch), ray cast with the
+    // region switch and without it.
+    const std::string dir = (shaderDir() / "fragments").string();
+    auto scene = [&](const std::string& extra, bool methods) {
+        return std::string("mgr: 1\nnodes:\n"
+               "  arc: {type: image.phantom, kind: tube}\n"
+               "  tube: {type: shape.medial, fit: {labels: arc.labels, kind: tube, grid: [14, 1], spokes: 16}}\n"
+               "  cat: {type: catalog.scene, shapes: [tube], reference: arc.labels}\n"
+               "  grain: {type: texture.procedural, kind: noise, cells: 4, size: 32}\n"
+               "  v: {type: shader.fragment, file: " + dir + "/sample.glsl, inputs: {volume: arc.intensity}}\n"
+               "  g: {type: shader.fragment, file: " + dir + "/gradient.glsl, inputs: {volume: arc.intensity}}\n"
+               "  tf: {type: transfer.function, points: [[-1000, 0.8, 0.7, 0.6, 0], [0, 0.8, 0.7, 0.6, 0.02], [1000, 0.8, 0.7, 0.6, 0.3]]}\n"
+               "  c: {type: shader.fragment, file: " + dir + "/tf1d.glsl, inputs: {value: v.value, lut: tf}}\n"
+               "  tex: {type: shader.fragment, file: " + dir + "/model_texture.glsl, inputs: {color: c.color, solid: grain, x2u: cat.x2u}, params: {object: 1, transform: {scale: [3, 2, 1]}}}\n"
+               "  caps: {type: shader.fragment, file: " + dir + "/bump.glsl, inputs: {gradient: g.gradient, solid: grain}, params: {boundaries: false, strength: 8, transform: {scale: 0.1}}}\n"
+               "  relief: {type: shader.fragment, file: " + dir + "/model_bump.glsl, inputs: {gradient: caps.bumped_gradient, solid: grain, x2u: cat.x2u, cut_normal: caps.bumped_cut_normal}, params: {object: 1, strength: 8}}\n"
+               "  lit: {type: shader.fragment, file: " + dir + "/phong.glsl, inputs: {color: ") +
+               (methods ? "tex.textured, gradient: relief.bumped_gradient, cut_normal: relief.bumped_cut_normal" : "c.color, gradient: g.gradient") +
+               "}, params: {min_gradient: 20}}\n"
+               "  front: {type: shape.plane, orientation: coronal, position: 0, flip: true}\n"
+               "  view: {type: compositor.raycast, volume: arc.intensity, color: lit.shaded, step: 0.5, clip: [front], cap: 2" + extra + "}\n";
+    };
+    auto bounded = loadYaml(scene("", true)), everywhere = loadYaml(scene(", regions: off", true)), bare = loadYaml(scene("", false));
+    CHECK(bounded->evaluate("view")->describe().find("1 region boxes") != std::string::npos);
+    for (double azimuth : {0.0, 35.0}) {
+        FrameRequest r;
+        r.size = {64, 64};
+        r.camera.azimuth = azimuth;
+        r.camera.elevation = 20;
+        const Frame a = renderView(*bounded, "view", r), b = renderView(*everywhere, "view", r), c = renderView(*bare, "view", r);
+        double most = 0, fromBare = 0;
+        for (size_t i = 0; i < a.rgba.size(); ++i) {
+            most = std::max(most, double(std::abs(a.rgba[i] - b.rgba[i])));
+            fromBare = std::max(fromBare, double(std::abs(a.rgba[i] - c.rgba[i])));
+        }
+        CAPTURE(azimuth);
+        CHECK(most == 0.0);
+        CHECK(fromBare > 0.1);  // the methods show
+    }
 }

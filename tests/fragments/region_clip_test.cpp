@@ -156,4 +156,7 @@ TEST_CASE("fragments/region_clip: in the ray caster it cuts as a compositor clip
     CHECK(yellowClip < 0.8 * yellowWhole);                // ...and the bladder
     CHECK(std::abs(blueRegion - blueClip) <= blueWhole / 20);  // region_clip: the prostate as the clip cuts it
     CHECK(yellowRegion >= yellowWhole - yellowWhole / 50);     // the bladder whole (and seen where the prostate was)
+    // Run only inside the prostate's box (the ray caster's regions), it gives the same picture.
+    CHECK(region->evaluate("view")->describe().find("1 region boxes") != std::string::npos);
+    CHECK(g.rgba == renderView(*loadYaml(scene(regionChain, ", regions: off")), "view", r).rgba);
 }
