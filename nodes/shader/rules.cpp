@@ -467,9 +467,9 @@ Outputs evaluate(NodeContext& c)
         return it != own.end() ? it->second : c.input(name == "base" && surfaceNow ? "surface_base" : name);
     };
     const auto labels = c.has("labels") ? std::dynamic_pointer_cast<const Volume>(c.input("labels")) : nullptr;
-    const Volume* x2u = target ? target->x2u.get() : c.has("x2u") ? std::dynamic_pointer_cast<const Volume>(c.input("x2u")).get() : nullptr;
+    const auto x2u = target ? target->x2u : c.has("x2u") ? std::dynamic_pointer_cast<const Volume>(c.input("x2u")) : nullptr;
     auto color = std::make_shared<FragmentValue>(*buildFragment(c.scene(), asFragmentNode(c.node(), atlas, looks, false), resolve));
-    color->regions = ruleRegions(rules, x2u, labels.get());
+    color->regions = ruleRegions(rules, x2u.get(), labels.get());
     Outputs out{{"color", color}};
     if (c.has("surface_base")) {
         surfaceNow = true;
