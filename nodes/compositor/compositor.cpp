@@ -95,10 +95,11 @@ Drawn draw(NodeContext& c, const std::string& templateName, const std::string& v
     return d;
 }
 
-void compileDry(NodeContext& c, const std::string& templateName, const std::string& vertexName, const std::vector<std::string>& defines)
+void compileDry(NodeContext& c, const std::string& templateName, const std::string& vertexName, const std::vector<std::string>& defines,
+                const std::vector<std::string>& vertexDefines)
 {
     const auto p = makeProgram(c, templateName, defines);
-    compileProgram(*c.gpu(), p->generated, p->request, vertexFile(vertexName));
+    compileProgram(*c.gpu(), p->generated, p->request, vertexFile(vertexName), vertexDefines);
 }
 
 std::string glsl(NodeContext& c, const std::string& templateName, const std::vector<std::string>& defines)

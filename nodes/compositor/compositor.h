@@ -57,7 +57,8 @@ struct Drawn {
 Drawn draw(NodeContext& c, const std::string& templateName, const std::string& vertexName, const std::vector<std::string>& defines = {});
 
 // `mgr validate`: generates and compiles what will run, from the dry pass's fragments.
-void compileDry(NodeContext& c, const std::string& templateName, const std::string& vertexName, const std::vector<std::string>& defines = {});
+void compileDry(NodeContext& c, const std::string& templateName, const std::string& vertexName, const std::vector<std::string>& defines = {},
+                const std::vector<std::string>& vertexDefines = {});
 // `mgr glsl`: the program's source.
 std::string glsl(NodeContext& c, const std::string& templateName, const std::vector<std::string>& defines = {});
 

@@ -59,7 +59,7 @@ ImportancePass::ImportancePass(std::shared_ptr<GpuContext> gpu, std::vector<Impo
 {
     if (shapes_.empty()) return;
     const auto dir = shaderDir() / "compositors";
-    mapProgram_ = gpu_->program({{GL_VERTEX_SHADER, readFile(dir / "surface.vert.glsl")},
+    mapProgram_ = gpu_->program({{GL_VERTEX_SHADER, withDefines(readFile(dir / "surface.vert.glsl"), {"MGR_FIELD 1"})},
                                  {GL_FRAGMENT_SHADER, readFile(dir / "importance_map.frag.glsl")}});
     const gl::FramebufferDesc desc{{kImportanceMapSize, kImportanceMapSize}, GL_RG32F, false};
     for (size_t k = 0; k < shapes_.size(); ++k) maps_.push_back(std::make_unique<gl::Framebuffer>(desc));

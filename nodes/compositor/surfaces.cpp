@@ -156,6 +156,12 @@ Bounds boundsOfMesh(const Mesh& m)
 }
 }  // namespace
 
+std::vector<std::string> surfaceVertexDefines(const NodeContext& c)
+{
+    if (!c.has("field")) return {};
+    return {"MGR_FIELD 1"};
+}
+
 std::shared_ptr<SurfaceLayer> makeLayer(NodeContext& c, const std::string& templateName, const PortValuePtr& meshValue)
 {
     const auto& mesh = dynamic_cast<const Mesh&>(*meshValue);
@@ -165,7 +171,7 @@ std::shared_ptr<SurfaceLayer> makeLayer(NodeContext& c, const std::string& templ
     layer->nodeId = c.id();
     std::shared_ptr<const compositor::Program> made = compositor::makeProgram(c, templateName);
     layer->made = made;
-    layer->program = compileProgram(*layer->gpu, made->generated, made->request, compositor::vertexFile("surface"));
+    layer->program = compileProgram(*layer->gpu, made->generated, made->request, compositor::vertexFile("surface"), surfaceVertexDefines(c));
     layer->data = uploadData(*layer->gpu, made->generated);
     layer->mesh = layer->gpu->cached<GpuMesh>(meshValue, [](const PortValue& v) { return uploadMesh(static_cast<const Mesh&>(v)); });
     layer->bounds = boundsOfMesh(mesh);

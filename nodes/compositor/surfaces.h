@@ -92,6 +92,10 @@ private:
     mutable SurfaceTargets targets_;
 };
 
+// surface.vert.glsl's switches for a layer node: MGR_FIELD where it has a field to move its
+// vertices along (without one, that code is left out: it cost a third of a depth peel).
+std::vector<std::string> surfaceVertexDefines(const NodeContext& c);
+
 // A layer node's layer: the program of `templateName` from the node's sinks, the mesh on the
 // GPU (once per value), the node's `opacity`.
 std::shared_ptr<SurfaceLayer> makeLayer(NodeContext& c, const std::string& templateName, const PortValuePtr& mesh);

@@ -45,7 +45,7 @@ void checkAttributes(NodeContext& c, const ProgramRequest& request, const Mesh& 
     }
 }
 
-void check(NodeContext& c) { compositor::compileDry(c, kTemplate, kTemplate); }
+void check(NodeContext& c) { compositor::compileDry(c, kTemplate, kTemplate, {}, surfaceVertexDefines(c)); }
 
 std::string glsl(NodeContext& c) { return compositor::glsl(c, kTemplate); }
 

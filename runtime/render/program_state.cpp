@@ -25,11 +25,21 @@ void setUniform(const gl::Program& p, const UniformSetting& u)
 }
 }  // namespace
 
-std::shared_ptr<const gl::Program> compileProgram(GpuContext& gpu, const GeneratedProgram& program,
-                                                  const ProgramRequest& request, const std::string& vertexFile)
+std::string withDefines(const std::string& source, const std::vector<std::string>& defines)
+{
+    if (defines.empty()) return source;
+    const size_t firstLine = source.find('\n');
+    if (firstLine == std::string::npos) return source;
+    std::string out = source.substr(0, firstLine + 1);
+    for (const auto& d : defines) out += "#define " + d + "\n";
+    return out + "#line 2\n" + source.substr(firstLine + 1);
+}
+
+std::shared_ptr<const gl::Program> compileProgram(GpuContext& gpu, const GeneratedProgram& program, const ProgramRequest& request,
+                                                  const std::string& vertexFile, const std::vector<std::string>& vertexDefines)
 {
     try {
-        return gpu.program({{GL_VERTEX_SHADER, readFile(vertexFile)}, {GL_FRAGMENT_SHADER, program.source}});
+        return gpu.program({{GL_VERTEX_SHADER, withDefines(readFile(vertexFile), vertexDefines)}, {GL_FRAGMENT_SHADER, program.source}});
     } catch (const gl::ShaderError& e) {
         throw mapShaderError(e.log(), program, request);
     }

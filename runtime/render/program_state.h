@@ -3,6 +3,7 @@
 // mapping driver errors to scene lines), upload the samplers' values once, set the fragments'
 // parameter uniforms and bind their data.
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "runtime/gl/objects.h"
@@ -11,10 +12,14 @@
 
 namespace mgr {
 
-// The program of `program` with the vertex shader `vertexFile`, from the context's cache.
-// Throws the SceneError mapShaderError makes of a compile or link failure.
-std::shared_ptr<const gl::Program> compileProgram(GpuContext& gpu, const GeneratedProgram& program,
-                                                  const ProgramRequest& request, const std::string& vertexFile);
+// A shader's source with "#define NAME VALUE" lines after its first (the #version) line, and a
+// #line directive so that its own lines keep their numbers.
+std::string withDefines(const std::string& source, const std::vector<std::string>& defines);
+
+// The program of `program` with the vertex shader `vertexFile` (and those defines), from the
+// context's cache. Throws the SceneError mapShaderError makes of a compile or link failure.
+std::shared_ptr<const gl::Program> compileProgram(GpuContext& gpu, const GeneratedProgram& program, const ProgramRequest& request,
+                                                  const std::string& vertexFile, const std::vector<std::string>& vertexDefines = {});
 
 // The GPU copies of a program's samplers' values, in its sampler order.
 using BoundData = std::vector<std::shared_ptr<const GpuData>>;

@@ -8,6 +8,13 @@ layout(location = 3) in vec3 a_medial;
 
 uniform mat4 u_view_projection;
 
+out vec3 v_position;
+out vec3 v_normal;
+out vec3 v_uvt;
+out vec3 v_split;  // the split texture coordinates of (u, v, t), interpolated as they are: no seam
+out vec3 v_medial;
+
+#ifdef MGR_FIELD
 // A displacement field the volume is pulled along (shader.surface's field): as
 // shaders/values/volume.glsl declares it for fragments.
 struct MgrVolume {
@@ -22,12 +29,6 @@ uniform sampler3D u_field;
 uniform MgrVolume u_field_info;
 uniform float u_field_amount;  // warp_pull's amount; 0: no field
 uniform float u_time;
-
-out vec3 v_position;
-out vec3 v_normal;
-out vec3 v_uvt;
-out vec3 v_split;  // the split texture coordinates of (u, v, t), interpolated as they are: no seam
-out vec3 v_medial;
 
 vec3 fieldAt(vec3 x)
 {
@@ -47,6 +48,8 @@ vec3 moved(vec3 p)
     return x;
 }
 
+#endif
+
 // The seed's split mapping (Eqn. 6, q = 2 - 2v on the bottom; docs/appearance.md): computed
 // per vertex and interpolated, so that a face across v's seam at 0 / 1 or the medial crest at
 // 0.5 never interpolates v through the other side.
@@ -58,7 +61,11 @@ vec3 split(vec3 uvt)
 
 void main()
 {
+#ifdef MGR_FIELD
     vec3 position = moved(a_position);
+#else
+    vec3 position = a_position;  // a layer without a field: its vertices stay (the field's code is not free)
+#endif
     v_position = position;
     v_normal = a_normal;
     v_uvt = a_uvt;
