@@ -459,10 +459,10 @@ TEST_CASE("nodes/shader.rules: on surfaces a source rule reads (u, v, t) from th
 namespace {
 // The pelvis phantom ray cast faint, with rules on the bladder (a colour), the prostate (a
 // world texture) and the rectum (a translucent colour).
-std::string pelvisRules(const std::string& viewExtra)
+std::string pelvisRules(const std::string& viewExtra, const std::string& phantomExtra = "")
 {
     return "mgr: 1\nnodes:\n"
-           "  p: {type: image.phantom, kind: pelvis}\n"
+           "  p: {type: image.phantom, kind: pelvis" + phantomExtra + "}\n"
            "  v: {type: shader.fragment, file: " + fragmentFile("sample") + ", inputs: {volume: p.intensity}}\n"
            "  w: {type: shader.fragment, file: " + fragmentFile("window") + ", inputs: {value: v.value}, params: {center: 0, width: 2000}}\n"
            "  g: {type: shader.fragment, file: " + fragmentFile("grayscale") + ", inputs: {level: w.windowed}, params: {opacity: 0.01}}\n"
